@@ -1,0 +1,72 @@
+#include "cli_common.hpp"
+
+#include <sstream>
+
+#include "coexplore/map/world_generators.hpp"
+#include "coexplore/util/atomic_file.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex::cli {
+
+void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief) {
+    auto* env = cmd->add_option("--env", o.env, "generated environment: maze, fence, random, outdoor");
+    cmd->add_option("--seed", o.seed, "seed of the generated environment");
+    auto* map = cmd->add_option("--map", o.map, "map file: ROS map_server .yaml or MovingAI .map");
+    env->excludes(map);
+    if (allow_belief) {
+        auto* belief = cmd->add_option("--belief", o.belief, "belief map file (ROS .yaml or MovingAI .map), observed as is");
+        belief->excludes(env);
+        belief->excludes(map);
+    }
+    cmd->add_option("--map-resolution", o.map_options.map_resolution_m, "metres per MovingAI character");
+    cmd->add_option("--obstacle-height", o.map_options.obstacle_height_m, "height of obstacles from 2D maps [m]")
+        ->capture_default_str();
+    cmd->add_option("--resolution", o.map_options.planning_resolution_m, "planning grid resolution [m/cell]")
+        ->capture_default_str();
+}
+
+Scene load_scene(const SceneOptions& o) {
+    if (!(o.map_options.planning_resolution_m > 0.0)) throw InputError("--resolution", 0, "must be positive");
+    Scene scene;
+    if (!o.env.empty()) {
+        scene.world = generate_world(o.env, o.seed);
+    } else if (!o.map.empty()) {
+        scene.world = world_from_source(load_source_grid(o.map, o.map_options), o.map_options);
+    } else if (!o.belief.empty()) {
+        scene.belief = belief_from_source(load_source_grid(o.belief, o.map_options), o.map_options);
+        return scene;
+    } else {
+        throw InputError("command line", 0, "give one of --env, --map" + std::string(" or --belief"));
+    }
+    scene.belief = BeliefMap::for_world(*scene.world);
+    scene.airspace_free = scene.world->airspace_free();
+    return scene;
+}
+
+Vec2 parse_xy(const std::string& text, const std::string& option) {
+    std::istringstream in(text);
+    Vec2 p;
+    char comma = 0;
+    if (!(in >> p.x >> comma >> p.y) || comma != ',' || !(in >> std::ws).eof())
+        throw InputError(option, 0, "expected X,Y in metres, got '" + text + "'");
+    return p;
+}
+
+void check_pose(const Scene& scene, Vec2 p, const std::string& option) {
+    const GridGeometry& g = scene.geometry();
+    const Cell c = g.cell_at(p);
+    if (!g.contains(c)) {
+        std::ostringstream s;
+        s << "pose (" << p.x << ", " << p.y << ") is outside the map [" << g.origin_x_m << ", " << g.origin_x_m + g.width_m()
+          << "] x [" << g.origin_y_m << ", " << g.origin_y_m + g.height_m() << "]";
+        throw InputError(option, 0, s.str());
+    }
+    const int i = g.index(c);
+    const bool blocked = scene.world ? !scene.world->is_free(i)
+                                     : (scene.belief.state(i) == CellState::Occupied || scene.belief.state(i) == CellState::Outside);
+    if (blocked) throw InputError(option, 0, "pose is inside an obstacle or outside the explorable area");
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomically(path, j.dump(2) + "\n"); }
+
+}  // namespace coex::cli

@@ -1,0 +1,45 @@
+#pragma once
+// Pieces shared by the coexplore sub-commands: where the world comes from, poses, JSON output.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+#include "coexplore/map/belief_map.hpp"
+#include "coexplore/map/source_grid.hpp"
+#include "coexplore/map/world.hpp"
+
+namespace coex::cli {
+
+/// --env NAME [--seed N] | --map FILE [--map-resolution R] [--obstacle-height H] [--belief FILE]
+struct SceneOptions {
+    std::string env;
+    std::uint64_t seed = 1;
+    std::string map;
+    std::string belief;
+    MapOptions map_options;
+};
+
+void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief);
+
+/// The scene: a ground-truth world (from --env or --map), or a belief map alone (--belief).
+struct Scene {
+    std::optional<World> world;
+    BeliefMap belief;  ///< initial belief: for_world() of the world, or the --belief file
+    GridGeometry geometry() const { return belief.geometry(); }
+    bool airspace_free = false;
+};
+
+Scene load_scene(const SceneOptions& o);
+
+/// "X,Y" in metres; throws InputError naming the option.
+Vec2 parse_xy(const std::string& text, const std::string& option);
+
+/// Throws InputError when p is outside the map or inside an obstacle of the world (or an
+/// occupied / outside cell of the belief map when there is no world).
+void check_pose(const Scene& scene, Vec2 p, const std::string& option);
+
+void write_json(const std::string& path, const nlohmann::json& j);
+
+}  // namespace coex::cli

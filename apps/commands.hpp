@@ -1,0 +1,12 @@
+#pragma once
+// Registration of each coexplore sub-command (one file per command).
+#include <CLI/CLI.hpp>
+
+namespace coex::cli {
+
+void register_world(CLI::App& app);
+void register_info(CLI::App& app);
+void register_render(CLI::App& app);
+void register_observe(CLI::App& app);
+
+}  // namespace coex::cli

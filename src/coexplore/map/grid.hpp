@@ -1,0 +1,59 @@
+#pragma once
+// Grid indexing shared by every map: cell (ix, iy) covers
+// [origin_x + ix*res, origin_x + (ix+1)*res) x [origin_y + iy*res, ...); iy = 0 is the smallest y.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+struct Vec2 {
+    double x = 0.0;
+    double y = 0.0;
+    friend bool operator==(const Vec2&, const Vec2&) = default;
+};
+
+struct Cell {
+    int x = 0;
+    int y = 0;
+    friend bool operator==(const Cell&, const Cell&) = default;
+};
+
+struct GridGeometry {
+    int width = 0;              ///< cells along x
+    int height = 0;             ///< cells along y
+    double resolution_m = 0.1;  ///< [m/cell]
+    double origin_x_m = 0.0;    ///< x of the lower-left corner [m]
+    double origin_y_m = 0.0;    ///< y of the lower-left corner [m]
+
+    int size() const { return width * height; }
+    bool contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
+    bool contains(Cell c) const { return contains(c.x, c.y); }
+    int index(int ix, int iy) const { return iy * width + ix; }
+    int index(Cell c) const { return index(c.x, c.y); }
+    Cell cell_of_index(int i) const { return {i % width, i / width}; }
+    /// Cell containing the metric point (may lie outside the grid: check with contains()).
+    Cell cell_at(Vec2 p) const {
+        return {static_cast<int>(std::floor((p.x - origin_x_m) / resolution_m)),
+                static_cast<int>(std::floor((p.y - origin_y_m) / resolution_m))};
+    }
+    Vec2 center(Cell c) const {
+        return {origin_x_m + (c.x + 0.5) * resolution_m, origin_y_m + (c.y + 0.5) * resolution_m};
+    }
+    Vec2 center(int i) const { return center(cell_of_index(i)); }
+    bool contains_point(Vec2 p) const { return contains(cell_at(p)); }
+    double width_m() const { return width * resolution_m; }
+    double height_m() const { return height * resolution_m; }
+    friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
+};
+
+/// 4-neighbour offsets (right, left, up, down).
+inline constexpr int kDx4[4] = {1, -1, 0, 0};
+inline constexpr int kDy4[4] = {0, 0, 1, -1};
+/// 8-neighbour offsets.
+inline constexpr int kDx8[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+inline constexpr int kDy8[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
+}  // namespace coex

@@ -1,0 +1,110 @@
+#include "coexplore/map/source_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "coexplore/map/movingai_map.hpp"
+#include "coexplore/map/ros_map.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+int SourceGrid::count(SourceCell c) const {
+    return static_cast<int>(std::count(cells.begin(), cells.end(), c));
+}
+
+SourceGrid load_source_grid(const std::string& path, const MapOptions& options) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".yaml" || ext == ".yml") return load_ros_map(path);
+    if (ext == ".map") return load_movingai_map(path, options.map_resolution_m);
+    throw InputError(path, 0, "unknown map format (expected .yaml for ROS map_server or .map for MovingAI)");
+}
+
+SourceGrid resample(const SourceGrid& source, double resolution_m) {
+    require(resolution_m > 0.0, "resample: resolution must be positive");
+    const GridGeometry& sg = source.geometry;
+    if (std::abs(sg.resolution_m - resolution_m) < 1e-12) return source;
+    SourceGrid out;
+    out.name = source.name;
+    out.airspace_free = source.airspace_free;
+    out.geometry = GridGeometry{static_cast<int>(std::ceil(sg.width_m() / resolution_m - 1e-9)),
+                                static_cast<int>(std::ceil(sg.height_m() / resolution_m - 1e-9)), resolution_m,
+                                sg.origin_x_m, sg.origin_y_m};
+    const GridGeometry& tg = out.geometry;
+    const bool heights = !source.height_m.empty();
+    out.cells.assign(static_cast<std::size_t>(tg.size()), SourceCell::Unknown);
+    if (heights) out.height_m.assign(out.cells.size(), 0.0f);
+
+    if (sg.resolution_m > resolution_m) {
+        // Coarser source: sample it at each target cell centre.
+        for (int i = 0; i < tg.size(); ++i) {
+            const Cell c = sg.cell_at(tg.center(i));
+            if (!sg.contains(c)) continue;
+            out.cells[i] = source.cells[sg.index(c)];
+            if (heights) out.height_m[i] = source.height_m[sg.index(c)];
+        }
+        return out;
+    }
+    // Finer source: aggregate the source cells whose centres lie in each target cell.
+    std::vector<int> n_free(out.cells.size(), 0), n_unknown(out.cells.size(), 0), n_occ(out.cells.size(), 0);
+    for (int j = 0; j < sg.size(); ++j) {
+        const Cell c = tg.cell_at(sg.center(j));
+        if (!tg.contains(c)) continue;
+        const int i = tg.index(c);
+        switch (source.cells[j]) {
+            case SourceCell::Free: ++n_free[i]; break;
+            case SourceCell::Unknown: ++n_unknown[i]; break;
+            case SourceCell::Occupied:
+                ++n_occ[i];
+                if (heights) out.height_m[i] = std::max(out.height_m[i], source.height_m[j]);
+                break;
+        }
+    }
+    for (int i = 0; i < tg.size(); ++i) {
+        if (n_occ[i] > 0) out.cells[i] = SourceCell::Occupied;
+        else if (n_free[i] > 0 && n_free[i] >= n_unknown[i]) out.cells[i] = SourceCell::Free;
+        else out.cells[i] = SourceCell::Unknown;
+    }
+    return out;
+}
+
+World world_from_source(const SourceGrid& source, const MapOptions& options) {
+    if (!(options.obstacle_height_m >= 0.0)) throw InputError("--obstacle-height", 0, "must be non-negative");
+    const SourceGrid grid = resample(source, options.planning_resolution_m);
+    World world(grid.geometry);
+    world.set_name(grid.name);
+    world.set_airspace_free(grid.airspace_free);
+    const bool heights = !grid.height_m.empty();
+    bool start_set = false;
+    for (int i = 0; i < grid.geometry.size(); ++i) {
+        switch (grid.cells[i]) {
+            case SourceCell::Free:
+                world.set_free(i);
+                if (!start_set) {
+                    world.set_start(grid.geometry.center(i));
+                    start_set = true;
+                }
+                break;
+            case SourceCell::Occupied:
+                world.set_obstacle(i, heights ? grid.height_m[i] : options.obstacle_height_m);
+                break;
+            case SourceCell::Unknown: world.set_outside(i); break;
+        }
+    }
+    return world;
+}
+
+BeliefMap belief_from_source(const SourceGrid& source, const MapOptions& options) {
+    const SourceGrid grid = resample(source, options.planning_resolution_m);
+    BeliefMap belief(grid.geometry);
+    const bool heights = !grid.height_m.empty();
+    for (int i = 0; i < grid.geometry.size(); ++i) {
+        if (grid.cells[i] == SourceCell::Free) belief.set(i, CellState::Free);
+        else if (grid.cells[i] == SourceCell::Occupied)
+            belief.set(i, CellState::Occupied, heights ? grid.height_m[i] : static_cast<float>(options.obstacle_height_m));
+    }
+    return belief;
+}
+
+}  // namespace coex

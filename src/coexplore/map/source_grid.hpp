@@ -1,0 +1,48 @@
+#pragma once
+// A map as a file gives it, at the file's own resolution: free / occupied / unknown per cell,
+// optionally obstacle heights. Converted to a World or a BeliefMap at the planning resolution.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "coexplore/map/belief_map.hpp"
+#include "coexplore/map/grid.hpp"
+#include "coexplore/map/world.hpp"
+
+namespace coex {
+
+enum class SourceCell : std::int8_t { Unknown = -1, Free = 0, Occupied = 1 };
+
+struct SourceGrid {
+    GridGeometry geometry;            ///< at the source's resolution
+    std::vector<SourceCell> cells;    ///< row-major, iy = 0 is the smallest y
+    std::vector<float> height_m;      ///< empty when the source has no heights
+    bool airspace_free = false;       ///< from the height extension's metadata
+    std::string name;
+
+    int count(SourceCell c) const;
+};
+
+/// Options shared by every command that reads a map file.
+struct MapOptions {
+    double map_resolution_m = 0.0;      ///< metric size of one MovingAI character (required for .map)
+    double obstacle_height_m = 1.0;     ///< height of obstacles from 2D sources [m]
+    double planning_resolution_m = 0.1; ///< resolution of the planning grid [m/cell]
+};
+
+/// Reads a ROS map_server YAML (+PGM/PNG) or a MovingAI .map file, by extension.
+SourceGrid load_source_grid(const std::string& path, const MapOptions& options);
+
+/// Ground truth at the planning resolution. Unknown source cells are outside the explorable
+/// area; obstacles without a height get options.obstacle_height_m.
+World world_from_source(const SourceGrid& source, const MapOptions& options);
+
+/// Belief map at the planning resolution: free, occupied and unknown as the source says.
+BeliefMap belief_from_source(const SourceGrid& source, const MapOptions& options);
+
+/// Resamples to another resolution: a target cell is occupied if any source cell whose centre
+/// lies in it is occupied (heights: the maximum), else free if free source cells are at least as
+/// many as unknown ones, else unknown. Coarser sources are sampled at the target cell centre.
+SourceGrid resample(const SourceGrid& source, double resolution_m);
+
+}  // namespace coex

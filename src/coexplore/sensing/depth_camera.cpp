@@ -1,0 +1,76 @@
+#include "coexplore/sensing/depth_camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+namespace {
+double deg2rad(double d) { return d * std::numbers::pi / 180.0; }
+}  // namespace
+
+double CameraParams::footprint_x_m() const { return 2.0 * altitude_m * std::tan(deg2rad(fov_x_deg) / 2.0); }
+double CameraParams::footprint_y_m() const { return 2.0 * altitude_m * std::tan(deg2rad(fov_y_deg) / 2.0); }
+
+double fov_for_footprint_deg(double footprint_side_m, double altitude_m) {
+    require(footprint_side_m > 0.0 && altitude_m > 0.0, "fov_for_footprint_deg: positive sizes required");
+    return 2.0 * std::atan(footprint_side_m / (2.0 * altitude_m)) * 180.0 / std::numbers::pi;
+}
+
+DepthCamera::DepthCamera(CameraParams params) : params_(params) {
+    require(params.altitude_m > 0.0, "DepthCamera: altitude must be positive");
+    require(params.fov_x_deg > 0.0 && params.fov_x_deg < 180.0 && params.fov_y_deg > 0.0 && params.fov_y_deg < 180.0,
+            "DepthCamera: field of view must be in (0, 180) degrees");
+    tan_half_x_ = std::tan(deg2rad(params.fov_x_deg) / 2.0);
+    tan_half_y_ = std::tan(deg2rad(params.fov_y_deg) / 2.0);
+}
+
+void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const {
+    out.clear();
+    const double hx = params_.altitude_m * tan_half_x_, hy = params_.altitude_m * tan_half_y_;
+    const Cell lo = g.cell_at({p.x - hx, p.y - hy}), hi = g.cell_at({p.x + hx, p.y + hy});
+    for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
+        for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x) {
+            const Vec2 c = g.center(Cell{x, y});
+            if (std::abs(c.x - p.x) <= hx && std::abs(c.y - p.y) <= hy) out.push_back(g.index(x, y));
+        }
+}
+
+Observation DepthCamera::capture(const World& world, Vec2 p) const {
+    const GridGeometry& g = world.geometry();
+    const double h = params_.altitude_m;
+    std::vector<int> cells;
+    footprint_cells(g, p, cells);
+    Observation out;
+    out.reserve(cells.size());
+    for (int i : cells) {
+        if (!world.explorable(i)) continue;
+        const bool obstacle = world.is_obstacle(i);
+        const double z = obstacle ? world.height_m(i) : 0.0;
+        if (z >= h) continue;  // at or above the camera: not in view
+        const Vec2 c = g.center(i);
+        // Inside the frustum at the height of the surface.
+        if (std::abs(c.x - p.x) > (h - z) * tan_half_x_ || std::abs(c.y - p.y) > (h - z) * tan_half_y_) continue;
+        // Line of sight from (p, h) to (c, z): blocked by any other cell whose top is above it.
+        bool visible = true;
+        traverse_segment(g, p, c, [&](Cell q, double t) {
+            if (!g.contains(q)) return true;
+            const int j = g.index(q);
+            if (j == i) return false;
+            if (world.is_obstacle(j) && world.height_m(j) > h - t * (h - z) + 1e-9) {
+                visible = false;
+                return false;
+            }
+            return true;
+        });
+        if (!visible) continue;
+        out.push_back({i, obstacle ? CellState::Occupied : CellState::Free, static_cast<float>(z)});
+    }
+    return out;
+}
+
+}  // namespace coex

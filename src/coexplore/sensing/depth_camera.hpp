@@ -1,0 +1,41 @@
+#pragma once
+// UAV downward depth camera: a pinhole camera at altitude h looking straight down with a
+// rectangular field of view. It sees a ground cell or an obstacle top of height z when the cell
+// centre at height z lies inside the view frustum and the line of sight to it passes above every
+// obstacle on the way (perspective occlusion). Obstacle cells are observed with their heights.
+#include <cstdint>
+#include <vector>
+
+#include "coexplore/map/belief_map.hpp"
+#include "coexplore/map/world.hpp"
+
+namespace coex {
+
+struct CameraParams {
+    double altitude_m = 2.0;
+    double fov_x_deg = 60.0;
+    double fov_y_deg = 60.0;
+    /// Side of the footprint on flat ground [m]: 2 h tan(fov / 2).
+    double footprint_x_m() const;
+    double footprint_y_m() const;
+};
+
+/// Field of view that gives a footprint side at the altitude: 2 atan(side / (2 h)) [deg].
+double fov_for_footprint_deg(double footprint_side_m, double altitude_m);
+
+class DepthCamera {
+public:
+    explicit DepthCamera(CameraParams params = {});
+    const CameraParams& params() const { return params_; }
+    /// One frame from the horizontal position p [m] at the camera's altitude.
+    Observation capture(const World& world, Vec2 p) const;
+    /// Cells of the flat-ground footprint (no occlusion), used to predict what a pose would see.
+    void footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const;
+
+private:
+    CameraParams params_;
+    double tan_half_x_;
+    double tan_half_y_;
+};
+
+}  // namespace coex

@@ -1,0 +1,41 @@
+#pragma once
+// Cell-by-cell traversal of a segment over a grid (Amanatides & Woo, "A fast voxel traversal
+// algorithm", 1987). Calls visit(cell, t_enter) in order, t in [0, 1] along the segment;
+// stops early when visit returns false.
+#include <cmath>
+#include <limits>
+
+#include "coexplore/map/grid.hpp"
+
+namespace coex {
+
+template <typename Visit>
+void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit) {
+    const double ax = (a.x - g.origin_x_m) / g.resolution_m, ay = (a.y - g.origin_y_m) / g.resolution_m;
+    const double dx = (b.x - a.x) / g.resolution_m, dy = (b.y - a.y) / g.resolution_m;
+    int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
+    const int end_x = static_cast<int>(std::floor(ax + dx)), end_y = static_cast<int>(std::floor(ay + dy));
+    const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const double t_delta_x = dx != 0 ? std::abs(1.0 / dx) : inf;
+    const double t_delta_y = dy != 0 ? std::abs(1.0 / dy) : inf;
+    double t_max_x = dx != 0 ? ((step_x > 0 ? (cx + 1 - ax) : (ax - cx)) * t_delta_x) : inf;
+    double t_max_y = dy != 0 ? ((step_y > 0 ? (cy + 1 - ay) : (ay - cy)) * t_delta_y) : inf;
+    double t = 0.0;
+    for (int guard = 0; guard < 1 << 20; ++guard) {
+        if (!visit(Cell{cx, cy}, t)) return;
+        if (cx == end_x && cy == end_y) return;
+        if (t_max_x < t_max_y) {
+            t = t_max_x;
+            t_max_x += t_delta_x;
+            cx += step_x;
+        } else {
+            t = t_max_y;
+            t_max_y += t_delta_y;
+            cy += step_y;
+        }
+        if (t > 1.0) return;
+    }
+}
+
+}  // namespace coex

@@ -1,0 +1,15 @@
+#pragma once
+// Writing files so that a failure never leaves a half-written output: content goes to a
+// temporary file beside the target, which is renamed over it once complete.
+#include <string>
+#include <string_view>
+
+namespace coex {
+
+/// Writes the bytes to path atomically. Throws InputError naming the path on failure.
+void write_file_atomically(const std::string& path, std::string_view bytes);
+
+/// Reads a whole file. Throws InputError naming the path when it cannot be read.
+std::string read_file(const std::string& path);
+
+}  // namespace coex

@@ -1,0 +1,96 @@
+// The command-line tool as a user runs it: outputs, exit codes and error lines.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+
+#include "../test_support.hpp"
+#include "coexplore/util/atomic_file.hpp"
+
+namespace coex {
+
+namespace {
+struct Result {
+    int code = -1;
+    std::string output;  // stdout and stderr
+};
+
+Result run_cli(const std::string& args) {
+    const std::string cmd = std::string(COEX_CLI_PATH) + " " + args + " 2>&1";
+    Result r;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::array<char, 4096> buf{};
+    while (pipe && fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+    const int status = pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+}  // namespace
+
+TEST(Cli, WorldWritesMapThatInfoReadsBack) {
+    test::TempDir dir;
+    const Result w = run_cli("world --env fence --seed 4 --out " + dir.file("f") + " --png " + dir.file("f.png"));
+    ASSERT_EQ(w.code, 0) << w.output;
+    for (const char* ext : {".yaml", ".pgm", ".height.pgm", ".png"}) EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("f") + ext)));
+    const Result info = run_cli("info --map " + dir.file("f.yaml"));
+    ASSERT_EQ(info.code, 0) << info.output;
+    const auto j = nlohmann::json::parse(info.output);
+    EXPECT_EQ(j["width"], 200);
+    EXPECT_EQ(j["height"], 200);
+    EXPECT_EQ(j["free"].get<int>() + j["occupied"].get<int>(), 40000);
+    EXPECT_EQ(j["unknown"], 0);
+}
+
+TEST(Cli, InfoOnMovingAiNeedsResolution) {
+    const std::string map = test::data_path("maps/movingai/maze-32-32-2.map");
+    const Result ok = run_cli("info --map " + map + " --map-resolution 0.5");
+    ASSERT_EQ(ok.code, 0) << ok.output;
+    EXPECT_EQ(nlohmann::json::parse(ok.output)["width"], 32);
+    const Result bad = run_cli("info --map " + map);
+    EXPECT_EQ(bad.code, 3);
+    EXPECT_NE(bad.output.find("maze-32-32-2.map"), std::string::npos) << bad.output;
+}
+
+TEST(Cli, ObserveReportsFrontiersAndWritesPicture) {
+    test::TempDir dir;
+    const Result r = run_cli("observe --env maze --ugv 1,1 --uav 1,3 --json " + dir.file("o.json") + " --png " + dir.file("o.png"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(dir.file("o.json")));
+    EXPECT_GT(j["ugv_observed_cells"].get<int>(), 100);
+    EXPECT_GT(j["uav_observed_cells"].get<int>(), 400);
+    EXPECT_GT(j["frontier_a_cells"].get<int>(), 0);
+    EXPECT_GT(j["frontier_lines"].size(), 0u);
+    EXPECT_TRUE(std::filesystem::exists(dir.file("o.png")));
+}
+
+TEST(Cli, BadInputGivesOneLineExitCodeAndNoOutputFile) {
+    test::TempDir dir;
+    const std::string out = dir.file("o.json");
+    auto expect_bad = [&](const std::string& args, int code, const std::string& needle) {
+        const Result r = run_cli(args);
+        EXPECT_EQ(r.code, code) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(needle), std::string::npos) << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+        EXPECT_FALSE(std::filesystem::exists(out)) << args;
+    };
+    expect_bad("observe --env maze --ugv 50,50 --json " + out, 3, "outside the map");
+    expect_bad("observe --env maze --ugv 1,x --json " + out, 3, "--ugv");
+    expect_bad("observe --env moon --ugv 1,1 --json " + out, 3, "unknown environment");
+    expect_bad("observe --map " + dir.file("none.yaml") + " --ugv 1,1 --json " + out, 3, "none.yaml: no such file");
+    expect_bad("observe --env maze --ugv 1,1", 2, "usage error");
+    expect_bad("frobnicate", 2, "usage error");
+    write_file_atomically(dir.file("bad.yaml"), "image: x.pgm\nresolution: 0\n");
+    expect_bad("info --map " + dir.file("bad.yaml"), 3, "bad.yaml");
+}
+
+TEST(Cli, ObstaclePoseIsRejected) {
+    test::TempDir dir;
+    // In the maze the first internal wall runs along x = 2.0..2.2 m near the lower edge.
+    const Result r = run_cli("observe --env maze --seed 1 --ugv 2.1,0.5 --json " + dir.file("o.json"));
+    EXPECT_EQ(r.code, 3) << r.output;
+}
+
+}  // namespace coex

@@ -1,0 +1,74 @@
+#include "coexplore/map/world_generators.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../test_support.hpp"
+#include "coexplore/map/inflation.hpp"
+#include "coexplore/map/ros_map.hpp"
+#include "coexplore/util/atomic_file.hpp"
+
+namespace coex {
+
+class Generators : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Generators, MeetTheEnvironmentContract) {
+    const std::string env = GetParam();
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const World w = generate_world(env, seed);
+        const GridGeometry& g = w.geometry();
+        EXPECT_DOUBLE_EQ(g.resolution_m, 0.1);
+        if (env == "outdoor") {
+            EXPECT_DOUBLE_EQ(g.width_m(), 17.0);
+            EXPECT_DOUBLE_EQ(g.height_m(), 8.0);
+        } else {
+            EXPECT_DOUBLE_EQ(g.width_m(), 20.0);
+            EXPECT_DOUBLE_EQ(g.height_m(), 20.0);
+        }
+        EXPECT_TRUE(w.airspace_free());
+        // Start region free, heights within 0.3..1.8 m, hidden cells under 4 %.
+        for (int y = 0; y < 15; ++y)
+            for (int x = 0; x < 15; ++x) ASSERT_FALSE(w.is_obstacle(Cell{x, y})) << env << " seed " << seed;
+        for (int i = 0; i < g.size(); ++i)
+            if (w.is_obstacle(i)) {
+                ASSERT_GE(w.height_m(i), 0.3 - 1e-6);
+                ASSERT_LE(w.height_m(i), 1.8 + 1e-6);
+            }
+        EXPECT_LT(w.hidden_obstacle_count(), 0.04 * g.size()) << env << " seed " << seed;
+        EXPECT_GT(w.obstacle_count(), 0.01 * g.size()) << env;
+        // Every free cell is swept by the body of a UGV (r = 0.3 m) reachable from the start.
+        World copy = w;
+        EXPECT_EQ(fill_unreachable_free_space(copy, 0.3), 0) << env << " seed " << seed;
+    }
+}
+
+TEST_P(Generators, SameSeedSameBytesDifferentSeedDifferentWorld) {
+    const std::string env = GetParam();
+    test::TempDir dir;
+    save_ros_map(generate_world(env, 11), dir.file("a"));
+    save_ros_map(generate_world(env, 11), dir.file("b"));
+    save_ros_map(generate_world(env, 12), dir.file("c"));
+    EXPECT_EQ(read_file(dir.file("a.pgm")), read_file(dir.file("b.pgm")));
+    EXPECT_EQ(read_file(dir.file("a.height.pgm")), read_file(dir.file("b.height.pgm")));
+    EXPECT_NE(read_file(dir.file("a.pgm")), read_file(dir.file("c.pgm")));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllEnvironments, Generators, ::testing::Values("maze", "fence", "random", "outdoor"));
+
+TEST(Generators, UnknownNameIsAnInputError) { EXPECT_THROW((void)generate_world("moon", 1), InputError); }
+
+TEST(Generators, MazeIsConnectedForTheUgv) {
+    const World w = generate_maze(5);
+    const GridGeometry& g = w.geometry();
+    std::vector<std::uint8_t> blocked(g.size());
+    for (int i = 0; i < g.size(); ++i) blocked[i] = w.is_obstacle(i);
+    const auto inflated = inflate(g, blocked, 0.3);
+    std::vector<std::uint8_t> passable(g.size());
+    int cfree = 0;
+    for (int i = 0; i < g.size(); ++i) cfree += passable[i] = !inflated[i];
+    const auto reached = flood_fill(g, passable, g.index(g.cell_at(w.start())));
+    int n = 0;
+    for (auto r : reached) n += r;
+    EXPECT_EQ(n, cfree);
+}
+
+}  // namespace coex

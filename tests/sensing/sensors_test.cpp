@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/sensing/laser_scanner.hpp"
+
+namespace coex {
+
+namespace {
+World open_world(int n = 200) { return World(GridGeometry{n, n, 0.1, 0, 0}); }
+}  // namespace
+
+TEST(Laser, CoverageInTheOpenIsTheDiskOfItsRange) {
+    const World w = open_world();
+    LaserScanner laser;
+    const Observation obs = laser.scan(w, {10.0, 10.0});
+    const double area = static_cast<double>(obs.size()) * 0.01;
+    EXPECT_NEAR(area, std::numbers::pi * 36.0, 0.05 * std::numbers::pi * 36.0);
+    for (const auto& o : obs) EXPECT_EQ(o.state, CellState::Free);
+}
+
+TEST(Laser, DoesNotSeeThroughWalls) {
+    World w = open_world();
+    const GridGeometry& g = w.geometry();
+    for (int y = 0; y < 200; ++y) w.set_obstacle(g.index(120, y), 1.0);  // wall at x = 12.0..12.1 m
+    LaserScanner laser;
+    const Observation obs = laser.scan(w, {10.0, 10.0});
+    int wall_seen = 0;
+    for (const auto& o : obs) {
+        const Cell c = g.cell_of_index(o.index);
+        ASSERT_LE(c.x, 120) << "a cell behind the wall was observed";
+        if (c.x == 120) {
+            EXPECT_EQ(o.state, CellState::Occupied);
+            ++wall_seen;
+        }
+    }
+    EXPECT_GT(wall_seen, 50);
+}
+
+TEST(Laser, NeverSeesObstacleInteriors) {
+    World w = open_world();
+    const GridGeometry& g = w.geometry();
+    for (int y = 90; y < 110; ++y)
+        for (int x = 110; x < 130; ++x) w.set_obstacle(g.index(x, y), 1.0);
+    LaserScanner laser;
+    for (const auto& o : laser.scan(w, {9.0, 10.0})) {
+        const Cell c = g.cell_of_index(o.index);
+        ASSERT_FALSE(c.x > 110 && c.x < 129 && c.y > 90 && c.y < 109);
+    }
+}
+
+TEST(Camera, FootprintAt2mAnd60DegreesIs533SquareMetres) {
+    const World w = open_world();
+    DepthCamera camera;
+    EXPECT_NEAR(camera.params().footprint_x_m(), 2.309, 1e-3);
+    // Cells are seen when their centres fall in the footprint, so a single pose is quantised to
+    // whole cells; the area is the mean over sub-cell offsets of the pose.
+    double total = 0.0;
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j) total += static_cast<double>(camera.capture(w, {10.0 + 0.01 * i, 10.0 + 0.01 * j}).size());
+    EXPECT_NEAR(total / 100.0 * 0.01, 5.33, 0.05 * 5.33);
+    const double single = static_cast<double>(camera.capture(w, {10.0, 10.0}).size()) * 0.01;
+    EXPECT_NEAR(single, 5.33, 0.09 * 5.33) << "one pose: within one cell row per side";
+}
+
+TEST(Camera, SeesObstacleTopsWithHeightsAndNotWhatTheyHide) {
+    World w = open_world();
+    const GridGeometry& g = w.geometry();
+    // A 1.2 m block just east of the camera: its top near the camera is in view (the frustum at
+    // 1.2 m is 0.46 m wide each side), and it hides ground cells behind it near the footprint edge.
+    for (int y = 95; y < 105; ++y)
+        for (int x = 102; x < 106; ++x) w.set_obstacle(g.index(x, y), 1.2);
+    DepthCamera camera;
+    const Observation obs = camera.capture(w, {10.0, 10.0});
+    bool saw_top = false, saw_behind = false;
+    for (const auto& o : obs) {
+        const Cell c = g.cell_of_index(o.index);
+        if (w.is_obstacle(o.index)) {
+            EXPECT_EQ(o.state, CellState::Occupied);
+            EXPECT_FLOAT_EQ(o.height_m, 1.2f);
+            saw_top = true;
+        }
+        if (c.y >= 97 && c.y < 103 && c.x >= 108) saw_behind = true;
+    }
+    EXPECT_TRUE(saw_top);
+    EXPECT_FALSE(saw_behind) << "ground behind a 1.2 m obstacle seen from 2 m";
+    // Without the obstacle those cells are in view.
+    const Observation open = camera.capture(open_world(), {10.0, 10.0});
+    bool in_view = false;
+    for (const auto& o : open) {
+        const Cell c = g.cell_of_index(o.index);
+        if (c.y >= 97 && c.y < 103 && c.x >= 108) in_view = true;
+    }
+    EXPECT_TRUE(in_view);
+}
+
+TEST(Camera, FieldOfViewForAFootprint) {
+    const CameraParams p{2.0, fov_for_footprint_deg(2.0, 2.0), 60};
+    EXPECT_NEAR(p.footprint_x_m(), 2.0, 1e-12);
+}
+
+}  // namespace coex
