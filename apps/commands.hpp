@@ -8,5 +8,7 @@ void register_world(CLI::App& app);
 void register_info(CLI::App& app);
 void register_render(CLI::App& app);
 void register_observe(CLI::App& app);
+void register_field(CLI::App& app);
+void register_field_bench(CLI::App& app);
 
 }  // namespace coex::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
     coex::cli::register_info(app);
     coex::cli::register_render(app);
     coex::cli::register_observe(app);
+    coex::cli::register_field(app);
+    coex::cli::register_field_bench(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,72 @@
+// UGV planning on a 200 x 200 map mid-exploration (issue 3): the field update after one laser
+// scan (warm start, spreading order), and the whole plan without trajectory optimisation.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "coexplore/map/world_generators.hpp"
+#include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/ugv/field_bench.hpp"
+#include "coexplore/ugv/ugv_planner.hpp"
+
+namespace {
+
+using namespace coex;
+
+// A UGV that has explored for a while: 12 replans of the field-bench loop on the random world.
+struct MidExploration {
+    World world = generate_world("random", 1);
+    BeliefMap belief = BeliefMap::for_world(world);
+    FrontierMap frontiers;
+    LaserScanner laser;
+    UgvPlanner planner;
+    Vec2 ugv = world.start();
+    Observation next_scan;
+    MidExploration() {
+        frontiers.recompute(belief);
+        for (int k = 0; k < 12; ++k) {
+            frontiers.update(belief, belief.integrate(laser.scan(world, ugv), Observer::Ugv));
+            const UgvPlan plan = planner.plan(belief, frontiers, ugv);
+            if (!plan.reached_frontier) break;
+            ugv = advance_along(plan.path, 1.5);
+        }
+        next_scan = laser.scan(world, ugv);
+    }
+};
+
+void BM_UgvFieldUpdateAfterOneScan(benchmark::State& state, UpdateOrder order) {
+    MidExploration m;
+    BeliefMap belief = m.belief;
+    FrontierMap frontiers = m.frontiers;
+    frontiers.update(belief, belief.integrate(m.next_scan, Observer::Ugv));
+    m.planner.prepare(belief, frontiers, m.ugv);
+    const HarmonicField start = m.planner.field();
+    FieldSolveStats s;
+    for (auto _ : state) {
+        HarmonicField f = start;
+        const auto t0 = std::chrono::steady_clock::now();
+        s = f.solve(order);
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    state.counters["iterations"] = s.iterations;
+    state.counters["cell_updates"] = static_cast<double>(s.cell_updates);
+}
+BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, spreading, UpdateOrder::Spreading)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, rowwise, UpdateOrder::RowWise)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void BM_UgvWholePlan(benchmark::State& state) {
+    MidExploration m;
+    BeliefMap belief = m.belief;
+    FrontierMap frontiers = m.frontiers;
+    frontiers.update(belief, belief.integrate(m.next_scan, Observer::Ugv));
+    for (auto _ : state) {
+        UgvPlanner planner = m.planner;  // the warm state before this scan
+        const auto t0 = std::chrono::steady_clock::now();
+        const UgvPlan plan = planner.plan(belief, frontiers, m.ugv);
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        benchmark::DoNotOptimize(plan.path.data());
+    }
+}
+BENCHMARK(BM_UgvWholePlan)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace

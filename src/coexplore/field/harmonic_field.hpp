@@ -1,0 +1,78 @@
+#pragma once
+// Harmonic potential field of the paper's Sec. 2.2 / 3.1, solved by successive over-relaxation
+// (Eq. SOR) with a warm start and two update orders: row by row, and the paper's spreading
+// order (breadth-first outward from the cells whose boundary condition or domain changed).
+//
+// Representation: we store psi = -phi >= 0, so frontier cells hold +length of their line and
+// obstacles / the UGV hold 0; the UGV descends phi, i.e. climbs psi. The semantics are the
+// paper's boundary conditions unchanged.
+//
+// Numerics (see shared DESIGN "Numerical facts"): harmonic fields decay exponentially along
+// corridors (by ~0.54 per cell in a 1 m corridor for a 0.3 m UGV), so far from frontiers psi is
+// tiny but, in double precision, still resolved relative to itself down to 1e-300 (over a
+// thousand cells of the narrowest corridor). What breaks naive solvers is the stopping rule: an
+// absolute threshold stops while tiny values are still noise. We stop on the RELATIVE change:
+// a cell's update counts as converged when |delta psi| <= tol * psi (tol = 1e-6 by default), and
+// a cell whose neighbours all changed by less than that is not revisited. Both orders use the
+// same rule, the same cells and the same omega, so their iteration counts are comparable.
+#include <cstdint>
+#include <vector>
+
+#include "coexplore/map/grid.hpp"
+
+namespace coex {
+
+enum class UpdateOrder { RowWise, Spreading };
+
+struct FieldParams {
+    /// SOR relaxation parameter (1 = Gauss-Seidel, < 2 for convergence). 1.8 measured best on
+    /// the field-bench of maze/fence/random among 1.0 ... 1.95 (see README).
+    double omega = 1.8;
+    /// Relative stopping tolerance per cell update.
+    double relative_tolerance = 1e-6;
+    /// Values below this are treated as zero (disconnected from every frontier).
+    double zero_floor = 1e-300;
+    int max_iterations = 20000;
+};
+
+enum class FieldCellKind : std::uint8_t { Outside = 0, Fixed = 1, Solved = 2 };
+
+struct FieldSolveStats {
+    int iterations = 0;          ///< sweeps until no cell changed by more than the tolerance
+    long long cell_updates = 0;  ///< cell updates summed over the sweeps
+    int seeds = 0;               ///< cells whose boundary condition or domain changed
+    bool converged = false;
+};
+
+class HarmonicField {
+public:
+    HarmonicField() = default;
+    explicit HarmonicField(const GridGeometry& g, FieldParams params = {});
+
+    /// Sets the domain and boundary conditions: kind per cell and the fixed psi of Fixed cells.
+    /// Records the cells whose kind or fixed value changed since the previous call. Cells new to
+    /// the domain start from the mean of their already-valued 4-neighbours (0 if none).
+    void set_boundary(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
+    /// Solves from the current field (warm start) with the given order.
+    FieldSolveStats solve(UpdateOrder order);
+
+    const GridGeometry& geometry() const { return g_; }
+    const FieldParams& params() const { return params_; }
+    double psi(int i) const { return psi_[i]; }
+    /// phi = -psi, the paper's potential.
+    double phi(int i) const { return -psi_[i]; }
+    FieldCellKind kind(int i) const { return kind_[i]; }
+    const std::vector<double>& values() const { return psi_; }
+
+private:
+    void build_order(UpdateOrder order, std::vector<int>& out) const;
+
+    GridGeometry g_;
+    FieldParams params_;
+    std::vector<FieldCellKind> kind_;
+    std::vector<double> psi_;
+    std::vector<int> seeds_;
+    std::vector<std::uint8_t> dirty_;
+};
+
+}  // namespace coex

@@ -1,0 +1,79 @@
+#include "coexplore/ugv/field_bench.hpp"
+
+#include <cmath>
+
+#include "coexplore/sensing/laser_scanner.hpp"
+
+namespace coex {
+
+Vec2 advance_along(const std::vector<Vec2>& path, double distance_m) {
+    if (path.empty()) return {};
+    double left = distance_m;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+        const double len = std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y);
+        if (len >= left && len > 0) {
+            const double t = left / len;
+            return {path[k - 1].x + t * (path[k].x - path[k - 1].x), path[k - 1].y + t * (path[k].y - path[k - 1].y)};
+        }
+        left -= len;
+    }
+    return path.back();
+}
+
+FieldBenchResult run_field_bench(const World& world, const UgvPlannerParams& params, const FieldBenchParams& bench) {
+    FieldBenchResult r;
+    BeliefMap belief = BeliefMap::for_world(world);
+    FrontierMap frontiers;
+    frontiers.recompute(belief);
+    LaserScanner laser;
+    UgvPlanner planner(params);
+    Vec2 ugv = world.start();
+    const double explorable = world.explorable_count();
+    double sum_row = 0, sum_spread = 0, cells_row = 0, cells_spread = 0;
+    for (int update = 0; update < bench.max_updates; ++update) {
+        frontiers.update(belief, belief.integrate(laser.scan(world, ugv), Observer::Ugv));
+        r.final_progress = (belief.count(CellState::Free) + belief.count(CellState::Occupied)) / explorable;
+        if (r.final_progress >= 0.95 || frontiers.count(FrontierType::A) == 0) break;
+        planner.prepare(belief, frontiers, ugv);
+        HarmonicField rowwise = planner.field();  // the same warm start for both orders
+        const FieldSolveStats row = rowwise.solve(UpdateOrder::RowWise);
+        const FieldSolveStats spread = planner.field().solve(UpdateOrder::Spreading);
+        ++r.updates;
+        sum_row += row.iterations;
+        sum_spread += spread.iterations;
+        cells_row += static_cast<double>(row.cell_updates);
+        cells_spread += static_cast<double>(spread.cell_updates);
+        for (int i = 0; i < world.geometry().size(); ++i) {
+            const double a = rowwise.psi(i), b = planner.field().psi(i);
+            if (std::abs(a - b) > 1e-4 * std::max(a, b) && std::max(a, b) > 1e-200) r.fields_agree = false;
+        }
+        const UgvPlan plan = planner.extract_plan(frontiers, ugv);
+        if (!plan.reached_frontier) {
+            r.stop_reason = plan.failure;
+            break;
+        }
+        ugv = advance_along(plan.path, bench.drive_m);
+    }
+    if (r.updates > 0) {
+        r.rowwise_mean_iterations = sum_row / r.updates;
+        r.spreading_mean_iterations = sum_spread / r.updates;
+        r.rowwise_mean_cell_updates = cells_row / r.updates;
+        r.spreading_mean_cell_updates = cells_spread / r.updates;
+        r.reduction_percent = 100.0 * (1.0 - r.spreading_mean_iterations / r.rowwise_mean_iterations);
+    }
+    return r;
+}
+
+nlohmann::json field_bench_json(const FieldBenchResult& r) {
+    return {{"updates", r.updates},
+            {"rowwise_mean_iterations", r.rowwise_mean_iterations},
+            {"spreading_mean_iterations", r.spreading_mean_iterations},
+            {"reduction_percent", r.reduction_percent},
+            {"rowwise_mean_cell_updates", r.rowwise_mean_cell_updates},
+            {"spreading_mean_cell_updates", r.spreading_mean_cell_updates},
+            {"fields_agree", r.fields_agree},
+            {"final_progress", r.final_progress},
+            {"stop_reason", r.stop_reason}};
+}
+
+}  // namespace coex

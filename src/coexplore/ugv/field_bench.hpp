@@ -1,0 +1,32 @@
+#pragma once
+// The experiment of the paper's Table 2: a UGV explores a world alone, driving along its
+// descent paths; at every replanning the same field update is solved from the same warm start
+// with the row-by-row and the spreading order, and the iterations are compared.
+#include <nlohmann/json.hpp>
+
+#include "coexplore/map/world.hpp"
+#include "coexplore/ugv/ugv_planner.hpp"
+
+namespace coex {
+
+struct FieldBenchResult {
+    int updates = 0;
+    double rowwise_mean_iterations = 0, spreading_mean_iterations = 0, reduction_percent = 0;
+    double rowwise_mean_cell_updates = 0, spreading_mean_cell_updates = 0;
+    double final_progress = 0;
+    std::string stop_reason;   ///< why the exploration ended early, empty when it finished
+    bool fields_agree = true;  ///< both orders converged to the same field (relative 1e-4)
+};
+
+struct FieldBenchParams {
+    int max_updates = 150;
+    double drive_m = 1.5;  ///< distance driven along each path before the next scan
+};
+
+FieldBenchResult run_field_bench(const World& world, const UgvPlannerParams& planner, const FieldBenchParams& bench = {});
+nlohmann::json field_bench_json(const FieldBenchResult& r);
+
+/// Moves along a polyline by a distance; returns the point reached.
+Vec2 advance_along(const std::vector<Vec2>& path, double distance_m);
+
+}  // namespace coex

@@ -1,0 +1,176 @@
+#include "coexplore/ugv/ugv_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "coexplore/map/inflation.hpp"
+#include "coexplore/sensing/grid_ray.hpp"
+
+namespace coex {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+UgvPlanner::UgvPlanner(UgvPlannerParams params) : params_(params) {
+    require(params.radius_m >= 0.0, "UgvPlanner: radius must be non-negative");
+}
+
+bool UgvPlanner::traversable(int i) const {
+    if (known_[i] != CellState::Free || occ_near_[i] > 0) return false;
+    const Cell c = g_.cell_of_index(i);
+    const int r = static_cast<int>(std::floor(params_.radius_m / g_.resolution_m + 1e-9));
+    return c.x >= r && c.y >= r && c.x < g_.width - r && c.y < g_.height - r;
+}
+
+void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
+    if (!(g_ == belief.geometry()) || known_.empty()) {
+        g_ = belief.geometry();
+        field_ = HarmonicField(g_, params_.field);
+        known_.assign(static_cast<std::size_t>(g_.size()), CellState::Unknown);
+        occ_near_.assign(static_cast<std::size_t>(g_.size()), 0);
+        disk_ = disk_offsets(params_.radius_m, g_.resolution_m);
+        kind_.assign(static_cast<std::size_t>(g_.size()), FieldCellKind::Outside);
+        fixed_.assign(static_cast<std::size_t>(g_.size()), 0.0);
+    }
+    // Incremental inflation: count occupied cells within the radius of each cell, updated
+    // only where the occupancy changed since the previous call.
+    const auto& states = belief.states();
+    for (int i = 0; i < g_.size(); ++i) {
+        if (states[i] == known_[i]) continue;
+        const bool was = known_[i] == CellState::Occupied, is = states[i] == CellState::Occupied;
+        if (was != is) {
+            const Cell c = g_.cell_of_index(i);
+            for (const Cell& d : disk_) {
+                const int nx = c.x + d.x, ny = c.y + d.y;
+                if (g_.contains(nx, ny)) occ_near_[g_.index(nx, ny)] += is ? 1 : -1;
+            }
+        }
+        known_[i] = states[i];
+    }
+}
+
+void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv) {
+    update_configuration_space(belief);
+    // Boundary conditions of the paper: occupied (and inflated) cells and the UGV 0, frontier-A
+    // cells minus the length of their line (psi = +length), unknown cells outside the domain.
+    for (int i = 0; i < g_.size(); ++i) {
+        const CellState s = known_[i];
+        if (s == CellState::Unknown || s == CellState::Outside) {
+            kind_[i] = FieldCellKind::Outside;
+            fixed_[i] = 0.0;
+        } else if (!traversable(i)) {
+            kind_[i] = FieldCellKind::Fixed;
+            fixed_[i] = 0.0;
+        } else if (frontiers.type(i) == FrontierType::A) {
+            kind_[i] = FieldCellKind::Fixed;
+            fixed_[i] = frontiers.lines()[frontiers.line_of(i)].length_m;
+        } else {
+            kind_[i] = FieldCellKind::Solved;
+            fixed_[i] = 0.0;
+        }
+    }
+    const Cell uc = g_.cell_at(ugv);
+    if (g_.contains(uc)) {
+        kind_[g_.index(uc)] = FieldCellKind::Fixed;
+        fixed_[g_.index(uc)] = 0.0;
+    }
+    field_.set_boundary(kind_, fixed_);
+}
+
+UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv) {
+    const auto t0 = std::chrono::steady_clock::now();
+    prepare(belief, frontiers, ugv);
+    const double ms_setup = ms_since(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    const FieldSolveStats fs = field_.solve(params_.order);
+    const double ms_field = ms_since(t1);
+    UgvPlan plan = extract_plan(frontiers, ugv);
+    plan.stats.field = fs;
+    plan.stats.ms_setup = ms_setup;
+    plan.stats.ms_field = ms_field;
+    plan.stats.ms_total = ms_since(t0);
+    return plan;
+}
+
+UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
+    UgvPlan plan;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Cell start = g_.cell_at(ugv);
+    if (!g_.contains(start) || known_[g_.index(start)] != CellState::Free) {
+        plan.failure = "UGV position is not on a known free cell";
+        return plan;
+    }
+    // Steepest ascent of psi (descent of phi) over 8-neighbours; psi must strictly increase,
+    // so the walk never revisits a cell and always terminates.
+    auto is_target = [&](int i) { return field_.kind(i) == FieldCellKind::Fixed && field_.psi(i) > 0.0; };
+    auto walkable = [&](int i) { return field_.kind(i) == FieldCellKind::Solved || is_target(i); };
+    int current = g_.index(start);
+    std::vector<int> cells{current};
+    double value = field_.psi(current);
+    for (int step = 0; step < g_.size(); ++step) {
+        if (is_target(current)) break;
+        const Cell c = g_.cell_of_index(current);
+        int best = -1;
+        double best_value = value;
+        for (int k = 0; k < 8; ++k) {
+            const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
+            if (!g_.contains(nx, ny)) continue;
+            const int j = g_.index(nx, ny);
+            if (!walkable(j)) continue;
+            if (k >= 4 && !(walkable(g_.index(nx, c.y)) && walkable(g_.index(c.x, ny)))) continue;  // no corner cutting
+            if (field_.psi(j) > best_value) {
+                best_value = field_.psi(j);
+                best = j;
+            }
+        }
+        if (best < 0) break;
+        current = best;
+        value = best_value;
+        cells.push_back(current);
+    }
+    for (int i : cells) plan.descent_path.push_back(g_.center(i));
+    plan.descent_path.front() = ugv;
+    if (!is_target(current)) {
+        plan.failure = value <= params_.field.zero_floor ? "no reachable frontier (field is zero around the UGV)"
+                                                         : "gradient descent stalled before a frontier";
+        plan.stats.ms_path = ms_since(t0);
+        return plan;
+    }
+    plan.reached_frontier = true;
+    plan.target = g_.center(current);
+    plan.target_line = frontiers.line_of(current);
+    // Shortcut: from each kept point jump to the farthest later point in line of sight through
+    // traversable cells.
+    auto visible = [&](Vec2 a, Vec2 b) {
+        bool ok = true;
+        traverse_segment(g_, a, b, [&](Cell c, double) {
+            if (!g_.contains(c) || !traversable(g_.index(c))) {
+                ok = false;
+                return false;
+            }
+            return true;
+        });
+        return ok;
+    };
+    const std::vector<Vec2>& raw = plan.descent_path;
+    std::size_t i = 0;
+    plan.path.push_back(raw[0]);
+    while (i + 1 < raw.size()) {
+        std::size_t j = i + 1;
+        while (j + 1 < raw.size() && visible(raw[i], raw[j + 1])) ++j;
+        plan.path.push_back(raw[j]);
+        i = j;
+    }
+    for (std::size_t k = 1; k < plan.path.size(); ++k)
+        plan.path_length_m += std::hypot(plan.path[k].x - plan.path[k - 1].x, plan.path[k].y - plan.path[k - 1].y);
+    plan.stats.ms_path = ms_since(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    plan.corridor = build_corridor(g_, [this](int k) { return traversable(k); }, plan.path, params_.corridor);
+    plan.stats.ms_corridor = ms_since(t1);
+    return plan;
+}
+
+}  // namespace coex

@@ -1,0 +1,72 @@
+#pragma once
+// The terrestrial planner of the paper's Sec. 3.1: harmonic field over the free configuration
+// space, gradient descent to a frontier, path shortcutting, safe corridor.
+#include <string>
+#include <vector>
+
+#include "coexplore/field/harmonic_field.hpp"
+#include "coexplore/frontier/frontier_map.hpp"
+#include "coexplore/map/belief_map.hpp"
+#include "coexplore/ugv/corridor.hpp"
+
+namespace coex {
+
+struct UgvPlannerParams {
+    double radius_m = 0.3;  ///< UGV radius: obstacles are inflated by it
+    FieldParams field;
+    UpdateOrder order = UpdateOrder::Spreading;
+    CorridorParams corridor;
+};
+
+struct UgvPlanStats {
+    FieldSolveStats field;
+    double ms_setup = 0, ms_field = 0, ms_path = 0, ms_corridor = 0, ms_total = 0;
+};
+
+struct UgvPlan {
+    bool reached_frontier = false;
+    std::string failure;            ///< why no plan, when reached_frontier is false
+    std::vector<Vec2> descent_path; ///< cell centres of the gradient descent, UGV first
+    std::vector<Vec2> path;         ///< shortcut path (UGV position first, target last)
+    std::vector<Box> corridor;
+    Vec2 target{};
+    int target_line = -1;           ///< index into FrontierMap::lines()
+    double path_length_m = 0.0;
+    UgvPlanStats stats;
+};
+
+class UgvPlanner {
+public:
+    explicit UgvPlanner(UgvPlannerParams params = {});
+
+    /// Plans from the UGV position over the belief map (frontiers computed by the caller from
+    /// the same map). Keeps the field between calls: the next solve is a warm start.
+    UgvPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv);
+
+    /// Updates configuration space and boundary conditions without solving (field-bench uses
+    /// it to solve the same update with both orders).
+    void prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv);
+    HarmonicField& field() { return field_; }
+    const HarmonicField& field() const { return field_; }
+    /// Whether a vehicle centre may be in cell i (free, known, not within the radius of an
+    /// obstacle or of the map border).
+    bool traversable(int i) const;
+    const UgvPlannerParams& params() const { return params_; }
+
+    /// Descent, shortcut and corridor on the current field (no solve).
+    UgvPlan extract_plan(const FrontierMap& frontiers, Vec2 ugv) const;
+
+private:
+    void update_configuration_space(const BeliefMap& belief);
+
+    UgvPlannerParams params_;
+    GridGeometry g_;
+    HarmonicField field_;
+    std::vector<CellState> known_;       // belief states at the last update
+    std::vector<int> occ_near_;      // occupied cells within the radius, per cell
+    std::vector<Cell> disk_;
+    std::vector<FieldCellKind> kind_;
+    std::vector<double> fixed_;
+};
+
+}  // namespace coex
