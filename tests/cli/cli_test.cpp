@@ -94,3 +94,30 @@ TEST(Cli, ObstaclePoseIsRejected) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+TEST(Cli, FieldAndUavPlanWriteTheirJson) {
+    test::TempDir dir;
+    const Result f = run_cli("field --env maze --ugv 1,1 --json " + dir.file("f.json") + " --png " + dir.file("f.png"));
+    ASSERT_EQ(f.code, 0) << f.output;
+    const auto fj = nlohmann::json::parse(read_file(dir.file("f.json")));
+    EXPECT_TRUE(fj["reached_frontier"].get<bool>());
+    EXPECT_GT(fj["iterations"].get<int>(), 0);
+    EXPECT_GT(fj["corridor"].size(), 0u);
+    EXPECT_TRUE(std::filesystem::exists(dir.file("f.png")));
+    const Result u = run_cli("uav-plan --env fence --uav 3,3 --vel 0.5,0.1 --json " + dir.file("u.json") + " --png " + dir.file("u.png"));
+    ASSERT_EQ(u.code, 0) << u.output;
+    const auto uj = nlohmann::json::parse(read_file(dir.file("u.json")));
+    EXPECT_EQ(uj["primitives"], 650);
+    EXPECT_TRUE(uj["selector"] == "primitive" || uj["selector"] == "global");
+    EXPECT_GT(uj["path"].size(), 1u);
+    const Result bad = run_cli("field --env maze --ugv 1,1 --order diagonal --json " + dir.file("g.json"));
+    EXPECT_EQ(bad.code, 3) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("g.json")));
+    // --belief: a partly explored ROS map is a belief map.
+    const Result b = run_cli("field --belief " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --ugv -2,-0.5 --json " + dir.file("b.json"));
+    EXPECT_EQ(b.code, 0) << b.output;
+}
+
+}  // namespace coex

@@ -1,0 +1,249 @@
+#include "coexplore/uav/uav_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <queue>
+
+#include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+UavPlanner::UavPlanner(UavPlannerParams params) : params_(params), camera_(params.camera) {
+    require(params.accel_levels >= 2 && params.depth >= 1 && params.tau_s > 0 && params.max_speed_mps > 0 &&
+                params.max_accel_mps2 > 0 && params.camera_samples >= 1,
+            "UavPlanner: bad primitive parameters");
+    require(params.rho > 0 || params.r_accel > 0, "UavPlanner: cost weights must not both be zero");
+    params_.camera.altitude_m = params.altitude_m;
+    camera_ = DepthCamera(params_.camera);
+}
+
+bool UavPlanner::flyable(const BeliefMap& belief, int i) const {
+    const CellState s = belief.state(i);
+    if (s == CellState::Outside) return false;
+    if (s == CellState::Unknown) return params_.airspace_free;
+    if (s == CellState::Occupied) {
+        const float h = belief.height_m(i);
+        if (h < 0) return params_.airspace_free;  // height not seen yet
+        return h <= params_.altitude_m - params_.no_fly_margin_m;
+    }
+    return true;
+}
+
+double UavPlanner::cell_gain(const BeliefMap& belief, const FrontierMap& frontiers, int i) const {
+    switch (frontiers.type(i)) {
+        case FrontierType::A: return params_.w_a;
+        case FrontierType::B: return params_.w_b;
+        default: return belief.state(i) == CellState::Unknown ? params_.w_u : 0.0;
+    }
+}
+
+bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double tau) const {
+    const GridGeometry& g = belief.geometry();
+    const double speed = std::max(std::hypot(s.v.x, s.v.y), std::hypot(s.v.x + a.x * tau, s.v.y + a.y * tau)) + 0.5 * std::hypot(a.x, a.y) * tau;
+    const int n = std::max(2, static_cast<int>(std::ceil(speed * tau / (0.5 * g.resolution_m))));
+    for (int k = 0; k <= n; ++k) {
+        const UavState q = propagate(s, a, tau * k / n);
+        const Cell c = g.cell_at(q.p);
+        if (!g.contains(c) || !flyable(belief, g.index(c))) return false;
+    }
+    return true;
+}
+
+std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const {
+    // A* over flyable cells, 8-connected, Euclidean heuristic.
+    const GridGeometry& g = belief.geometry();
+    const int s = g.index(g.cell_at(from)), t = g.index(g.cell_at(to));
+    std::vector<double> dist(g.size(), 1e300);
+    std::vector<int> parent(g.size(), -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    auto h = [&](int i) {
+        const Cell a = g.cell_of_index(i), b = g.cell_of_index(t);
+        return std::hypot(a.x - b.x, a.y - b.y);
+    };
+    dist[s] = 0;
+    open.push({h(s), s});
+    while (!open.empty()) {
+        const auto [f, i] = open.top();
+        open.pop();
+        if (i == t) break;
+        if (f > dist[i] + h(i) + 1e-9) continue;
+        const Cell c = g.cell_of_index(i);
+        for (int k = 0; k < 8; ++k) {
+            const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
+            if (!g.contains(nx, ny)) continue;
+            const int j = g.index(nx, ny);
+            if (!flyable(belief, j)) continue;
+            if (k >= 4 && !(flyable(belief, g.index(nx, c.y)) && flyable(belief, g.index(c.x, ny)))) continue;
+            const double nd = dist[i] + (k < 4 ? 1.0 : std::sqrt(2.0));
+            if (nd < dist[j]) {
+                dist[j] = nd;
+                parent[j] = i;
+                open.push({nd + h(j), j});
+            }
+        }
+    }
+    if (parent[t] < 0 && s != t) return {};
+    std::vector<Vec2> route;
+    for (int i = t; i != -1; i = parent[i]) route.push_back(g.center(i));
+    std::reverse(route.begin(), route.end());
+    route.front() = from;
+    return route;
+}
+
+UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const GridGeometry& g = belief.geometry();
+    if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
+    UavPlan out;
+    // Grow the tree level by level; children only from primitives that survive trimming.
+    std::vector<Vec2> accels;
+    for (int ix = 0; ix < params_.accel_levels; ++ix)
+        for (int iy = 0; iy < params_.accel_levels; ++iy) {
+            const double step = 2.0 * params_.max_accel_mps2 / (params_.accel_levels - 1);
+            accels.push_back({-params_.max_accel_mps2 + ix * step, -params_.max_accel_mps2 + iy * step});
+        }
+    std::vector<std::vector<int>> children(1);  // children[0]: of the root; children[k + 1]: of primitive k
+    std::vector<int> frontier_level{-1};
+    for (int d = 1; d <= params_.depth; ++d) {
+        std::vector<int> next;
+        for (int parent : frontier_level) {
+            const UavState start = parent < 0 ? uav : out.tree[parent].end;
+            for (const Vec2& a : accels) {
+                Primitive p;
+                p.parent = parent;
+                p.depth = d;
+                p.accel = a;
+                p.start = start;
+                p.end = propagate(start, a, params_.tau_s);
+                // Speed is linear in time: the end state bounds it (the paper's Fig. 3 trimming).
+                if (std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 || std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
+                    p.trimmed = TrimReason::Speed;
+                else if (!g.contains_point(p.end.p)) p.trimmed = TrimReason::LeavesMap;
+                else if (!segment_flyable(belief, start, a, params_.tau_s)) p.trimmed = TrimReason::NoFly;
+                const int id = static_cast<int>(out.tree.size());
+                out.tree.push_back(p);
+                children.emplace_back();
+                children[parent + 1].push_back(id);
+                if (p.trimmed == TrimReason::None) next.push_back(id);
+                else ++out.trimmed;
+            }
+        }
+        frontier_level = std::move(next);
+    }
+    out.primitives = static_cast<int>(out.tree.size());
+    // Gain along each path, counting every cell once (a cell counts on its first sighting on the
+    // way from the root), and the LQMT cost (Eq. cost) of constant-acceleration pieces.
+    // Eq. UAV_info_gain weight of every cell, looked up once per plan.
+    gain_.resize(static_cast<std::size_t>(g.size()));
+    for (int i = 0; i < g.size(); ++i) gain_[i] = cell_gain(belief, frontiers, i);
+    std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
+    std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {
+        Primitive& p = out.tree[id];
+        std::vector<int>& counted = counted_at[p.depth];
+        counted.clear();
+        for (int k = 1; k <= params_.camera_samples; ++k) {
+            const UavState q = propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples);
+            camera_.footprint_cells(g, q.p, footprint_);
+            for (int c : footprint_) {
+                if (seen_count_[c]++ == 0) gain += gain_[c];
+                counted.push_back(c);
+            }
+        }
+        cost += (params_.r_accel * (p.accel.x * p.accel.x + p.accel.y * p.accel.y) + params_.rho) * params_.tau_s;
+        p.info_gain = gain;
+        p.cost = cost;
+        p.score = gain / cost;
+        for (int child : children[id + 1])
+            if (out.tree[child].trimmed == TrimReason::None) accumulate(child, gain, cost);
+        for (int c : counted_at[p.depth]) --seen_count_[c];
+    };
+    // The cells under the UAV now are seen already: they count for no primitive.
+    std::vector<int> here;
+    camera_.footprint_cells(g, uav.p, here);
+    for (int c : here) ++seen_count_[c];
+    for (int child : children[0])
+        if (out.tree[child].trimmed == TrimReason::None) accumulate(child, 0.0, 0.0);
+    for (int c : here) --seen_count_[c];
+
+    for (int id = 0; id < out.primitives; ++id) {
+        const Primitive& p = out.tree[id];
+        if (p.trimmed == TrimReason::None && p.score > 0 && (out.best < 0 || p.score > out.tree[out.best].score)) out.best = id;
+    }
+    if (out.best >= 0) {
+        out.ok = true;
+        out.selector = "primitive";
+        const Primitive& best = out.tree[out.best];
+        out.score = best.score;
+        out.info_gain = best.info_gain;
+        out.cost = best.cost;
+        out.target = best.end.p;
+        std::vector<int> chain;
+        for (int id = out.best; id >= 0; id = out.tree[id].parent) chain.push_back(id);
+        std::reverse(chain.begin(), chain.end());
+        out.path.push_back({0.0, uav.p});
+        double t = 0;
+        for (int id : chain) {
+            const Primitive& p = out.tree[id];
+            for (int k = 1; k <= 4; ++k) out.path.push_back({t + params_.tau_s * k / 4, propagate(p.start, p.accel, params_.tau_s * k / 4).p});
+            t += params_.tau_s;
+        }
+    } else {
+        // Global target selector: every frontier cell; gain as if hovering above it, cost the
+        // Euclidean distance from the UAV; the best score wins (lowest index on ties).
+        double best_score = 0;
+        int best_cell = -1;
+        double best_gain = 0, best_cost = 0;
+        for (int c : frontiers.cells()) {
+            if (!flyable(belief, c)) continue;
+            const Vec2 q = g.center(c);
+            const double dist = std::hypot(q.x - uav.p.x, q.y - uav.p.y);
+            if (dist < 1e-9) continue;
+            camera_.footprint_cells(g, q, footprint_);
+            double gain = 0;
+            for (int k : footprint_) gain += cell_gain(belief, frontiers, k);
+            if (gain / dist > best_score) {
+                best_score = gain / dist;
+                best_cell = c;
+                best_gain = gain;
+                best_cost = dist;
+            }
+        }
+        if (best_cell < 0) {
+            out.failure = "no primitive scores above zero and no frontier is left";
+        } else {
+            out.target = g.center(best_cell);
+            std::vector<Vec2> route;
+            bool straight = params_.airspace_free;
+            if (straight) {
+                traverse_segment(g, uav.p, out.target, [&](Cell c, double) {
+                    if (!g.contains(c) || !flyable(belief, g.index(c))) straight = false;
+                    return straight;
+                });
+            }
+            route = straight ? std::vector<Vec2>{uav.p, out.target} : grid_route(belief, uav.p, out.target);
+            if (route.empty()) {
+                out.failure = "the global target cannot be reached without entering no-fly cells";
+            } else {
+                out.ok = true;
+                out.selector = "global";
+                out.score = best_score;
+                out.info_gain = best_gain;
+                out.cost = best_cost;
+                double t = 0;
+                out.path.push_back({0.0, route[0]});
+                for (std::size_t k = 1; k < route.size(); ++k) {
+                    t += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y) / params_.max_speed_mps;
+                    out.path.push_back({t, route[k]});
+                }
+            }
+        }
+    }
+    out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+}  // namespace coex

@@ -1,0 +1,81 @@
+#pragma once
+// The aerial planner of the paper's Sec. 3.2: a motion-primitive tree (Likhachev & Ferguson
+// 2009) of the double integrator, each primitive scored by information gain along its path over
+// its LQMT cost (Eqs. score, cost, UAV_info_gain), with the global frontier target selector as
+// the fallback when no primitive scores above zero.
+#include <string>
+#include <vector>
+
+#include "coexplore/frontier/frontier_map.hpp"
+#include "coexplore/map/belief_map.hpp"
+#include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/uav/double_integrator.hpp"
+
+namespace coex {
+
+struct UavPlannerParams {
+    int accel_levels = 5;          ///< levels per axis, evenly spread over [-max_accel, max_accel]
+    double max_accel_mps2 = 1.0;
+    double tau_s = 0.6;            ///< duration of one primitive
+    int depth = 2;                 ///< 5 x 5 levels, depth 2: 25 + 625 = 650 primitives
+    double max_speed_mps = 1.4;    ///< per axis
+    double altitude_m = 2.0;
+    double no_fly_margin_m = 0.2;  ///< obstacles taller than altitude - margin are no-fly
+    bool airspace_free = false;    ///< fly over unknown cells (declared free airspace)
+    double w_a = 0.1, w_b = 0.89, w_u = 0.01;  ///< Eq. UAV_info_gain weights
+    double r_accel = 1.0;          ///< R = r I in Eq. cost
+    double rho = 1.0;              ///< time weight in Eq. cost
+    int camera_samples = 2;        ///< camera poses sampled per primitive
+    CameraParams camera;
+};
+
+enum class TrimReason { None, Speed, LeavesMap, NoFly };
+
+struct Primitive {
+    int parent = -1;         ///< index of the parent primitive, -1 for the root
+    int depth = 1;
+    Vec2 accel{};
+    UavState start, end;
+    TrimReason trimmed = TrimReason::None;
+    double info_gain = 0, cost = 0, score = 0;  ///< along the path from the UAV to this primitive
+};
+
+struct TimedWaypoint {
+    double t = 0;
+    Vec2 p{};
+};
+
+struct UavPlan {
+    bool ok = false;
+    std::string failure;
+    std::string selector;  ///< "primitive" or "global"
+    std::vector<TimedWaypoint> path;
+    Vec2 target{};
+    double score = 0, info_gain = 0, cost = 0;
+    int primitives = 0, trimmed = 0, best = -1;
+    std::vector<Primitive> tree;
+    double ms = 0;
+};
+
+class UavPlanner {
+public:
+    explicit UavPlanner(UavPlannerParams params = {});
+    UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav);
+    /// Whether the UAV may fly over cell i.
+    bool flyable(const BeliefMap& belief, int i) const;
+    /// Weight of one cell in Eq. UAV_info_gain.
+    double cell_gain(const BeliefMap& belief, const FrontierMap& frontiers, int i) const;
+    const UavPlannerParams& params() const { return params_; }
+
+private:
+    bool segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double tau) const;
+    std::vector<Vec2> grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const;
+
+    UavPlannerParams params_;
+    DepthCamera camera_;
+    std::vector<int> seen_count_;
+    std::vector<int> footprint_;
+    std::vector<double> gain_;
+};
+
+}  // namespace coex

@@ -1,0 +1,183 @@
+#include "coexplore/uav/uav_planner.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <gtest/gtest.h>
+
+#include "coexplore/map/world_generators.hpp"
+#include "coexplore/sensing/laser_scanner.hpp"
+
+namespace coex {
+
+TEST(DoubleIntegrator, ClosedFormTransitionIsExact) {
+    Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
+    a(0, 2) = a(1, 3) = 1.0;
+    for (double t : {0.1, 0.6, 2.5}) {
+        const Eigen::Matrix4d expm = (a * t).exp();
+        EXPECT_LT((expm - transition_matrix(t)).cwiseAbs().maxCoeff(), 1e-14);
+        // Input response against the augmented-matrix exponential (Van Loan).
+        Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+        m.block<4, 4>(0, 0) = a;
+        m(2, 4) = m(3, 5) = 1.0;
+        const Eigen::Matrix<double, 6, 6> e = (m * t).exp();
+        EXPECT_LT((e.block<4, 2>(0, 4) - input_matrix(t)).cwiseAbs().maxCoeff(), 1e-13);
+    }
+    // Against a fine forward integration.
+    UavState s{{1.0, -2.0}, {0.5, 0.1}};
+    const Vec2 acc{0.7, -1.0};
+    UavState q = s;
+    const int n = 100000;
+    const double dt = 0.6 / n;
+    for (int k = 0; k < n; ++k) {
+        q.p.x += q.v.x * dt + 0.5 * acc.x * dt * dt;
+        q.p.y += q.v.y * dt + 0.5 * acc.y * dt * dt;
+        q.v.x += acc.x * dt;
+        q.v.y += acc.y * dt;
+    }
+    const UavState exact = propagate(s, acc, 0.6);
+    EXPECT_NEAR(q.p.x, exact.p.x, 1e-9);
+    EXPECT_NEAR(q.p.y, exact.p.y, 1e-9);
+    EXPECT_NEAR(q.v.x, exact.v.x, 1e-9);
+}
+
+TEST(UavPlanner, SpeedTrimmingWithThePapersExample) {
+    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
+    FrontierMap f;
+    f.recompute(m);
+    UavPlannerParams p;
+    p.max_speed_mps = 0.5;
+    p.airspace_free = true;
+    UavPlanner planner(p);
+    const UavPlan plan = planner.plan(m, f, UavState{{10, 10}, {0.5, 0.1}});
+    int speed_trimmed = 0;
+    for (const Primitive& q : plan.tree) {
+        if (q.trimmed == TrimReason::Speed) ++speed_trimmed;
+        if (q.trimmed != TrimReason::None) continue;
+        ASSERT_LE(std::abs(q.end.v.x), 0.5 + 1e-12);
+        ASSERT_LE(std::abs(q.end.v.y), 0.5 + 1e-12);
+        ASSERT_LE(std::abs(q.start.v.x), 0.5 + 1e-12);
+    }
+    EXPECT_GT(speed_trimmed, 0);
+    EXPECT_EQ(plan.primitives, static_cast<int>(plan.tree.size()));
+}
+
+TEST(UavPlanner, GainCountsOnAHandMadeMap) {
+    // 100 x 100 known free map; one block of unknown cells and one obstacle with unknown beside it.
+    BeliefMap m(GridGeometry{100, 100, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+    for (int y = 50; y < 53; ++y)
+        for (int x = 50; x < 53; ++x) m.set(g.index(x, y), CellState::Unknown);  // 9 unknown cells
+    FrontierMap f;
+    f.recompute(m);
+    // Frontier A: the 12 free cells 4-adjacent to the 3 x 3 block.
+    EXPECT_EQ(f.count(FrontierType::A), 12);
+    UavPlannerParams p;
+    UavPlanner planner(p);
+    double total = 0;
+    for (int i = 0; i < g.size(); ++i) total += planner.cell_gain(m, f, i);
+    EXPECT_NEAR(total, 12 * 0.1 + 9 * 0.01, 1e-12);
+    m.set(g.index(20, 20), CellState::Occupied, 1.0f);
+    m.set(g.index(21, 20), CellState::Unknown);
+    f.recompute(m);
+    EXPECT_DOUBLE_EQ(planner.cell_gain(m, f, g.index(20, 20)), 0.89);
+}
+
+TEST(UavPlanner, NoDoubleCountingAlongAPath) {
+    // Everything unknown: a primitive's gain is w_U x (distinct cells seen along its path),
+    // which is less than the sum over its camera poses when footprints overlap.
+    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
+    FrontierMap f;
+    f.recompute(m);
+    UavPlannerParams p;
+    p.airspace_free = true;
+    UavPlanner planner(p);
+    const UavState start{{10, 10}, {0, 0}};
+    const UavPlan plan = planner.plan(m, f, start);
+    DepthCamera cam(p.camera);
+    for (const Primitive& q : plan.tree) {
+        if (q.trimmed != TrimReason::None || q.depth != 2) continue;
+        std::vector<char> seen(m.geometry().size(), 0);
+        std::vector<int> cells;
+        cam.footprint_cells(m.geometry(), start.p, cells);
+        for (int c : cells) seen[c] = 1;  // under the UAV already
+        int distinct = 0;
+        const Primitive& parent = plan.tree[q.parent];
+        for (const Primitive* piece : {&parent, &q})
+            for (int k = 1; k <= p.camera_samples; ++k) {
+                cam.footprint_cells(m.geometry(), propagate(piece->start, piece->accel, p.tau_s * k / p.camera_samples).p, cells);
+                for (int c : cells) distinct += !seen[c], seen[c] = 1;
+            }
+        ASSERT_NEAR(q.info_gain, 0.01 * distinct, 1e-9);
+    }
+}
+
+TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
+    // Known free everywhere near the UAV; a single unknown pocket far away: no primitive sees it.
+    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+    for (int y = 180; y < 184; ++y)
+        for (int x = 180; x < 184; ++x) m.set(g.index(x, y), CellState::Unknown);
+    for (int y = 20; y < 24; ++y)
+        for (int x = 150; x < 154; ++x) m.set(g.index(x, y), CellState::Unknown);
+    FrontierMap f;
+    f.recompute(m);
+    UavPlanner planner;
+    const UavState uav{{2, 2}, {0, 0}};
+    const UavPlan plan = planner.plan(m, f, uav);
+    for (const Primitive& q : plan.tree) EXPECT_LE(q.score, 0.0);
+    ASSERT_TRUE(plan.ok) << plan.failure;
+    EXPECT_EQ(plan.selector, "global");
+    // The formula: the frontier cell maximising hover gain / distance.
+    DepthCamera cam;
+    double best = 0;
+    Vec2 expect{};
+    std::vector<int> cells;
+    for (int c : f.cells()) {
+        const Vec2 q = g.center(c);
+        cam.footprint_cells(g, q, cells);
+        double gain = 0;
+        for (int k : cells) gain += planner.cell_gain(m, f, k);
+        const double s = gain / std::hypot(q.x - uav.p.x, q.y - uav.p.y);
+        if (s > best) best = s, expect = q;
+    }
+    EXPECT_DOUBLE_EQ(plan.target.x, expect.x);
+    EXPECT_DOUBLE_EQ(plan.target.y, expect.y);
+    EXPECT_DOUBLE_EQ(plan.score, best);
+    // With something to see nearby, a primitive wins.
+    m.set(g.index(35, 35), CellState::Unknown);
+    f.recompute(m);
+    EXPECT_EQ(planner.plan(m, f, uav).selector, "primitive");
+}
+
+TEST(UavPlanner, NoPrimitiveOrRouteEntersANoFlyCell) {
+    // A tall wall (2.5 m, above the flight altitude) with one gap; airspace not declared free.
+    BeliefMap m(GridGeometry{120, 120, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+    for (int y = 0; y < 120; ++y)
+        if (y < 100 || y > 110) m.set(g.index(40, y), CellState::Occupied, 2.5f);
+    for (int y = 30; y < 40; ++y)
+        for (int x = 80; x < 90; ++x) m.set(g.index(x, y), CellState::Unknown);
+    FrontierMap f;
+    f.recompute(m);
+    UavPlanner planner;
+    const UavPlan plan = planner.plan(m, f, UavState{{3.0, 3.0}, {0.3, 0.0}});
+    for (const Primitive& q : plan.tree) {
+        if (q.trimmed != TrimReason::None) continue;
+        for (int k = 0; k <= 20; ++k) {
+            const Vec2 p = propagate(q.start, q.accel, planner.params().tau_s * k / 20).p;
+            ASSERT_TRUE(planner.flyable(m, g.index(g.cell_at(p))));
+        }
+    }
+    ASSERT_TRUE(plan.ok) << plan.failure;
+    EXPECT_EQ(plan.selector, "global");
+    for (std::size_t k = 1; k < plan.path.size(); ++k)
+        for (double t = 0; t <= 1; t += 0.05) {
+            const Vec2 a = plan.path[k - 1].p, b = plan.path[k].p;
+            ASSERT_TRUE(planner.flyable(m, g.index(g.cell_at({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}))));
+        }
+}
+
+}  // namespace coex
