@@ -32,12 +32,19 @@ DepthCamera::DepthCamera(CameraParams params) : params_(params) {
 void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const {
     out.clear();
     const double hx = params_.altitude_m * tan_half_x_, hy = params_.altitude_m * tan_half_y_;
-    const Cell lo = g.cell_at({p.x - hx, p.y - hy}), hi = g.cell_at({p.x + hx, p.y + hy});
-    for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
-        for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x) {
-            const Vec2 c = g.center(Cell{x, y});
-            if (std::abs(c.x - p.x) <= hx && std::abs(c.y - p.y) <= hy) out.push_back(g.index(x, y));
-        }
+    // The footprint is a rectangle: the cells whose centres lie in it form one range per axis,
+    // centre_x(ix) = origin + (ix + 0.5) res within [p.x - hx, p.x + hx].
+    auto range = [](double lo_m, double hi_m, double origin, double res, int n, int& first, int& last) {
+        first = std::max(0, static_cast<int>(std::ceil((lo_m - origin) / res - 0.5)));
+        last = std::min(n - 1, static_cast<int>(std::floor((hi_m - origin) / res - 0.5)));
+        while (first <= last && origin + (first + 0.5) * res < lo_m) ++first;   // guard rounding
+        while (last >= first && origin + (last + 0.5) * res > hi_m) --last;
+    };
+    int x0, x1, y0, y1;
+    range(p.x - hx, p.x + hx, g.origin_x_m, g.resolution_m, g.width, x0, x1);
+    range(p.y - hy, p.y + hy, g.origin_y_m, g.resolution_m, g.height, y0, y1);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) out.push_back(g.index(x, y));
 }
 
 Observation DepthCamera::capture(const World& world, Vec2 p) const {
