@@ -66,30 +66,22 @@ void HarmonicField::build_order(UpdateOrder order, std::vector<int>& out) const 
     }
     // Spreading order (paper Fig. 2e): breadth-first over the domain from the changed cells.
     std::vector<std::uint8_t> seen(kind_.size(), 0);
-    for (int s : seeds_) {
-        const Cell c = g_.cell_of_index(s);
-        auto visit = [&](int j) {
-            if (kind_[j] == FieldCellKind::Solved && !seen[j]) {
-                seen[j] = 1;
-                out.push_back(j);
-            }
-        };
-        visit(s);
+    auto visit = [&](int j) {
+        if (kind_[j] == FieldCellKind::Solved && !seen[j]) {
+            seen[j] = 1;
+            out.push_back(j);
+        }
+    };
+    auto visit_neighbours = [&](int i) {
+        const Cell c = g_.cell_of_index(i);
         for (int k = 0; k < 4; ++k)
             if (g_.contains(c.x + kDx4[k], c.y + kDy4[k])) visit(g_.index(c.x + kDx4[k], c.y + kDy4[k]));
+    };
+    for (int s : seeds_) {
+        visit(s);
+        visit_neighbours(s);
     }
-    for (std::size_t head = 0; head < out.size(); ++head) {
-        const Cell c = g_.cell_of_index(out[head]);
-        for (int k = 0; k < 4; ++k) {
-            const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
-            if (!g_.contains(nx, ny)) continue;
-            const int j = g_.index(nx, ny);
-            if (kind_[j] == FieldCellKind::Solved && !seen[j]) {
-                seen[j] = 1;
-                out.push_back(j);
-            }
-        }
-    }
+    for (std::size_t head = 0; head < out.size(); ++head) visit_neighbours(out[head]);
     // Domain cells not reached from a seed (components without change) keep their values.
 }
 

@@ -37,7 +37,7 @@ void FrontierMap::recompute(const BeliefMap& map) {
             type_[i] = s == CellState::Free ? FrontierType::A : FrontierType::B;
             cells_.push_back(i);
         }
-    group_lines(map);
+    group_lines();
 }
 
 void FrontierMap::update(const BeliefMap& map, const std::vector<int>& changed) {
@@ -65,10 +65,10 @@ void FrontierMap::update(const BeliefMap& map, const std::vector<int>& changed) 
     cells_.erase(std::remove_if(cells_.begin(), cells_.end(), [&](int i) { return type_[i] == FrontierType::None; }), cells_.end());
     for (const FrontierLine& line : lines_)
         for (int i : line.cells) line_of_[i] = -1;
-    group_lines(map);
+    group_lines();
 }
 
-void FrontierMap::group_lines(const BeliefMap& map) {
+void FrontierMap::group_lines() {
     lines_.clear();
     count_a_ = count_b_ = 0;
     std::vector<int> queue;
@@ -106,7 +106,6 @@ void FrontierMap::group_lines(const BeliefMap& map) {
         line.centroid = {sx / n, sy / n};
         lines_.push_back(std::move(line));
     }
-    (void)map;
 }
 
 }  // namespace coex

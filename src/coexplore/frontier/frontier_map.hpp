@@ -38,7 +38,7 @@ public:
 
 private:
     FrontierType classify(const BeliefMap& map, int i) const;
-    void group_lines(const BeliefMap& map);
+    void group_lines();
 
     GridGeometry geometry_;
     std::vector<FrontierType> type_;

@@ -38,4 +38,15 @@ void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit) {
     }
 }
 
+/// Whether every cell the segment a-b passes through lies in the grid and satisfies ok(index).
+template <typename CellOk>
+bool segment_clear(const GridGeometry& g, Vec2 a, Vec2 b, CellOk&& ok) {
+    bool clear = true;
+    traverse_segment(g, a, b, [&](Cell c, double) {
+        clear = g.contains(c) && ok(g.index(c));
+        return clear;
+    });
+    return clear;
+}
+
 }  // namespace coex

@@ -217,13 +217,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         } else {
             out.target = g.center(best_cell);
             std::vector<Vec2> route;
-            bool straight = params_.airspace_free;
-            if (straight) {
-                traverse_segment(g, uav.p, out.target, [&](Cell c, double) {
-                    if (!g.contains(c) || !flyable(belief, g.index(c))) straight = false;
-                    return straight;
-                });
-            }
+            const bool straight = params_.airspace_free &&
+                                  segment_clear(g, uav.p, out.target, [&](int k) { return flyable(belief, k); });
             route = straight ? std::vector<Vec2>{uav.p, out.target} : grid_route(belief, uav.p, out.target);
             if (route.empty()) {
                 out.failure = "the global target cannot be reached without entering no-fly cells";

@@ -144,17 +144,7 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
     plan.target_line = frontiers.line_of(current);
     // Shortcut: from each kept point jump to the farthest later point in line of sight through
     // traversable cells.
-    auto visible = [&](Vec2 a, Vec2 b) {
-        bool ok = true;
-        traverse_segment(g_, a, b, [&](Cell c, double) {
-            if (!g_.contains(c) || !traversable(g_.index(c))) {
-                ok = false;
-                return false;
-            }
-            return true;
-        });
-        return ok;
-    };
+    auto visible = [&](Vec2 a, Vec2 b) { return segment_clear(g_, a, b, [this](int k) { return traversable(k); }); };
     const std::vector<Vec2>& raw = plan.descent_path;
     std::size_t i = 0;
     plan.path.push_back(raw[0]);
