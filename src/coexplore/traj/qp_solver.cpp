@@ -1,0 +1,265 @@
+#include "coexplore/traj/qp_solver.hpp"
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+const char* to_string(QpStatus s) {
+    switch (s) {
+        case QpStatus::Solved: return "solved";
+        case QpStatus::PrimalInfeasible: return "primal infeasible";
+        case QpStatus::DualInfeasible: return "dual infeasible (unbounded)";
+        case QpStatus::IterationLimit: return "iteration limit";
+        case QpStatus::NumericalError: return "numerical error";
+    }
+    return "unknown";
+}
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Vec = Eigen::VectorXd;
+
+constexpr double kInfinity = 1e20;
+
+double inf_norm(const Vec& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+// Largest step in (0, 1] keeping v + a dv >= 0 (strictly: the caller scales by 0.99).
+double max_step(const Vec& v, const Vec& dv) {
+    double a = 1.0;
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        if (dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
+    return a;
+}
+
+// The problem in the solver's form: E x = b (equalities), G x + s = h, s >= 0.
+struct StandardForm {
+    SpMat E, G;
+    Vec b, h;
+    std::vector<int> g_row;    // row of A behind each G row
+    std::vector<double> g_sign;  // +1 upper bound, -1 lower bound
+    std::vector<int> e_row;    // row of A behind each E row
+};
+
+StandardForm to_standard_form(const QpProblem& p) {
+    StandardForm f;
+    const Eigen::Index m = p.A.rows(), n = p.A.cols();
+    SpMat At = p.A.transpose();  // column k of At is row k of A
+    std::vector<Eigen::Triplet<double>> te, tg;
+    std::vector<double> b, h;
+    for (Eigen::Index i = 0; i < m; ++i) {
+        const bool has_l = p.l[i] > -kInfinity, has_u = p.u[i] < kInfinity;
+        auto add_row = [&](std::vector<Eigen::Triplet<double>>& t, int row, double sign) {
+            for (SpMat::InnerIterator it(At, i); it; ++it) t.emplace_back(row, static_cast<int>(it.row()), sign * it.value());
+        };
+        if (has_l && has_u && p.l[i] == p.u[i]) {
+            add_row(te, static_cast<int>(b.size()), 1.0);
+            b.push_back(p.u[i]);
+            f.e_row.push_back(static_cast<int>(i));
+            continue;
+        }
+        if (has_u) {
+            add_row(tg, static_cast<int>(h.size()), 1.0);
+            h.push_back(p.u[i]);
+            f.g_row.push_back(static_cast<int>(i));
+            f.g_sign.push_back(1.0);
+        }
+        if (has_l) {
+            add_row(tg, static_cast<int>(h.size()), -1.0);
+            h.push_back(-p.l[i]);
+            f.g_row.push_back(static_cast<int>(i));
+            f.g_sign.push_back(-1.0);
+        }
+    }
+    f.E.resize(static_cast<Eigen::Index>(b.size()), n);
+    f.E.setFromTriplets(te.begin(), te.end());
+    f.G.resize(static_cast<Eigen::Index>(h.size()), n);
+    f.G.setFromTriplets(tg.begin(), tg.end());
+    f.b = Eigen::Map<const Vec>(b.data(), static_cast<Eigen::Index>(b.size()));
+    f.h = Eigen::Map<const Vec>(h.data(), static_cast<Eigen::Index>(h.size()));
+    return f;
+}
+
+// Regularised KKT system with a fixed sparsity pattern (the pattern of P + G'G and E).
+class KktSystem {
+public:
+    KktSystem(const SpMat& P, const StandardForm& f, double delta) : P_(P), f_(f), delta_(delta) {
+        n_ = P.rows();
+        me_ = f.E.rows();
+        Gt_ = f.G.transpose();
+    }
+
+    // Factorises with the regularisation delta; when the pivots break down (z/s spans many
+    // orders of magnitude near the optimum) retries with a larger one: iterative refinement
+    // against the unregularised system keeps the directions exact.
+    bool factor(const Vec& w) {
+        for (double delta = delta_; delta <= delta_ * 1e6; delta *= 1e3)
+            if (factor_with(w, delta)) return true;
+        return false;
+    }
+
+    bool factor_with(const Vec& w, double delta) {
+        H_ = P_ + SpMat(Gt_ * w.asDiagonal() * f_.G);
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(static_cast<std::size_t>(H_.nonZeros() + 2 * f_.E.nonZeros() + n_ + me_));
+        for (Eigen::Index k = 0; k < H_.outerSize(); ++k)
+            for (SpMat::InnerIterator it(H_, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
+        for (Eigen::Index k = 0; k < n_; ++k) t.emplace_back(k, k, delta);
+        for (Eigen::Index k = 0; k < f_.E.outerSize(); ++k)
+            for (SpMat::InnerIterator it(f_.E, k); it; ++it) {
+                t.emplace_back(n_ + it.row(), it.col(), it.value());
+                t.emplace_back(it.col(), n_ + it.row(), it.value());
+            }
+        for (Eigen::Index k = 0; k < me_; ++k) t.emplace_back(n_ + k, n_ + k, -delta);
+        K_.resize(n_ + me_, n_ + me_);
+        K_.setFromTriplets(t.begin(), t.end());
+        if (!analysed_) {
+            ldlt_.analyzePattern(K_);
+            analysed_ = true;
+        }
+        ldlt_.factorize(K_);
+        return ldlt_.info() == Eigen::Success;
+    }
+
+    // Solves the unregularised system by iterative refinement on the regularised factor.
+    void solve(const Vec& rx, const Vec& ry, Vec& dx, Vec& dy) const {
+        Vec rhs(n_ + me_);
+        rhs << rx, ry;
+        Vec sol = ldlt_.solve(rhs);
+        for (int k = 0; k < 10; ++k) {
+            const Vec x = sol.head(n_), y = sol.tail(me_);
+            Vec res(n_ + me_);
+            res.head(n_) = rx - H_ * x - f_.E.transpose() * y;
+            res.tail(me_) = ry - f_.E * x;
+            if (inf_norm(res) <= 1e-14 * (1.0 + inf_norm(rhs))) break;
+            sol += ldlt_.solve(res);
+        }
+        dx = sol.head(n_);
+        dy = sol.tail(me_);
+    }
+
+private:
+    const SpMat& P_;
+    const StandardForm& f_;
+    double delta_;
+    Eigen::Index n_ = 0, me_ = 0;
+    SpMat Gt_, H_, K_;
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+    bool analysed_ = false;
+};
+
+}  // namespace
+
+QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
+    const Eigen::Index n = p.P.rows();
+    require(p.P.cols() == n && p.q.size() == n && p.A.cols() == n && p.l.size() == p.A.rows() && p.u.size() == p.A.rows(),
+            "solve_qp: inconsistent problem dimensions");
+    for (Eigen::Index i = 0; i < p.l.size(); ++i)
+        if (p.l[i] > p.u[i]) {
+            QpResult r;
+            r.status = QpStatus::PrimalInfeasible;
+            return r;
+        }
+    const StandardForm f = to_standard_form(p);
+    const Eigen::Index me = f.E.rows(), mi = f.G.rows();
+    const double tol = settings.tolerance;
+    KktSystem kkt(p.P, f, settings.regularisation);
+
+    // Start: the least-squares-like point of the KKT system with W = I, slacks pushed inside.
+    Vec x(n), y(me), z = Vec::Ones(mi), s(mi);
+    if (!kkt.factor(Vec::Ones(mi))) return {};
+    kkt.solve(-p.q + f.G.transpose() * f.h, f.b, x, y);
+    s = f.h - f.G * x;
+    for (Eigen::Index i = 0; i < mi; ++i) s[i] = std::max(s[i], 1.0);
+
+    const double scale_b = 1.0 + inf_norm(f.b), scale_h = 1.0 + inf_norm(f.h), scale_q = 1.0 + inf_norm(p.q);
+    QpResult result;
+    result.status = QpStatus::IterationLimit;
+    for (int it = 0; it < settings.max_iterations; ++it) {
+        result.iterations = it;
+        const Vec rd = p.P * x + p.q + f.E.transpose() * y + f.G.transpose() * z;
+        const Vec re = f.E * x - f.b;
+        const Vec ri = f.G * x + s - f.h;
+        const double gap = mi ? s.dot(z) : 0.0;
+        const double mu = mi ? gap / static_cast<double>(mi) : 0.0;
+        const double pobj = 0.5 * x.dot(p.P * x) + p.q.dot(x);
+        if (inf_norm(re) <= tol * scale_b && inf_norm(ri) <= tol * scale_h && inf_norm(rd) <= tol * scale_q &&
+            gap <= tol * std::max(1.0, std::abs(pobj))) {
+            result.status = QpStatus::Solved;
+            break;
+        }
+        // Farkas certificates, tested once the iterates grow large.
+        const double yz_norm = std::max(inf_norm(y), inf_norm(z));
+        if (yz_norm > 1e6) {
+            const double t = -(f.b.dot(y) + f.h.dot(z));
+            if (t > 0 && inf_norm(f.E.transpose() * y + f.G.transpose() * z) <= 1e-7 * t) {
+                result.status = QpStatus::PrimalInfeasible;
+                break;
+            }
+        }
+        if (inf_norm(x) > 1e6) {
+            const double t = -p.q.dot(x);
+            const Vec gx = f.G * x;
+            if (t > 0 && inf_norm(p.P * x) <= 1e-7 * t && inf_norm(f.E * x) <= 1e-7 * t && (mi == 0 || gx.maxCoeff() <= 1e-7 * t)) {
+                result.status = QpStatus::DualInfeasible;
+                break;
+            }
+        }
+        const Vec w = z.cwiseQuotient(s);
+        if (!kkt.factor(w)) {
+            result.status = QpStatus::NumericalError;
+            break;
+        }
+        // Newton direction for the complementarity target rc (Nocedal & Wright Eq. 16.58).
+        auto direction = [&](const Vec& rc, Vec& dx, Vec& dy, Vec& dz, Vec& ds) {
+            const Vec t = (z.cwiseProduct(ri) - rc).cwiseQuotient(s);
+            kkt.solve(-rd - f.G.transpose() * t, -re, dx, dy);
+            const Vec gdx = f.G * dx;
+            dz = w.cwiseProduct(gdx) + t;
+            ds = -ri - gdx;
+        };
+        Vec dx, dy, dz, ds;
+        direction(s.cwiseProduct(z), dx, dy, dz, ds);  // predictor (affine scaling)
+        const double a_aff = std::min(max_step(s, ds), max_step(z, dz));
+        if (mi > 0) {
+            const double mu_aff = (s + a_aff * ds).dot(z + a_aff * dz) / static_cast<double>(mi);
+            const double sigma = std::pow(mu_aff / mu, 3.0);
+            const Vec rc = s.cwiseProduct(z) + ds.cwiseProduct(dz) - Vec::Constant(mi, sigma * mu);
+            direction(rc, dx, dy, dz, ds);  // corrector
+        }
+        const double a = std::min(1.0, 0.99 * std::min(max_step(s, ds), max_step(z, dz)));
+        x += a * dx;
+        y += a * dy;
+        z += a * dz;
+        s += a * ds;
+        if (!x.allFinite() || !z.allFinite()) {
+            result.status = QpStatus::NumericalError;
+            break;
+        }
+    }
+    result.x = x;
+    result.y = Vec::Zero(p.A.rows());
+    for (Eigen::Index k = 0; k < me; ++k) result.y[f.e_row[k]] += y[k];
+    for (Eigen::Index k = 0; k < mi; ++k) result.y[f.g_row[k]] += f.g_sign[k] * z[k];
+    result.objective = 0.5 * x.dot(p.P * x) + p.q.dot(x) + p.r;
+    const Vec ax = p.A * x;
+    result.primal_residual = 0.0;
+    for (Eigen::Index i = 0; i < ax.size(); ++i) {
+        if (p.u[i] < kInfinity) result.primal_residual = std::max(result.primal_residual, ax[i] - p.u[i]);
+        if (p.l[i] > -kInfinity) result.primal_residual = std::max(result.primal_residual, p.l[i] - ax[i]);
+    }
+    result.dual_residual = inf_norm(p.P * x + p.q + p.A.transpose() * result.y);
+    // No silent wrong answers: a "solved" result must satisfy its own residual checks.
+    if (result.status == QpStatus::Solved &&
+        (result.primal_residual > 1e-6 * std::max(scale_b, scale_h) || result.dual_residual > 1e-6 * scale_q))
+        result.status = QpStatus::NumericalError;
+    return result;
+}
+
+}  // namespace coex

@@ -1,0 +1,55 @@
+#pragma once
+// Convex quadratic programme: minimise 0.5 x'Px + q'x subject to l <= Ax <= u (rows with
+// l = u are equalities, infinite bounds are absent), P symmetric positive semi-definite.
+//
+// Solved by a primal-dual interior-point method with Mehrotra's predictor-corrector (Nocedal &
+// Wright, Numerical Optimization, Sec. 16.6; Vandenberghe, "The CVXOPT linear and quadratic cone
+// program solvers", 2010), on the sparse regularised KKT system
+//   [P + G'WG + dI   E' ] [dx]   [..]
+//   [E              -dI ] [dy] = [..]
+// factorised by Eigen's SimplicialLDLT (quasi-definite, so LDL' exists for any pivot order),
+// with iterative refinement against the unregularised system. Singular P (minimum-jerk
+// Hessians) and rank-deficient equalities are handled by the regularisation.
+//
+// Why not a packaged solver: Debian ships no OSQP, qpOASES or proxsuite; an interior-point
+// method reaches the 1e-6 relative accuracy the Maros-Meszaros validation asks for, which ADMM
+// only reaches with polishing. Infeasibility is detected by Farkas certificates checked on the
+// iterates; an answer is "solved" only after its residuals are verified.
+#include <Eigen/Sparse>
+
+#include <limits>
+#include <string>
+
+namespace coex {
+
+struct QpProblem {
+    Eigen::SparseMatrix<double> P;  ///< n x n, both triangles
+    Eigen::VectorXd q;
+    Eigen::SparseMatrix<double> A;  ///< m x n
+    Eigen::VectorXd l, u;           ///< +-infinity (or |bound| >= 1e20) where absent
+    double r = 0.0;                 ///< constant added to the objective
+};
+
+enum class QpStatus { Solved, PrimalInfeasible, DualInfeasible, IterationLimit, NumericalError };
+
+const char* to_string(QpStatus s);
+
+struct QpSettings {
+    double tolerance = 1e-9;   ///< relative residual and gap tolerance
+    int max_iterations = 100;
+    double regularisation = 1e-9;
+};
+
+struct QpResult {
+    QpStatus status = QpStatus::NumericalError;
+    Eigen::VectorXd x;      ///< primal solution
+    Eigen::VectorXd y;      ///< multipliers of A x (positive for upper, negative for lower bounds)
+    double objective = std::numeric_limits<double>::quiet_NaN();
+    double primal_residual = 0.0;  ///< max violation of l <= Ax <= u
+    double dual_residual = 0.0;    ///< ||Px + q + A'y||_inf
+    int iterations = 0;
+};
+
+QpResult solve_qp(const QpProblem& problem, const QpSettings& settings = {});
+
+}  // namespace coex
