@@ -189,7 +189,12 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
         const double gap = mi ? s.dot(z) : 0.0;
         const double mu = mi ? gap / static_cast<double>(mi) : 0.0;
         const double pobj = 0.5 * x.dot(p.P * x) + p.q.dot(x);
-        if (inf_norm(re) <= tol * scale_b && inf_norm(ri) <= tol * scale_h && inf_norm(rd) <= tol * scale_q &&
+        // Residuals relative to the size of the terms that make them up (as OSQP does): an
+        // absolute dual tolerance is unreachable when P x and A'y are large and q is 0.
+        const double dual_scale = std::max({scale_q, inf_norm(p.P * x), inf_norm(f.E.transpose() * y), inf_norm(f.G.transpose() * z)});
+        const Vec ex = f.E * x, gx = f.G * x;
+        if (inf_norm(re) <= tol * std::max(scale_b, inf_norm(ex)) && inf_norm(ri) <= tol * std::max(scale_h, inf_norm(gx)) &&
+            inf_norm(rd) <= tol * dual_scale &&
             gap <= tol * std::max(1.0, std::abs(pobj))) {
             result.status = QpStatus::Solved;
             break;
@@ -205,7 +210,6 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
         }
         if (inf_norm(x) > 1e6) {
             const double t = -p.q.dot(x);
-            const Vec gx = f.G * x;
             if (t > 0 && inf_norm(p.P * x) <= 1e-7 * t && inf_norm(f.E * x) <= 1e-7 * t && (mi == 0 || gx.maxCoeff() <= 1e-7 * t)) {
                 result.status = QpStatus::DualInfeasible;
                 break;
@@ -255,9 +259,10 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
         if (p.l[i] > -kInfinity) result.primal_residual = std::max(result.primal_residual, p.l[i] - ax[i]);
     }
     result.dual_residual = inf_norm(p.P * x + p.q + p.A.transpose() * result.y);
+    const double dual_scale = std::max({scale_q, inf_norm(p.P * x), inf_norm(p.A.transpose() * result.y)});
     // No silent wrong answers: a "solved" result must satisfy its own residual checks.
     if (result.status == QpStatus::Solved &&
-        (result.primal_residual > 1e-6 * std::max(scale_b, scale_h) || result.dual_residual > 1e-6 * scale_q))
+        (result.primal_residual > 1e-6 * std::max({scale_b, scale_h, inf_norm(ax)}) || result.dual_residual > 1e-6 * dual_scale))
         result.status = QpStatus::NumericalError;
     return result;
 }

@@ -1,0 +1,51 @@
+#pragma once
+// The ground vehicle's trajectory (paper Sec. 3.3, after Gao et al., "Online safe trajectory
+// generation for quadrotors using fast marching method and Bernstein basis polynomial", ICRA
+// 2018): one Bernstein polynomial piece of degree n per corridor box,
+// p_k(t) = sum_i c_{k,i} b_n^i(t / T_k), b_n^i(s) = C(n, i) s^i (1 - s)^{n - i},
+// minimising the integral of squared jerk subject to: start position, velocity, acceleration =
+// the current state; end position = the goal, end velocity and acceleration 0; continuity of
+// position, velocity and acceleration at the joints; every position control point inside its box
+// (safety) and every velocity / acceleration control point within the limits (feasibility), both
+// by the convex-hull property. Axis-aligned boxes decouple x and y: one QP per axis.
+// With the start state fixed, the first control points are start + v0 T_0 / n (and a0 = 0 puts
+// the third at start + 2 v0 T_0 / n), so a start velocity towards a near wall of the first box
+// needs a short first piece: the retries also shorten it.
+#include <string>
+#include <vector>
+
+#include "coexplore/traj/piecewise_polynomial.hpp"
+#include "coexplore/ugv/corridor.hpp"
+
+namespace coex {
+
+struct BernsteinParams {
+    int degree = 6;
+    double max_speed_mps = 1.0;   ///< Euclidean limit; control points are bounded per axis by it / sqrt 2
+    double max_accel_mps2 = 1.0;  ///< same
+    double allocation_fraction = 0.6;  ///< trapezoidal profile at this fraction of the limits
+    double time_stretch = 1.5;    ///< factor applied to all durations when the QP is infeasible
+    int max_retries = 6;          ///< stretch levels; each also tries the first piece at 1/2 and 1/4
+};
+
+struct BernsteinResult {
+    bool ok = false;
+    std::string failure;
+    PiecewisePolynomial trajectory;
+    std::vector<std::vector<Vec2>> control_points;  ///< per piece
+    int retries = 0;  ///< QP attempts that failed before the one that succeeded
+    double solve_ms = 0.0;
+};
+
+/// The boxes must form a chain with consecutive overlaps, start in the first box, goal in the last.
+BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc,
+                                          Vec2 goal, const BernsteinParams& params = {});
+
+/// Jerk-cost Hessian of one Bernstein piece of degree n on [0, 1] (scale by 1 / T^5).
+Eigen::MatrixXd bernstein_jerk_hessian(int degree);
+
+/// Monomial coefficients (in local time on [0, T]) of the Bernstein polynomial with these
+/// control points.
+Eigen::VectorXd bernstein_to_monomial(const Eigen::VectorXd& control_points, double duration_s);
+
+}  // namespace coex

@@ -1,0 +1,109 @@
+#include "coexplore/traj/minimum_jerk.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+
+#include "coexplore/traj/time_allocation.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+namespace {
+
+// Row of the d-th derivative of t^0 .. t^5 at time t.
+Eigen::Matrix<double, 1, 6> derivative_row(double t, int d) {
+    Eigen::Matrix<double, 1, 6> r = Eigen::Matrix<double, 1, 6>::Zero();
+    for (int j = d; j < 6; ++j) {
+        double f = 1.0;
+        for (int k = 0; k < d; ++k) f *= j - k;
+        r[j] = f * std::pow(t, j - d);
+    }
+    return r;
+}
+
+Eigen::VectorXd solve_axis(const std::vector<double>& w, const std::vector<double>& T, double v0, double a0) {
+    const int m = static_cast<int>(T.size()), n = 6 * m;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+    int row = 0;
+    for (int k = 0; k < m; ++k) {
+        a.block<1, 6>(row, 6 * k) = derivative_row(0.0, 0);
+        b[row++] = w[k];
+        a.block<1, 6>(row, 6 * k) = derivative_row(T[k], 0);
+        b[row++] = w[k + 1];
+    }
+    a.block<1, 6>(row, 0) = derivative_row(0.0, 1);
+    b[row++] = v0;
+    a.block<1, 6>(row, 0) = derivative_row(0.0, 2);
+    b[row++] = a0;
+    a.block<1, 6>(row, 6 * (m - 1)) = derivative_row(T[m - 1], 1);
+    b[row++] = 0.0;
+    a.block<1, 6>(row, 6 * (m - 1)) = derivative_row(T[m - 1], 2);
+    b[row++] = 0.0;
+    for (int k = 0; k + 1 < m; ++k)
+        for (int d = 1; d <= 4; ++d) {
+            a.block<1, 6>(row, 6 * k) = derivative_row(T[k], d);
+            a.block<1, 6>(row, 6 * (k + 1)) = -derivative_row(0.0, d);
+            ++row;
+        }
+    return a.partialPivLu().solve(b);
+}
+
+}  // namespace
+
+PiecewisePolynomial minimum_jerk_for_durations(const std::vector<Vec2>& wp, const std::vector<double>& T, Vec2 v0, Vec2 a0) {
+    require(wp.size() >= 2 && T.size() == wp.size() - 1, "minimum_jerk_for_durations: need n waypoints and n - 1 durations");
+    std::vector<double> wx, wy;
+    for (const Vec2& p : wp) {
+        wx.push_back(p.x);
+        wy.push_back(p.y);
+    }
+    const Eigen::VectorXd cx = solve_axis(wx, T, v0.x, a0.x), cy = solve_axis(wy, T, v0.y, a0.y);
+    std::vector<PolynomialPiece> pieces;
+    for (std::size_t k = 0; k < T.size(); ++k)
+        pieces.push_back({T[k], cx.segment<6>(6 * static_cast<Eigen::Index>(k)), cy.segment<6>(6 * static_cast<Eigen::Index>(k))});
+    return PiecewisePolynomial(std::move(pieces));
+}
+
+MinimumJerkResult plan_minimum_jerk(const std::vector<Vec2>& waypoints, Vec2 v0, Vec2 a0, const MinimumJerkParams& prm) {
+    MinimumJerkResult out;
+    require(prm.max_speed_mps > 0 && prm.max_accel_mps2 > 0, "plan_minimum_jerk: limits must be positive");
+    // Drop repeated waypoints: a zero-length segment has no meaningful duration.
+    std::vector<Vec2> wp;
+    for (const Vec2& p : waypoints)
+        if (wp.empty() || std::hypot(p.x - wp.back().x, p.y - wp.back().y) > 1e-9) wp.push_back(p);
+    if (wp.size() < 2) {
+        out.failure = "need at least two distinct waypoints";
+        return out;
+    }
+    std::vector<double> T = trapezoidal_durations(wp, prm.allocation_fraction * prm.max_speed_mps,
+                                                  prm.allocation_fraction * prm.max_accel_mps2);
+    const double v_start = std::hypot(v0.x, v0.y), a_start = std::hypot(a0.x, a0.y);
+    for (int s = 0; s <= prm.max_scalings; ++s) {
+        out.trajectory = minimum_jerk_for_durations(wp, T, v0, a0);
+        out.max_speed_mps = out.max_accel_mps2 = 0.0;
+        for (int k = 0; k < out.trajectory.pieces(); ++k)
+            for (int i = 0; i <= prm.samples_per_piece; ++i) {
+                const double t = T[k] * i / prm.samples_per_piece;
+                const Vec2 v = out.trajectory.evaluate_piece(k, t, 1), a = out.trajectory.evaluate_piece(k, t, 2);
+                out.max_speed_mps = std::max(out.max_speed_mps, std::hypot(v.x, v.y));
+                out.max_accel_mps2 = std::max(out.max_accel_mps2, std::hypot(a.x, a.y));
+            }
+        // The start state is given: limits it already exceeds cannot be enforced.
+        const double v_lim = std::max(prm.max_speed_mps, v_start), a_lim = std::max(prm.max_accel_mps2, a_start);
+        out.scalings = s;
+        if (out.max_speed_mps <= v_lim * (1 + 1e-9) && out.max_accel_mps2 <= a_lim * (1 + 1e-9)) {
+            out.ok = true;
+            return out;
+        }
+        // Time scaling by alpha divides speeds by alpha and accelerations by alpha^2.
+        const double alpha = 1.02 * std::max({1.0, out.max_speed_mps / v_lim, std::sqrt(out.max_accel_mps2 / a_lim)});
+        for (double& t : T) t *= alpha;
+    }
+    out.failure = "speed or acceleration limits still exceeded after " + std::to_string(prm.max_scalings) + " time scalings";
+    return out;
+}
+
+}  // namespace coex

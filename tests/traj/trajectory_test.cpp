@@ -1,0 +1,158 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coexplore/traj/bernstein_trajectory.hpp"
+#include "coexplore/traj/minimum_jerk.hpp"
+#include "coexplore/util/rng.hpp"
+
+namespace coex {
+
+namespace {
+
+double analytic_min_jerk(double x0, double x1, double s) { return x0 + (x1 - x0) * (10 * s * s * s - 15 * s * s * s * s + 6 * std::pow(s, 5)); }
+
+// A random staircase of overlapping boxes from (0.5, 0.5) up and to the right.
+std::vector<Box> random_corridor(Rng& rng, int count, Vec2& goal) {
+    std::vector<Box> boxes;
+    double x = 0.0, y = 0.0;
+    for (int k = 0; k < count; ++k) {
+        const bool horizontal = k % 2 == 0;
+        const double len = rng.uniform(1.0, 3.0), width = rng.uniform(0.6, 1.2);
+        Box b = horizontal ? Box{x, y, x + len, y + width} : Box{x, y, x + width, y + len};
+        boxes.push_back(b);
+        if (horizontal) x = b.xmax - width * 0.5 - 0.3;
+        else y = b.ymax - width * 0.5 - 0.3;
+        if (horizontal) y = b.ymin;
+        else x = b.xmin;
+    }
+    const Box& last = boxes.back();
+    goal = {(last.xmin + last.xmax) / 2, (last.ymin + last.ymax) / 2};
+    return boxes;
+}
+
+}  // namespace
+
+TEST(Bernstein, SingleRestToRestPieceIsTheAnalyticMinimumJerkProfile) {
+    BernsteinParams p;
+    p.max_speed_mps = 100;
+    p.max_accel_mps2 = 100;
+    const BernsteinResult r = plan_bernstein_trajectory({Box{-10, -10, 10, 10}}, {0, 0}, {0, 0}, {0, 0}, {2, 1}, p);
+    ASSERT_TRUE(r.ok) << r.failure;
+    const double T = r.trajectory.duration();
+    for (int i = 0; i <= 50; ++i) {
+        const double s = i / 50.0;
+        const Vec2 q = r.trajectory.evaluate(s * T);
+        EXPECT_NEAR(q.x, analytic_min_jerk(0, 2, s), 1e-6);
+        EXPECT_NEAR(q.y, analytic_min_jerk(0, 1, s), 1e-6);
+    }
+}
+
+TEST(MinimumJerk, SingleRestToRestSegmentIsTheAnalyticProfile) {
+    const PiecewisePolynomial t = minimum_jerk_for_durations({{0, 0}, {3, -1}}, {2.0}, {0, 0}, {0, 0});
+    for (int i = 0; i <= 50; ++i) {
+        const double s = i / 50.0;
+        EXPECT_NEAR(t.evaluate(2.0 * s).x, analytic_min_jerk(0, 3, s), 1e-12);
+        EXPECT_NEAR(t.evaluate(2.0 * s).y, analytic_min_jerk(0, -1, s), 1e-12);
+    }
+}
+
+TEST(Bernstein, RandomCorridorsStayInsideWithinLimitsAndContinuous) {
+    Rng rng(42);
+    int ok = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        Vec2 goal;
+        const std::vector<Box> boxes = random_corridor(rng, 2 + trial % 9, goal);
+        BernsteinParams p;
+        // Start velocities point into the corridor, as a UGV following its previous trajectory
+        // does (towards a wall 0.3 m away the hull constraints can be infeasible: see the header).
+        const Vec2 start{0.3, 0.3}, v0{rng.uniform(0.0, 0.4), rng.uniform(0.0, 0.3)};
+        const BernsteinResult r = plan_bernstein_trajectory(boxes, start, v0, {0, 0}, goal, p);
+        ASSERT_TRUE(r.ok) << "trial " << trial << ": " << r.failure;
+        ++ok;
+        const PiecewisePolynomial& t = r.trajectory;
+        EXPECT_NEAR(t.evaluate(0).x, start.x, 1e-9);
+        EXPECT_NEAR(t.evaluate(0, 1).x, v0.x, 1e-7);
+        EXPECT_NEAR(t.evaluate(t.duration()).x, goal.x, 1e-7);
+        EXPECT_NEAR(t.evaluate(t.duration(), 1).y, 0.0, 1e-7);
+        for (int k = 0; k < t.pieces(); ++k) {
+            const double T = t.piece_list()[k].duration_s;
+            for (int i = 0; i <= 200; ++i) {
+                const double tt = T * i / 200;
+                const Vec2 q = t.evaluate_piece(k, tt, 0), v = t.evaluate_piece(k, tt, 1), a = t.evaluate_piece(k, tt, 2);
+                ASSERT_TRUE(boxes[k].contains(q, 1e-7)) << "trial " << trial << " piece " << k;
+                ASSERT_LE(std::hypot(v.x, v.y), p.max_speed_mps + 1e-6);
+                ASSERT_LE(std::hypot(a.x, a.y), p.max_accel_mps2 + 1e-6);
+            }
+            if (k + 1 < t.pieces())
+                for (int d = 0; d <= 2; ++d) {
+                    const Vec2 end = t.evaluate_piece(k, T, d), begin = t.evaluate_piece(k + 1, 0.0, d);
+                    ASSERT_NEAR(end.x, begin.x, 1e-9 * (1 + std::abs(end.x))) << "derivative " << d;
+                    ASSERT_NEAR(end.y, begin.y, 1e-9 * (1 + std::abs(end.y))) << "derivative " << d;
+                }
+        }
+    }
+    EXPECT_EQ(ok, 20);
+}
+
+TEST(Bernstein, StretchesTimeWhenInfeasibleAndReportsFailure) {
+    // Allocation three times faster than the limits allow: the first QP is infeasible.
+    BernsteinParams p;
+    p.allocation_fraction = 3.0;
+    const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 4, 4}};
+    const BernsteinResult r = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p);
+    ASSERT_TRUE(r.ok) << r.failure;
+    EXPECT_GT(r.retries, 0);
+    p.max_retries = 0;
+    p.allocation_fraction = 30.0;
+    const BernsteinResult bad = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p);
+    EXPECT_FALSE(bad.ok);
+    EXPECT_FALSE(bad.failure.empty());
+    EXPECT_FALSE(plan_bernstein_trajectory(boxes, {9, 9}, {0, 0}, {0, 0}, {3.5, 3.5}).ok);
+    EXPECT_FALSE(plan_bernstein_trajectory({{0, 0, 1, 1}, {2, 2, 3, 3}}, {0.5, 0.5}, {0, 0}, {0, 0}, {2.5, 2.5}).ok);
+}
+
+TEST(MinimumJerk, TenWaypointsThroughEveryOneWithinLimitsAndC4) {
+    Rng rng(7);
+    std::vector<Vec2> wp{{0, 0}};
+    for (int k = 1; k < 10; ++k) wp.push_back({wp.back().x + rng.uniform(0.3, 1.5), wp.back().y + rng.uniform(-1.0, 1.0)});
+    MinimumJerkParams p;
+    const MinimumJerkResult r = plan_minimum_jerk(wp, {0.4, -0.2}, {0, 0}, p);
+    ASSERT_TRUE(r.ok) << r.failure;
+    const PiecewisePolynomial& t = r.trajectory;
+    ASSERT_EQ(t.pieces(), 9);
+    double time = 0;
+    for (int k = 0; k < t.pieces(); ++k) {
+        const Vec2 q = t.evaluate_piece(k, 0.0, 0);
+        EXPECT_NEAR(q.x, wp[k].x, 1e-9);
+        EXPECT_NEAR(q.y, wp[k].y, 1e-9);
+        const double T = t.piece_list()[k].duration_s;
+        if (k + 1 < t.pieces())
+            for (int d = 0; d <= 4; ++d) {
+                const Vec2 end = t.evaluate_piece(k, T, d), begin = t.evaluate_piece(k + 1, 0.0, d);
+                EXPECT_NEAR(end.x, begin.x, 1e-9 * (1 + std::abs(end.x)));
+                EXPECT_NEAR(end.y, begin.y, 1e-9 * (1 + std::abs(end.y)));
+            }
+        time += T;
+    }
+    EXPECT_NEAR(t.evaluate(time).x, wp.back().x, 1e-9);
+    EXPECT_NEAR(std::hypot(t.evaluate(time, 1).x, t.evaluate(time, 1).y), 0.0, 1e-9);
+    for (double s = 0; s <= time; s += 0.005) {
+        const Vec2 v = t.evaluate(s, 1), a = t.evaluate(s, 2);
+        EXPECT_LE(std::hypot(v.x, v.y), p.max_speed_mps * 1.01);
+        EXPECT_LE(std::hypot(a.x, a.y), p.max_accel_mps2 * 1.01);
+    }
+    // The exact jerk cost equals a fine numerical integral of the squared jerk.
+    double numeric = 0.0;
+    for (int k = 0; k < t.pieces(); ++k) {
+        const double T = t.piece_list()[k].duration_s;
+        const int steps = 4000;
+        for (int i = 0; i < steps; ++i) {
+            const Vec2 j = t.evaluate_piece(k, T * (i + 0.5) / steps, 3);
+            numeric += (j.x * j.x + j.y * j.y) * T / steps;
+        }
+    }
+    EXPECT_NEAR(t.jerk_cost(), numeric, 1e-6 * numeric);
+}
+
+}  // namespace coex
