@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     coex::cli::register_field(app);
     coex::cli::register_field_bench(app);
     coex::cli::register_uav_plan(app);
+    coex::cli::register_traj(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

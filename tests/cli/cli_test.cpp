@@ -121,3 +121,33 @@ TEST(Cli, FieldAndUavPlanWriteTheirJson) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+TEST(Cli, TrajForCorridorAndWaypoints) {
+    test::TempDir dir;
+    write_file_atomically(dir.file("c.json"),
+                          R"({"boxes": [[0, 0, 2, 0.8], [1.2, 0, 2, 2], [1.2, 1.2, 3.2, 2]], "start": [0.4, 0.4], "goal": [2.8, 1.6]})");
+    const Result c = run_cli("traj --corridor " + dir.file("c.json") + " --json " + dir.file("t.json") + " --png " + dir.file("t.png"));
+    ASSERT_EQ(c.code, 0) << c.output;
+    const auto cj = nlohmann::json::parse(read_file(dir.file("t.json")));
+    EXPECT_TRUE(cj["inside_corridor"].get<bool>());
+    EXPECT_EQ(cj["pieces"], 3);
+    EXPECT_LE(cj["max_speed_mps"].get<double>(), 1.0 + 1e-6);
+    EXPECT_GT(cj["samples"].size(), 10u);
+    write_file_atomically(dir.file("w.json"), R"({"waypoints": [[0, 0], [1, 0.5], [2, 0], [3, 1]]})");
+    const Result w = run_cli("traj --waypoints " + dir.file("w.json") + " --max-speed 1.0 --json " + dir.file("u.json"));
+    ASSERT_EQ(w.code, 0) << w.output;
+    EXPECT_LE(nlohmann::json::parse(read_file(dir.file("u.json")))["max_speed_mps"].get<double>(), 1.0 + 1e-6);
+    // Bad input: syntax error with its line, a missing key, a negative limit; no output file.
+    write_file_atomically(dir.file("bad.json"), "{\"boxes\": [\n[0, 0, 1, 1],\n oops]}");
+    const Result bad = run_cli("traj --corridor " + dir.file("bad.json") + " --json " + dir.file("x.json"));
+    EXPECT_EQ(bad.code, 3);
+    EXPECT_NE(bad.output.find("bad.json:3"), std::string::npos) << bad.output;
+    write_file_atomically(dir.file("nokey.json"), R"({"boxes": [[0, 0, 1, 1]]})");
+    EXPECT_EQ(run_cli("traj --corridor " + dir.file("nokey.json") + " --json " + dir.file("x.json")).code, 3);
+    EXPECT_EQ(run_cli("traj --waypoints " + dir.file("w.json") + " --max-speed -1 --json " + dir.file("x.json")).code, 3);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("x.json")));
+}
+
+}  // namespace coex

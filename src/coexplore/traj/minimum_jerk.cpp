@@ -23,30 +23,37 @@ Eigen::Matrix<double, 1, 6> derivative_row(double t, int d) {
     return r;
 }
 
-Eigen::VectorXd solve_axis(const std::vector<double>& w, const std::vector<double>& T, double v0, double a0) {
+// Both axes share the system matrix (it depends on the durations only): one factorisation,
+// one right-hand side column per axis.
+Eigen::MatrixXd solve_axes(const std::vector<Vec2>& w, const std::vector<double>& T, Vec2 v0, Vec2 a0) {
     const int m = static_cast<int>(T.size()), n = 6 * m;
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 2);
     int row = 0;
+    auto rhs = [&](double x, double y) {
+        b(row, 0) = x;
+        b(row, 1) = y;
+        ++row;
+    };
     for (int k = 0; k < m; ++k) {
         a.block<1, 6>(row, 6 * k) = derivative_row(0.0, 0);
-        b[row++] = w[k];
+        rhs(w[k].x, w[k].y);
         a.block<1, 6>(row, 6 * k) = derivative_row(T[k], 0);
-        b[row++] = w[k + 1];
+        rhs(w[k + 1].x, w[k + 1].y);
     }
     a.block<1, 6>(row, 0) = derivative_row(0.0, 1);
-    b[row++] = v0;
+    rhs(v0.x, v0.y);
     a.block<1, 6>(row, 0) = derivative_row(0.0, 2);
-    b[row++] = a0;
+    rhs(a0.x, a0.y);
     a.block<1, 6>(row, 6 * (m - 1)) = derivative_row(T[m - 1], 1);
-    b[row++] = 0.0;
+    rhs(0.0, 0.0);
     a.block<1, 6>(row, 6 * (m - 1)) = derivative_row(T[m - 1], 2);
-    b[row++] = 0.0;
+    rhs(0.0, 0.0);
     for (int k = 0; k + 1 < m; ++k)
         for (int d = 1; d <= 4; ++d) {
             a.block<1, 6>(row, 6 * k) = derivative_row(T[k], d);
             a.block<1, 6>(row, 6 * (k + 1)) = -derivative_row(0.0, d);
-            ++row;
+            rhs(0.0, 0.0);
         }
     return a.partialPivLu().solve(b);
 }
@@ -55,15 +62,12 @@ Eigen::VectorXd solve_axis(const std::vector<double>& w, const std::vector<doubl
 
 PiecewisePolynomial minimum_jerk_for_durations(const std::vector<Vec2>& wp, const std::vector<double>& T, Vec2 v0, Vec2 a0) {
     require(wp.size() >= 2 && T.size() == wp.size() - 1, "minimum_jerk_for_durations: need n waypoints and n - 1 durations");
-    std::vector<double> wx, wy;
-    for (const Vec2& p : wp) {
-        wx.push_back(p.x);
-        wy.push_back(p.y);
-    }
-    const Eigen::VectorXd cx = solve_axis(wx, T, v0.x, a0.x), cy = solve_axis(wy, T, v0.y, a0.y);
+    const Eigen::MatrixXd c = solve_axes(wp, T, v0, a0);
     std::vector<PolynomialPiece> pieces;
-    for (std::size_t k = 0; k < T.size(); ++k)
-        pieces.push_back({T[k], cx.segment<6>(6 * static_cast<Eigen::Index>(k)), cy.segment<6>(6 * static_cast<Eigen::Index>(k))});
+    for (std::size_t k = 0; k < T.size(); ++k) {
+        const Eigen::Index at = 6 * static_cast<Eigen::Index>(k);
+        pieces.push_back({T[k], c.col(0).segment<6>(at), c.col(1).segment<6>(at)});
+    }
     return PiecewisePolynomial(std::move(pieces));
 }
 

@@ -1,0 +1,55 @@
+// Trajectory generation (issue 5): the Bernstein corridor trajectory for a 10-box corridor and the
+// minimum-jerk trajectory through 10 waypoints.
+#include <benchmark/benchmark.h>
+
+#include "coexplore/traj/bernstein_trajectory.hpp"
+#include "coexplore/traj/minimum_jerk.hpp"
+
+namespace {
+
+using namespace coex;
+
+// A staircase of 10 overlapping boxes, 0.8 m wide, legs of 2 m.
+std::vector<Box> staircase() {
+    std::vector<Box> boxes;
+    double x = 0, y = 0;
+    for (int k = 0; k < 10; ++k) {
+        if (k % 2 == 0) {
+            boxes.push_back({x, y, x + 2.0, y + 0.8});
+            x += 1.2;
+        } else {
+            boxes.push_back({x, y, x + 0.8, y + 2.0});
+            y += 1.2;
+        }
+    }
+    return boxes;
+}
+
+void BM_BernsteinTenBoxCorridor(benchmark::State& state) {
+    const std::vector<Box> boxes = staircase();
+    const Box& last = boxes.back();
+    const Vec2 goal{(last.xmin + last.xmax) / 2, (last.ymin + last.ymax) / 2};
+    BernsteinResult r;
+    for (auto _ : state) {
+        r = plan_bernstein_trajectory(boxes, {0.4, 0.4}, {0.2, 0.0}, {0, 0}, goal);
+        benchmark::DoNotOptimize(r.trajectory.duration());
+    }
+    if (!r.ok) state.SkipWithError(r.failure.c_str());
+    state.counters["retries"] = r.retries;
+}
+BENCHMARK(BM_BernsteinTenBoxCorridor)->Unit(benchmark::kMillisecond);
+
+void BM_MinimumJerkTenWaypoints(benchmark::State& state) {
+    std::vector<Vec2> wp;
+    for (int k = 0; k < 10; ++k) wp.push_back({0.8 * k, (k % 3) * 0.5});
+    MinimumJerkResult r;
+    for (auto _ : state) {
+        r = plan_minimum_jerk(wp, {0.3, 0.0}, {0, 0});
+        benchmark::DoNotOptimize(r.trajectory.duration());
+    }
+    if (!r.ok) state.SkipWithError(r.failure.c_str());
+    state.counters["scalings"] = r.scalings;
+}
+BENCHMARK(BM_MinimumJerkTenWaypoints)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
