@@ -12,5 +12,6 @@ void register_field(CLI::App& app);
 void register_field_bench(CLI::App& app);
 void register_uav_plan(CLI::App& app);
 void register_traj(CLI::App& app);
+void register_run(CLI::App& app);
 
 }  // namespace coex::cli

@@ -133,8 +133,8 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         return out;
     }
     for (std::size_t k = 1; k < boxes.size(); ++k)
-        if (!boxes[k - 1].overlaps(boxes[k])) {
-            out.failure = "boxes " + std::to_string(k - 1) + " and " + std::to_string(k) + " do not overlap";
+        if (!boxes[k - 1].connects(boxes[k])) {
+            out.failure = "boxes " + std::to_string(k - 1) + " and " + std::to_string(k) + " neither overlap nor share a face";
             return out;
         }
     // Time allocation over start -> centres of the overlaps -> goal.

@@ -37,7 +37,8 @@ struct BernsteinResult {
     double solve_ms = 0.0;
 };
 
-/// The boxes must form a chain with consecutive overlaps, start in the first box, goal in the last.
+/// The boxes must form a chain in which consecutive boxes overlap or share a face, start in the
+/// first box, goal in the last.
 BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc,
                                           Vec2 goal, const BernsteinParams& params = {});
 

@@ -71,19 +71,31 @@ PiecewisePolynomial minimum_jerk_for_durations(const std::vector<Vec2>& wp, cons
     return PiecewisePolynomial(std::move(pieces));
 }
 
-MinimumJerkResult plan_minimum_jerk(const std::vector<Vec2>& waypoints, Vec2 v0, Vec2 a0, const MinimumJerkParams& prm) {
+MinimumJerkResult plan_minimum_jerk(const std::vector<Vec2>& waypoints, Vec2 v0, Vec2 a0, const MinimumJerkParams& prm,
+                                    const std::vector<double>& durations) {
     MinimumJerkResult out;
     require(prm.max_speed_mps > 0 && prm.max_accel_mps2 > 0, "plan_minimum_jerk: limits must be positive");
-    // Drop repeated waypoints: a zero-length segment has no meaningful duration.
+    require(durations.empty() || durations.size() + 1 == waypoints.size(), "plan_minimum_jerk: one duration per segment");
+    // Drop repeated waypoints: a zero-length segment has no meaningful duration (its time goes
+    // to the next segment).
     std::vector<Vec2> wp;
-    for (const Vec2& p : waypoints)
-        if (wp.empty() || std::hypot(p.x - wp.back().x, p.y - wp.back().y) > 1e-9) wp.push_back(p);
+    std::vector<double> given;
+    double carried = 0.0;
+    for (std::size_t k = 0; k < waypoints.size(); ++k) {
+        const Vec2& p = waypoints[k];
+        if (k > 0 && !durations.empty()) carried += durations[k - 1];
+        if (!wp.empty() && std::hypot(p.x - wp.back().x, p.y - wp.back().y) <= 1e-9) continue;
+        if (!wp.empty()) given.push_back(std::max(carried, 1e-3));
+        carried = 0.0;
+        wp.push_back(p);
+    }
     if (wp.size() < 2) {
         out.failure = "need at least two distinct waypoints";
         return out;
     }
-    std::vector<double> T = trapezoidal_durations(wp, prm.allocation_fraction * prm.max_speed_mps,
-                                                  prm.allocation_fraction * prm.max_accel_mps2);
+    std::vector<double> T = durations.empty() ? trapezoidal_durations(wp, prm.allocation_fraction * prm.max_speed_mps,
+                                                                      prm.allocation_fraction * prm.max_accel_mps2)
+                                              : given;
     const double v_start = std::hypot(v0.x, v0.y), a_start = std::hypot(a0.x, a0.y);
     for (int s = 0; s <= prm.max_scalings; ++s) {
         out.trajectory = minimum_jerk_for_durations(wp, T, v0, a0);

@@ -29,8 +29,10 @@ struct MinimumJerkResult {
     double max_speed_mps = 0.0, max_accel_mps2 = 0.0;
 };
 
+/// durations: optional initial allocation (one per segment, e.g. the timing of a motion
+/// primitive); by default a trapezoidal profile. Either is then scaled until feasible.
 MinimumJerkResult plan_minimum_jerk(const std::vector<Vec2>& waypoints, Vec2 start_vel, Vec2 start_acc,
-                                    const MinimumJerkParams& params = {});
+                                    const MinimumJerkParams& params = {}, const std::vector<double>& durations = {});
 
 /// The optimum for fixed durations (one per segment).
 PiecewisePolynomial minimum_jerk_for_durations(const std::vector<Vec2>& waypoints, const std::vector<double>& durations,

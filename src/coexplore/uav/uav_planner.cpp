@@ -94,7 +94,8 @@ std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec
     return route;
 }
 
-UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav) {
+UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target,
+                         const std::vector<std::uint8_t>* hopeless) {
     const auto t0 = std::chrono::steady_clock::now();
     const GridGeometry& g = belief.geometry();
     if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
@@ -140,6 +141,28 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     // Eq. UAV_info_gain weight of every cell, looked up once per plan.
     gain_.resize(static_cast<std::size_t>(g.size()));
     for (int i = 0; i < g.size(); ++i) gain_[i] = cell_gain(belief, frontiers, i);
+    if (hopeless) {
+        for (int i = 0; i < g.size(); ++i)
+            if ((*hopeless)[i]) gain_[i] = 0.0;
+        for (int i : frontiers.cells()) {
+            if (frontiers.type(i) != FrontierType::B) continue;
+            const Cell c = g.cell_of_index(i);
+            bool hope = false;
+            for (int k = 0; k < 4 && !hope; ++k) {
+                const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
+                hope = g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Unknown && !(*hopeless)[g.index(nx, ny)];
+            }
+            if (!hope) gain_[i] = 0.0;
+        }
+    }
+    if (ugv_target) {
+        const double r2 = params_.ugv_claim_radius_m * params_.ugv_claim_radius_m;
+        for (int i : frontiers.cells()) {
+            const Vec2 c = g.center(i);
+            const double dx = c.x - ugv_target->x, dy = c.y - ugv_target->y;
+            if (frontiers.type(i) == FrontierType::A && dx * dx + dy * dy <= r2) gain_[i] = 0.0;
+        }
+    }
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
     std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {
         Primitive& p = out.tree[id];
@@ -204,7 +227,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             if (dist < 1e-9) continue;
             camera_.footprint_cells(g, q, footprint_);
             double gain = 0;
-            for (int k : footprint_) gain += cell_gain(belief, frontiers, k);
+            for (int k : footprint_) gain += gain_[k];
             if (gain / dist > best_score) {
                 best_score = gain / dist;
                 best_cell = c;

@@ -26,6 +26,7 @@ struct UavPlannerParams {
     double r_accel = 1.0;          ///< R = r I in Eq. cost
     double rho = 1.0;              ///< time weight in Eq. cost
     int camera_samples = 2;        ///< camera poses sampled per primitive
+    double ugv_claim_radius_m = 3.0;
     CameraParams camera;
 };
 
@@ -60,7 +61,13 @@ struct UavPlan {
 class UavPlanner {
 public:
     explicit UavPlanner(UavPlannerParams params = {});
-    UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav);
+    /// ugv_target: where the UGV is heading, when it is known (team mode). Frontier-A cells
+    /// within ugv_claim_radius_m of it are left to the UGV: they count nothing for the UAV.
+    /// hopeless: optional per-cell flags of unknown cells the camera has failed to observe
+    /// though they lay in its footprint several times (occluded by tall obstacles): they give no
+    /// gain, and neither does a frontier-B cell whose unknown neighbours are all hopeless.
+    UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target = nullptr,
+                 const std::vector<std::uint8_t>* hopeless = nullptr);
     /// Whether the UAV may fly over cell i.
     bool flyable(const BeliefMap& belief, int i) const;
     /// Weight of one cell in Eq. UAV_info_gain.

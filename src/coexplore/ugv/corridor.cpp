@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace coex {
 
@@ -19,8 +20,8 @@ bool strip_free(const GridGeometry& g, const std::function<bool(int)>& free, int
     return true;
 }
 
-CellBox grow(const GridGeometry& g, const std::function<bool(int)>& free, Cell seed, int limit) {
-    CellBox b{seed.x, seed.y, seed.x, seed.y};
+// Grows the box b (all free) side by side while the new strip is free, up to limit cells from seed.
+CellBox grow_box(const GridGeometry& g, const std::function<bool(int)>& free, CellBox b, Cell seed, int limit) {
     bool grew = true;
     while (grew) {
         grew = false;
@@ -30,6 +31,10 @@ CellBox grow(const GridGeometry& g, const std::function<bool(int)>& free, Cell s
         if (seed.y - b.y0 < limit && strip_free(g, free, b.x0, b.y0 - 1, b.x1, b.y0 - 1)) --b.y0, grew = true;
     }
     return b;
+}
+
+CellBox grow(const GridGeometry& g, const std::function<bool(int)>& free, Cell seed, int limit) {
+    return grow_box(g, free, CellBox{seed.x, seed.y, seed.x, seed.y}, seed, limit);
 }
 
 Box to_metric(const GridGeometry& g, const CellBox& b) {
@@ -58,14 +63,39 @@ std::vector<Box> build_corridor(const GridGeometry& g, const std::function<bool(
         if (!g.contains(c) || !free(g.index(c))) return {};
     }
     const int limit = std::max(1, static_cast<int>(std::lround(params.max_half_size_m / g.resolution_m)));
+    // Boxes are grown and tested in cells: a box always holds the cell of its seed, so every
+    // round advances past at least one sample and the loop ends.
+    auto holds = [&](const CellBox& b, std::size_t k) {
+        const Cell c = g.cell_at(samples[k]);
+        return c.x >= b.x0 && c.x <= b.x1 && c.y >= b.y0 && c.y <= b.y1;
+    };
     std::size_t k = 0;
     while (k < samples.size()) {
         // Seed at the last sample inside the previous box, so that consecutive boxes overlap.
-        const std::size_t seed_index = boxes.empty() ? k : k - 1;
-        Box box = to_metric(g, grow(g, free, g.cell_at(samples[seed_index]), limit));
-        if (!box.contains(samples[k], -1e-9)) box = to_metric(g, grow(g, free, g.cell_at(samples[k]), limit));
-        boxes.push_back(box);
-        while (k < samples.size() && box.contains(samples[k], -1e-9)) ++k;
+        CellBox cb = grow(g, free, g.cell_at(samples[boxes.empty() ? k : k - 1]), limit);
+        if (!holds(cb, k)) {
+            // Grow from the cell of the last sample inside towards the next one, one axis at a
+            // time (x then y, or y then x), so that the new box still shares that cell with the
+            // previous box; else from the next sample alone.
+            const Cell a = g.cell_at(samples[k - 1]), b = g.cell_at(samples[k]);
+            auto extend = [&](CellBox box, bool x_first) -> std::optional<CellBox> {
+                for (int pass = 0; pass < 2; ++pass) {
+                    const bool along_x = (pass == 0) == x_first;
+                    CellBox next = box;
+                    if (along_x) next.x0 = std::min(next.x0, b.x), next.x1 = std::max(next.x1, b.x);
+                    else next.y0 = std::min(next.y0, b.y), next.y1 = std::max(next.y1, b.y);
+                    if (!strip_free(g, free, next.x0, next.y0, next.x1, next.y1)) return std::nullopt;
+                    box = next;
+                }
+                return box;
+            };
+            const CellBox start{a.x, a.y, a.x, a.y};
+            std::optional<CellBox> pair = extend(start, true);
+            if (!pair) pair = extend(start, false);
+            cb = pair ? grow_box(g, free, *pair, b, limit) : grow(g, free, b, limit);
+        }
+        boxes.push_back(to_metric(g, cb));
+        while (k < samples.size() && holds(cb, k)) ++k;
     }
     return boxes;
 }

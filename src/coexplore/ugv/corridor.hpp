@@ -2,6 +2,7 @@
 // Safe flight corridor for the ground vehicle (as in Btraj, Gao et al. ICRA 2018): a chain of
 // axis-aligned boxes of free configuration space grown around points of the path, each box
 // overlapping the next.
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -15,6 +16,12 @@ struct Box {
         return p.x >= xmin - eps && p.x <= xmax + eps && p.y >= ymin - eps && p.y <= ymax + eps;
     }
     bool overlaps(const Box& o) const { return xmin < o.xmax && o.xmin < xmax && ymin < o.ymax && o.ymin < ymax; }
+    /// The closed boxes share at least a segment of positive length (an overlap or a common
+    /// face): a path can pass from one to the other.
+    bool connects(const Box& o) const {
+        const double wx = std::min(xmax, o.xmax) - std::max(xmin, o.xmin), wy = std::min(ymax, o.ymax) - std::max(ymin, o.ymin);
+        return wx >= 0 && wy >= 0 && (wx > 0 || wy > 0);
+    }
 };
 
 struct CorridorParams {

@@ -131,17 +131,27 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
         value = best_value;
         cells.push_back(current);
     }
-    for (int i : cells) plan.descent_path.push_back(g_.center(i));
-    plan.descent_path.front() = ugv;
     if (!is_target(current)) {
+        for (int i : cells) plan.descent_path.push_back(g_.center(i));
+        plan.descent_path.front() = ugv;
         plan.failure = value <= params_.field.zero_floor ? "no reachable frontier (field is zero around the UGV)"
                                                          : "gradient descent stalled before a frontier";
         plan.stats.ms_path = ms_since(t0);
         return plan;
     }
+    UgvPlan along = plan_along(cells, ugv);
+    along.target_line = frontiers.line_of(current);
+    along.stats.ms_path = ms_since(t0) - along.stats.ms_corridor;
+    return along;
+}
+
+UgvPlan UgvPlanner::plan_along(const std::vector<int>& cells, Vec2 ugv) const {
+    UgvPlan plan;
+    require(!cells.empty(), "UgvPlanner::plan_along: empty cell path");
+    for (int i : cells) plan.descent_path.push_back(g_.center(i));
+    plan.descent_path.front() = ugv;
     plan.reached_frontier = true;
-    plan.target = g_.center(current);
-    plan.target_line = frontiers.line_of(current);
+    plan.target = g_.center(cells.back());
     // Shortcut: from each kept point jump to the farthest later point in line of sight through
     // traversable cells.
     auto visible = [&](Vec2 a, Vec2 b) { return segment_clear(g_, a, b, [this](int k) { return traversable(k); }); };
@@ -156,7 +166,6 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
     }
     for (std::size_t k = 1; k < plan.path.size(); ++k)
         plan.path_length_m += std::hypot(plan.path[k].x - plan.path[k - 1].x, plan.path[k].y - plan.path[k - 1].y);
-    plan.stats.ms_path = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
     plan.corridor = build_corridor(g_, [this](int k) { return traversable(k); }, plan.path, params_.corridor);
     plan.stats.ms_corridor = ms_since(t1);

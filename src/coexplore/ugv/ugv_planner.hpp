@@ -55,9 +55,13 @@ public:
 
     /// Descent, shortcut and corridor on the current field (no solve).
     UgvPlan extract_plan(const FrontierMap& frontiers, Vec2 ugv) const;
+    /// Shortcut and corridor along a given chain of cells (the UGV's cell first): used by the
+    /// descent and by other target selectors (the nearest-frontier baseline).
+    UgvPlan plan_along(const std::vector<int>& cells, Vec2 ugv) const;
+    /// Brings the configuration space up to date with the belief map (incremental).
+    void update_configuration_space(const BeliefMap& belief);
 
 private:
-    void update_configuration_space(const BeliefMap& belief);
 
     UgvPlannerParams params_;
     GridGeometry g_;

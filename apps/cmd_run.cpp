@@ -1,0 +1,63 @@
+// coexplore run (--env NAME [--seed N] | --map FILE [map options]) [--mode collab|ugv|uav]
+//               [--planner paper|nearest] [--config FILE] [--time-limit S] --out DIR
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "coexplore/report/run_report.hpp"
+#include "coexplore/sim/simulator.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex::cli {
+
+SimConfig load_config_option(const std::string& path) {
+    return path.empty() ? SimConfig{} : load_sim_config(path);
+}
+
+void register_run(CLI::App& app) {
+    struct Opts {
+        SceneOptions scene;
+        std::string mode = "collab", planner = "paper", config, out;
+        double time_limit = 0;
+    };
+    auto o = std::make_shared<Opts>();
+    auto* cmd = app.add_subcommand("run", "simulate an exploration: UGV alone, UAV alone or the team");
+    add_scene_options(cmd, o->scene, false);
+    cmd->add_option("--mode", o->mode, "collab, ugv or uav")->capture_default_str();
+    cmd->add_option("--planner", o->planner, "paper or nearest (frontier baseline)")->capture_default_str();
+    cmd->add_option("--config", o->config, "YAML parameters (default: the paper's, see configs/paper.yaml)");
+    cmd->add_option("--time-limit", o->time_limit, "simulated seconds at most (overrides sim.time_limit_s)");
+    cmd->add_option("--out", o->out, "output folder")->required();
+    cmd->callback([o] {
+        const TeamMode mode = parse_team_mode(o->mode);
+        const PlannerKind planner = parse_planner_kind(o->planner);
+        SimConfig config = load_config_option(o->config);
+        if (o->time_limit != 0) {
+            if (!(o->time_limit > 0)) throw InputError("--time-limit", 0, "must be positive");
+            config.sim.time_limit_s = o->time_limit;
+        }
+        const Scene scene = load_scene(o->scene);
+        const World& world = *scene.world;
+        RunOptions options;
+        options.mode = mode;
+        options.planner = planner;
+        options.config = config.for_world(world.name());
+        validate(options.config, o->config.empty() ? "default configuration" : o->config);
+        if (isatty(STDERR_FILENO)) {
+            options.on_progress = [](double t, double progress) {
+                const int filled = static_cast<int>(progress * 40);
+                std::fprintf(stderr, "\r[%-40s] %5.1f %%  t = %6.1f s", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                             100 * progress, t);
+            };
+        }
+        const RunResult r = run_exploration(world, options);
+        if (options.on_progress) std::fprintf(stderr, "\n");
+        write_run_outputs(o->out, world, r, mode, planner, o->scene.env.empty() ? 0 : o->scene.seed);
+        std::cout << run_summary_json(r, mode, planner, o->scene.seed).dump() << "\n";
+    });
+}
+
+}  // namespace coex::cli

@@ -1,0 +1,29 @@
+# coexplore simulation parameters: the paper's set-up (Wang et al., ISER 2018, Sec. 6).
+# Units are SI; every key is optional (the values below are the defaults). Unknown keys are errors.
+sim:
+  time_step_s: 0.05        # fixed simulation step
+  sensor_rate_hz: 10       # laser and camera frame rate
+  time_limit_s: 900        # a run stops here at the latest
+  stop_progress: 1.0       # also stop once this fraction of the explorable area is observed
+ugv:
+  radius_m: 0.3
+  safety_margin_m: 0.15    # added to the radius for planning: the body never touches a cell
+  max_speed_mps: 1.0
+  max_accel_mps2: 1.0
+  laser_range_m: 6.0
+  laser_resolution_deg: 0.5
+  replan_period_s: 2.0     # regular replanning; also on arrival, lost target, unsafe trajectory
+uav:
+  altitude_m: 2.0
+  max_speed_mps: 1.4
+  max_accel_mps2: 2.0
+  fov_x_deg: 60
+  fov_y_deg: 60
+  replan_period_s: 1.0
+  primitive_duration_s: 1.0  # tau of one motion primitive (tree of depth 2: a 2 s horizon)
+  accel_weight: 0.05       # R = r I in Eq. cost (the paper gives no value)
+  time_weight: 1.0         # rho in Eq. cost
+  ugv_claim_radius_m: 3.0  # frontier-A cells this close to the UGV's target are left to the UGV
+outdoor:                   # the outdoor site of Sec. 6.1
+  ugv_max_speed_mps: 0.5
+  camera_footprint_m: 2.0

@@ -1,0 +1,91 @@
+#include "coexplore/report/run_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "coexplore/report/map_render.hpp"
+#include "coexplore/util/atomic_file.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+nlohmann::json timing_stats(const std::vector<double>& ms) {
+    if (ms.empty()) return {{"mean", nullptr}, {"median", nullptr}, {"p95", nullptr}, {"max", nullptr}, {"count", 0}};
+    std::vector<double> v = ms;
+    std::sort(v.begin(), v.end());
+    double sum = 0;
+    for (double x : v) sum += x;
+    auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1) + 0.5)))]; };
+    return {{"mean", sum / static_cast<double>(v.size())}, {"median", at(0.5)}, {"p95", at(0.95)}, {"max", v.back()}, {"count", v.size()}};
+}
+
+nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind planner, std::uint64_t seed) {
+    nlohmann::json collisions = nlohmann::json::array();
+    for (const Collision& c : r.collisions) collisions.push_back({{"t_s", c.t_s}, {"vehicle", c.vehicle}, {"position", {c.position.x, c.position.y}}});
+    nlohmann::json planning = nlohmann::json::object(), length = nlohmann::json::object(), events = nlohmann::json::object();
+    for (const auto& [name, log] : {std::pair<const char*, const VehicleLog*>{"ugv", &r.ugv}, {"uav", &r.uav}}) {
+        if (!log->active) continue;
+        planning[name] = timing_stats(log->planning.ms);
+        length[name] = log->path_length_m;
+        events[name] = {{"replans", log->replans},
+                        {"plan_failures", log->plan_failures},
+                        {"emergency_stops", log->emergency_stops},
+                        {"failure_reasons", log->failure_reasons}};
+    }
+    return {{"mode", to_string(mode)},
+            {"planner", to_string(planner)},
+            {"world", r.world},
+            {"seed", seed},
+            {"t95_s", r.t95_s ? nlohmann::json(*r.t95_s) : nlohmann::json()},
+            {"final_progress", r.final_progress},
+            {"sim_time_s", r.sim_time_s},
+            {"end_reason", r.end_reason},
+            {"collisions", r.collisions.size()},
+            {"collision_events", collisions},
+            {"planning_ms", planning},
+            {"path_length_m", length},
+            {"planner_events", events},
+            {"field_iterations_mean", r.field_iterations_mean}};
+}
+
+void draw_trajectories(const World& world, const RunResult& r, const std::string& png, const std::string& title) {
+    const GridGeometry& g = world.geometry();
+    Canvas canvas(g, default_pixels_per_cell(g), 30);
+    for (int i = 0; i < g.size(); ++i)
+        if (r.final_belief.state(i) == CellState::Unknown) canvas.cell(i, {0.85, 0.85, 0.88});
+    paint_world(canvas, world, 0.25);
+    paint_belief(canvas, r.final_belief);
+    if (r.ugv.active) canvas.polyline(r.ugv.track, colours::kUgv, 2.5);
+    if (r.uav.active) canvas.polyline(r.uav.track, colours::kUav, 2.0, 0.85);
+    canvas.circle(world.start(), 0.25, {0, 0, 0}, 1.0, true);
+    canvas.text(30, 20, title, 15);
+    canvas.write_png(png);
+}
+
+void write_run_outputs(const std::string& dir, const World& world, const RunResult& r, TeamMode mode, PlannerKind planner,
+                       std::uint64_t seed) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(dir, 0, "cannot create the output folder: " + ec.message());
+    write_file_atomically(dir + "/summary.json", run_summary_json(r, mode, planner, seed).dump(2) + "\n");
+    std::ostringstream csv;
+    csv << "time_s,progress,progress_ugv,progress_uav\n";
+    for (const ProgressSample& p : r.progress) csv << p.t_s << "," << p.total << "," << p.ugv << "," << p.uav << "\n";
+    write_file_atomically(dir + "/progress.csv", csv.str());
+    std::ostringstream title;
+    title.precision(4);
+    title << r.world << " " << to_string(mode) << " (" << to_string(planner) << "): T95 = ";
+    if (r.t95_s) title << *r.t95_s << " s"; else title << "not reached";
+    title << ", UGV blue, UAV red";
+    draw_trajectories(world, r, dir + "/trajectories.png", title.str());
+    const GridGeometry& g = world.geometry();
+    Canvas canvas(g, default_pixels_per_cell(g));
+    for (int i = 0; i < g.size(); ++i)
+        if (r.final_belief.state(i) == CellState::Unknown) canvas.cell(i, {0.85, 0.85, 0.88});
+    paint_belief(canvas, r.final_belief);
+    canvas.write_png(dir + "/final_map.png");
+}
+
+}  // namespace coex

@@ -1,0 +1,51 @@
+#pragma once
+// Parameters of a simulated exploration, loaded from YAML (configs/paper.yaml holds the
+// paper's values, which are also the defaults) and validated: unknown keys and bad values are
+// errors naming the file, the line and the key.
+#include <string>
+
+namespace coex {
+
+struct SimConfig {
+    struct Sim {
+        double time_step_s = 0.05;
+        double sensor_rate_hz = 10.0;
+        double time_limit_s = 900.0;
+        double stop_progress = 1.0;
+    } sim;
+    struct Ugv {
+        double radius_m = 0.3;
+        double safety_margin_m = 0.15;
+        double max_speed_mps = 1.0;
+        double max_accel_mps2 = 1.0;
+        double laser_range_m = 6.0;
+        double laser_resolution_deg = 0.5;
+        double replan_period_s = 2.0;
+    } ugv;
+    struct Uav {
+        double altitude_m = 2.0;
+        double max_speed_mps = 1.4;
+        double max_accel_mps2 = 2.0;
+        double fov_x_deg = 60.0;
+        double fov_y_deg = 60.0;
+        double replan_period_s = 1.0;
+        double primitive_duration_s = 1.0;
+        double accel_weight = 0.05;  ///< R = r I of Eq. cost
+        double time_weight = 1.0;    ///< rho of Eq. cost
+        double ugv_claim_radius_m = 3.0;
+    } uav;
+    struct Outdoor {
+        double ugv_max_speed_mps = 0.5;
+        double camera_footprint_m = 2.0;
+    } outdoor;
+
+    /// The configuration for a world: the outdoor site gets its slower UGV and smaller footprint.
+    SimConfig for_world(const std::string& world_name) const;
+};
+
+/// Reads and validates a YAML file; throws InputError "FILE:LINE: key 'a.b': ...".
+SimConfig load_sim_config(const std::string& path);
+/// Throws InputError naming the first invalid key (source names the origin in the message).
+void validate(const SimConfig& c, const std::string& source);
+
+}  // namespace coex

@@ -1,0 +1,409 @@
+#include "coexplore/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "coexplore/frontier/frontier_map.hpp"
+#include "coexplore/map/inflation.hpp"
+#include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/sim/nearest_frontier.hpp"
+#include "coexplore/traj/bernstein_trajectory.hpp"
+#include "coexplore/traj/minimum_jerk.hpp"
+#include "coexplore/uav/uav_planner.hpp"
+#include "coexplore/ugv/ugv_planner.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+TeamMode parse_team_mode(const std::string& s) {
+    if (s == "collab") return TeamMode::Collab;
+    if (s == "ugv") return TeamMode::UgvOnly;
+    if (s == "uav") return TeamMode::UavOnly;
+    throw InputError("--mode", 0, "expected collab, ugv or uav, got '" + s + "'");
+}
+
+PlannerKind parse_planner_kind(const std::string& s) {
+    if (s == "paper") return PlannerKind::Paper;
+    if (s == "nearest") return PlannerKind::Nearest;
+    throw InputError("--planner", 0, "expected paper or nearest, got '" + s + "'");
+}
+
+const char* to_string(TeamMode m) { return m == TeamMode::Collab ? "collab" : (m == TeamMode::UgvOnly ? "ugv" : "uav"); }
+const char* to_string(PlannerKind p) { return p == PlannerKind::Paper ? "paper" : "nearest"; }
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A vehicle moving along its current trajectory; at rest where it has none.
+struct MovingVehicle {
+    Vec2 p{}, v{}, a{};
+    PiecewisePolynomial trajectory;
+    bool moving = false;
+    double trajectory_start_s = 0;
+    double last_plan_s = -1e9;
+    double next_attempt_s = 0;  // after a failed plan, wait before the next try
+    Vec2 target{};
+    bool global_target = false;  // UAV: heading to a target of the global selector
+
+    void follow(PiecewisePolynomial t, double now) {
+        trajectory = std::move(t);
+        trajectory_start_s = now;
+        moving = true;
+    }
+    void advance(double now) {
+        if (!moving) return;
+        const double s = now - trajectory_start_s;
+        if (s >= trajectory.duration()) {
+            p = trajectory.evaluate(trajectory.duration());
+            v = a = {};
+            moving = false;
+            return;
+        }
+        p = trajectory.evaluate(s);
+        v = trajectory.evaluate(s, 1);
+        a = trajectory.evaluate(s, 2);
+    }
+    void stop() {
+        moving = false;
+        v = a = {};
+    }
+    double remaining_s(double now) const { return moving ? trajectory.duration() - (now - trajectory_start_s) : 0.0; }
+};
+
+// The body disk of radius r against the obstacle cells of the ground truth (and the border).
+bool ugv_collides(const World& w, Vec2 p, double r) {
+    const GridGeometry& g = w.geometry();
+    if (p.x - r < g.origin_x_m || p.y - r < g.origin_y_m || p.x + r > g.origin_x_m + g.width_m() || p.y + r > g.origin_y_m + g.height_m())
+        return true;
+    const Cell lo = g.cell_at({p.x - r, p.y - r}), hi = g.cell_at({p.x + r, p.y + r});
+    for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
+        for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x) {
+            const int i = g.index(x, y);
+            if (w.is_free(i)) continue;
+            const double x0 = g.origin_x_m + x * g.resolution_m, y0 = g.origin_y_m + y * g.resolution_m;
+            const double dx = std::max({x0 - p.x, 0.0, p.x - (x0 + g.resolution_m)});
+            const double dy = std::max({y0 - p.y, 0.0, p.y - (y0 + g.resolution_m)});
+            if (dx * dx + dy * dy < r * r - 1e-12) return true;
+        }
+    return false;
+}
+
+bool uav_collides(const World& w, Vec2 p, double altitude) {
+    const GridGeometry& g = w.geometry();
+    const Cell c = g.cell_at(p);
+    if (!g.contains(c)) return true;
+    const int i = g.index(c);
+    return w.is_obstacle(i) && w.height_m(i) >= altitude;
+}
+
+class Exploration {
+public:
+    Exploration(const World& world, const RunOptions& o)
+        : world_(world),
+          o_(o),
+          c_(o.config),
+          belief_(BeliefMap::for_world(world)),
+          laser_(LaserParams{c_.ugv.laser_range_m, c_.ugv.laser_resolution_deg}),
+          camera_(CameraParams{c_.uav.altitude_m, c_.uav.fov_x_deg, c_.uav.fov_y_deg}),
+          ugv_planner_(ugv_params()),
+          uav_planner_(uav_params()),
+          counted_(static_cast<std::size_t>(world.geometry().size()), 0),
+          camera_misses_(static_cast<std::size_t>(world.geometry().size()), 0),
+          hopeless_(static_cast<std::size_t>(world.geometry().size()), 0) {
+        validate(c_, "configuration");
+        explorable_ = world.explorable_count();
+        result_.world = world.name();
+        result_.ugv.active = o.mode != TeamMode::UavOnly;
+        result_.uav.active = o.mode != TeamMode::UgvOnly;
+        ugv_.p = uav_.p = world.start();
+        if (result_.ugv.active && ugv_collides(world, ugv_.p, c_.ugv.radius_m))
+            throw InputError("world", 0, "the start position collides with an obstacle for the UGV");
+        frontiers_.recompute(belief_);
+    }
+
+    RunResult run() {
+        const double dt = c_.sim.time_step_s;
+        const int sensor_every = std::max(1, static_cast<int>(std::lround(1.0 / (c_.sim.sensor_rate_hz * dt))));
+        const int track_every = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
+        int step = 0;
+        double t = 0;
+        bool ugv_in_contact = false, uav_in_contact = false;
+        for (;; ++step) {
+            t = step * dt;
+            if (step % sensor_every == 0) {
+                sense(t);
+                const double progress = known_ / explorable_;
+                if (o_.on_progress) o_.on_progress(t, progress);
+                if (!result_.t95_s && progress >= 0.95) result_.t95_s = t;
+                if (progress >= c_.sim.stop_progress - 1e-12) {
+                    result_.end_reason = "stop_progress reached";
+                    break;
+                }
+                if (frontiers_.cells().empty()) {
+                    result_.end_reason = "no frontier left";
+                    break;
+                }
+                if (idle(ugv_, result_.ugv) && idle(uav_, result_.uav) && t > 1.0 && stalled_since_ >= 0 && t - stalled_since_ > 10.0) {
+                    result_.end_reason = "no frontier reachable by any vehicle";
+                    break;
+                }
+                if (result_.ugv.active) plan_ugv_if_needed(t);
+                if (result_.uav.active) plan_uav_if_needed(t);
+            }
+            if (t >= c_.sim.time_limit_s - 1e-9) {
+                result_.end_reason = "time limit";
+                break;
+            }
+            // Advance to the next step and check it against the ground truth.
+            const double next = (step + 1) * dt;
+            for (auto [vehicle, log, is_ugv] : {std::tuple{&ugv_, &result_.ugv, true}, std::tuple{&uav_, &result_.uav, false}}) {
+                if (!log->active) continue;
+                const Vec2 before = vehicle->p;
+                vehicle->advance(next);
+                log->path_length_m += std::hypot(vehicle->p.x - before.x, vehicle->p.y - before.y);
+                const bool contact = is_ugv ? ugv_collides(world_, vehicle->p, c_.ugv.radius_m) : uav_collides(world_, vehicle->p, c_.uav.altitude_m);
+                bool& in_contact = is_ugv ? ugv_in_contact : uav_in_contact;
+                if (contact && !in_contact) result_.collisions.push_back({next, is_ugv ? "ugv" : "uav", vehicle->p});
+                in_contact = contact;
+                if ((step + 1) % track_every == 0) log->track.push_back(vehicle->p);
+            }
+        }
+        result_.sim_time_s = t;
+        result_.final_progress = known_ / explorable_;
+        result_.field_iterations_mean = field_solves_ ? field_iterations_ / field_solves_ : 0.0;
+        result_.final_belief = belief_;
+        return std::move(result_);
+    }
+
+private:
+    UgvPlannerParams ugv_params() const {
+        UgvPlannerParams p;
+        p.radius_m = c_.ugv.radius_m + c_.ugv.safety_margin_m;
+        return p;
+    }
+    UavPlannerParams uav_params() const {
+        UavPlannerParams p;
+        p.altitude_m = c_.uav.altitude_m;
+        p.max_speed_mps = c_.uav.max_speed_mps;
+        p.max_accel_mps2 = c_.uav.max_accel_mps2;
+        p.tau_s = c_.uav.primitive_duration_s;
+        p.r_accel = c_.uav.accel_weight;
+        p.rho = c_.uav.time_weight;
+        p.airspace_free = world_.airspace_free();
+        p.camera = CameraParams{c_.uav.altitude_m, c_.uav.fov_x_deg, c_.uav.fov_y_deg};
+        p.ugv_claim_radius_m = c_.uav.ugv_claim_radius_m;
+        return p;
+    }
+
+    static bool idle(const MovingVehicle& v, const VehicleLog& log) { return !log.active || !v.moving; }
+
+    void integrate(const Observation& obs, Observer who) {
+        const std::vector<int> changed = belief_.integrate(obs, who);
+        for (int i : changed) {
+            if (counted_[i] || !belief_.is_known(i)) continue;
+            counted_[i] = 1;
+            ++known_;
+            (belief_.first_observer(i) == Observer::Ugv ? known_ugv_ : known_uav_) += 1;
+        }
+        changed_.insert(changed_.end(), changed.begin(), changed.end());
+    }
+
+    void sense(double now) {
+        changed_.clear();
+        if (result_.ugv.active) integrate(laser_.scan(world_, ugv_.p), Observer::Ugv);
+        if (result_.uav.active) {
+            integrate(camera_.capture(world_, uav_.p), Observer::Uav);
+            // Unknown cells that stayed unknown under the camera's flat footprint were occluded.
+            camera_.footprint_cells(belief_.geometry(), uav_.p, footprint_);
+            for (int i : footprint_)
+                if (belief_.state(i) == CellState::Unknown && ++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
+        }
+        frontiers_.update(belief_, changed_);
+        if (result_.ugv.active) ugv_planner_.update_configuration_space(belief_);
+        result_.progress.push_back({now, known_ / explorable_, known_ugv_ / explorable_, known_uav_ / explorable_});
+        const bool both_idle = idle(ugv_, result_.ugv) && idle(uav_, result_.uav);
+        if (!both_idle) stalled_since_ = -1;
+        else if (stalled_since_ < 0) stalled_since_ = now;
+    }
+
+    // --- UGV ---------------------------------------------------------------------------------
+    bool ugv_trajectory_safe(double now) const {
+        if (!ugv_.moving) return true;
+        const GridGeometry& g = belief_.geometry();
+        for (double s = now - ugv_.trajectory_start_s; s < ugv_.trajectory.duration(); s += 0.1) {
+            const Cell c = g.cell_at(ugv_.trajectory.evaluate(s));
+            if (!g.contains(c) || !ugv_planner_.traversable(g.index(c))) return false;
+        }
+        return true;
+    }
+
+    void plan_ugv_if_needed(double now) {
+        const GridGeometry& g = belief_.geometry();
+        const bool target_lost = ugv_.moving && frontiers_.type(g.index(g.cell_at(ugv_.target))) != FrontierType::A;
+        const bool unsafe = !ugv_trajectory_safe(now);
+        const bool periodic = now - ugv_.last_plan_s >= c_.ugv.replan_period_s;
+        if (!(unsafe || target_lost || !ugv_.moving || periodic)) return;
+        if (!ugv_.moving && now < ugv_.next_attempt_s) return;
+        const auto t0 = std::chrono::steady_clock::now();
+        UgvPlan plan;
+        if (o_.planner == PlannerKind::Paper) {
+            plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p);
+            field_iterations_ += plan.stats.field.iterations;
+            ++field_solves_;
+        } else {
+            const Cell start = g.cell_at(ugv_.p);
+            const std::vector<int> cells = nearest_frontier_path(
+                g, g.index(start), [&](int i) { return ugv_planner_.traversable(i); },
+                [&](int i) { return frontiers_.type(i) == FrontierType::A && ugv_planner_.traversable(i); });
+            if (cells.empty()) plan.failure = "no reachable frontier";
+            else plan = ugv_planner_.plan_along(cells, ugv_.p);
+        }
+        ugv_.last_plan_s = now;
+        std::optional<PiecewisePolynomial> trajectory;
+        std::string failure = plan.failure;
+        if (plan.reached_frontier && plan.corridor.empty()) failure = "no corridor along the path";
+        if (plan.reached_frontier && !plan.corridor.empty()) {
+            BernsteinParams bp;
+            bp.max_speed_mps = c_.ugv.max_speed_mps;
+            bp.max_accel_mps2 = c_.ugv.max_accel_mps2;
+            const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv_.p, ugv_.v, ugv_.a, plan.path.back(), bp);
+            if (r.ok) trajectory = r.trajectory;
+            if (!r.ok) failure = "trajectory: " + r.failure.substr(0, r.failure.find(" for every") == std::string::npos ? r.failure.size() : r.failure.find(" for every"));
+        }
+        result_.ugv.planning.ms.push_back(ms_since(t0));
+        ++result_.ugv.replans;
+        if (!trajectory) {
+            ++result_.ugv.failure_reasons[failure];
+            ++result_.ugv.plan_failures;
+            ugv_.next_attempt_s = now + 1.0;
+            if (unsafe || target_lost) {
+                if (ugv_.moving) ++result_.ugv.emergency_stops;
+                ugv_.stop();
+            }
+            return;
+        }
+        // Consistency: a periodic replan that only changes the target is accepted when the new
+        // trajectory is clearly shorter than what remains of the current one.
+        if (ugv_.moving && !unsafe && !target_lost && std::hypot(plan.target.x - ugv_.target.x, plan.target.y - ugv_.target.y) > 0.5 &&
+            trajectory->duration() > 0.8 * ugv_.remaining_s(now))
+            return;
+        ugv_.target = plan.target;
+        ugv_.follow(*trajectory, now);
+    }
+
+    // --- UAV ---------------------------------------------------------------------------------
+    void plan_uav_if_needed(double now) {
+        const bool periodic = now - uav_.last_plan_s >= c_.uav.replan_period_s;
+        if (uav_.moving && !(periodic && !uav_.global_target)) return;
+        if (!uav_.moving && now < uav_.next_attempt_s) return;
+        const GridGeometry& g = belief_.geometry();
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<Vec2> waypoints;
+        std::vector<double> durations;  // the primitive path's own timing, when it has one
+        bool global = false;
+        if (o_.planner == PlannerKind::Paper) {
+            const Vec2* claim = (result_.ugv.active && ugv_.moving) ? &ugv_.target : nullptr;
+            const UavPlan plan = uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_);
+            for (const TimedWaypoint& w : plan.path) waypoints.push_back(w.p);
+            global = plan.selector == "global";
+            if (!global && plan.best >= 0) {
+                for (std::size_t k = 1; k < plan.path.size(); ++k) durations.push_back(plan.path[k].t - plan.path[k - 1].t);
+                // The primitive ends moving; the trajectory must end at rest. A braking segment
+                // beyond its end (at half the acceleration limit) keeps the primitive's speed
+                // profile; replanning every period means the braking is rarely flown.
+                const Vec2 v_end = plan.tree[plan.best].end.v;
+                const double speed = std::hypot(v_end.x, v_end.y);
+                if (speed > 0.05) {
+                    const double brake = 0.5 * c_.uav.max_accel_mps2, d = speed * speed / (2 * brake);
+                    waypoints.push_back({waypoints.back().x + v_end.x / speed * d, waypoints.back().y + v_end.y / speed * d});
+                    durations.push_back(2 * d / speed);
+                }
+            }
+        } else {
+            const std::vector<int> cells = nearest_frontier_path(
+                g, g.index(g.cell_at(uav_.p)), [&](int i) { return uav_planner_.flyable(belief_, i); },
+                [&](int i) { return frontiers_.type(i) != FrontierType::None; });
+            for (int i : cells) waypoints.push_back(g.center(i));
+            if (!waypoints.empty()) waypoints.front() = uav_.p;
+            global = true;
+        }
+        // Keep one waypoint about every metre of a long grid route (min-jerk through every cell
+        // centre would be needlessly slow); the primitive path is kept as it is.
+        if (waypoints.size() > 12) {
+            std::vector<Vec2> thin{waypoints.front()};
+            double run = 0;
+            for (std::size_t k = 1; k + 1 < waypoints.size(); ++k) {
+                run += std::hypot(waypoints[k].x - waypoints[k - 1].x, waypoints[k].y - waypoints[k - 1].y);
+                if (run >= 1.0) {
+                    thin.push_back(waypoints[k]);
+                    run = 0;
+                }
+            }
+            thin.push_back(waypoints.back());
+            waypoints = thin;
+            durations.clear();
+        }
+        std::optional<PiecewisePolynomial> trajectory;
+        if (waypoints.size() >= 2) {
+            MinimumJerkParams mp;
+            mp.max_speed_mps = c_.uav.max_speed_mps;
+            mp.max_accel_mps2 = c_.uav.max_accel_mps2;
+            const MinimumJerkResult r = plan_minimum_jerk(waypoints, uav_.v, uav_.a, mp, durations);
+            if (r.ok && uav_trajectory_flyable(r.trajectory)) trajectory = r.trajectory;
+        }
+        uav_.last_plan_s = now;
+        result_.uav.planning.ms.push_back(ms_since(t0));
+        ++result_.uav.replans;
+        if (!trajectory) {
+            ++result_.uav.failure_reasons[waypoints.size() < 2 ? "no target" : "trajectory not feasible or not flyable"];
+            ++result_.uav.plan_failures;
+            uav_.next_attempt_s = now + 1.0;
+            return;
+        }
+        uav_.global_target = global;
+        uav_.target = waypoints.back();
+        uav_.follow(*trajectory, now);
+    }
+
+    bool uav_trajectory_flyable(const PiecewisePolynomial& t) const {
+        const GridGeometry& g = belief_.geometry();
+        for (double s = 0; s <= t.duration(); s += 0.05) {
+            const Cell c = g.cell_at(t.evaluate(s));
+            if (!g.contains(c) || !uav_planner_.flyable(belief_, g.index(c))) return false;
+        }
+        return true;
+    }
+
+    const World& world_;
+    const RunOptions& o_;
+    SimConfig c_;
+    BeliefMap belief_;
+    FrontierMap frontiers_;
+    LaserScanner laser_;
+    DepthCamera camera_;
+    UgvPlanner ugv_planner_;
+    UavPlanner uav_planner_;
+    MovingVehicle ugv_, uav_;
+    std::vector<std::uint8_t> counted_;
+    std::vector<int> changed_;
+    static constexpr int kHopelessAfter = 5;  // camera frames over an unknown cell before giving up on it
+    std::vector<int> footprint_;
+    std::vector<std::uint16_t> camera_misses_;
+    std::vector<std::uint8_t> hopeless_;
+    double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
+    double field_iterations_ = 0, field_solves_ = 0;
+    double stalled_since_ = -1;
+    RunResult result_;
+};
+
+}  // namespace
+
+RunResult run_exploration(const World& world, const RunOptions& options) { return Exploration(world, options).run(); }
+
+}  // namespace coex
