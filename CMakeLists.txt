@@ -32,7 +32,8 @@ target_link_libraries(coexplore_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json
 file(GLOB COEX_APP_SOURCES CONFIGURE_DEPENDS apps/*.cpp)
 add_executable(coexplore ${COEX_APP_SOURCES})
 target_compile_options(coexplore PRIVATE ${COEX_WARNINGS})
-target_link_libraries(coexplore PRIVATE coexplore_core CLI11::CLI11)
+find_package(Threads REQUIRED)
+target_link_libraries(coexplore PRIVATE coexplore_core CLI11::CLI11 Threads::Threads)
 
 if(COEXPLORE_BUILD_TESTS)
   enable_testing()

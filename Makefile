@@ -19,9 +19,8 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 demo: build
-	@mkdir -p out/demo
-	./$(BUILD_DIR)/coexplore observe --env maze --seed 1 --ugv 1,1 --uav 1,1 --json out/demo/observe.json --png out/demo/observe.png
-	@echo "demo: wrote out/demo/observe.json and out/demo/observe.png"
+	./$(BUILD_DIR)/coexplore run --env maze --seed 1 --mode collab --config configs/paper.yaml --out out/demo
+	@echo "demo: wrote out/demo/summary.json, progress.csv, trajectories.png and final_map.png"
 
 bench: build
 	@for b in $(BUILD_DIR)/bench_*; do $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done

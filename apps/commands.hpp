@@ -13,5 +13,6 @@ void register_field_bench(CLI::App& app);
 void register_uav_plan(CLI::App& app);
 void register_traj(CLI::App& app);
 void register_run(CLI::App& app);
+void register_paper(CLI::App& app);
 
 }  // namespace coex::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     coex::cli::register_uav_plan(app);
     coex::cli::register_traj(app);
     coex::cli::register_run(app);
+    coex::cli::register_paper(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -151,3 +151,27 @@ TEST(Cli, TrajForCorridorAndWaypoints) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+TEST(Cli, RunWritesSummaryProgressAndPictures) {
+    test::TempDir dir;
+    const Result r = run_cli("run --env outdoor --mode collab --time-limit 20 --out " + dir.file("out"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
+    for (const char* key : {"mode", "world", "seed", "t95_s", "final_progress", "sim_time_s", "collisions", "planning_ms", "path_length_m",
+                            "field_iterations_mean"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["mode"], "collab");
+    EXPECT_EQ(j["collisions"], 0);
+    EXPECT_TRUE(j["planning_ms"]["ugv"].contains("median"));
+    for (const char* f : {"progress.csv", "trajectories.png", "final_map.png"}) EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("out/") + f)));
+    write_file_atomically(dir.file("bad.yaml"), "ugv:\n  max_speed_mps: -2\n");
+    const Result bad = run_cli("run --env maze --config " + dir.file("bad.yaml") + " --out " + dir.file("bad"));
+    EXPECT_EQ(bad.code, 3);
+    EXPECT_NE(bad.output.find("ugv.max_speed_mps"), std::string::npos) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad")));
+    EXPECT_EQ(run_cli("run --env maze --mode solo --out " + dir.file("x")).code, 3);
+}
+
+}  // namespace coex

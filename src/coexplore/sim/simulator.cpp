@@ -406,4 +406,6 @@ private:
 
 RunResult run_exploration(const World& world, const RunOptions& options) { return Exploration(world, options).run(); }
 
+bool ugv_body_collides(const World& world, Vec2 p, double radius_m) { return ugv_collides(world, p, radius_m); }
+
 }  // namespace coex

@@ -71,4 +71,8 @@ struct RunResult {
 
 RunResult run_exploration(const World& world, const RunOptions& options);
 
+/// Whether a round body of radius r at p overlaps an obstacle or outside cell of the ground
+/// truth, or leaves the map (the simulator's collision check for the UGV).
+bool ugv_body_collides(const World& world, Vec2 p, double radius_m);
+
 }  // namespace coex
