@@ -4,7 +4,8 @@ sim:
   time_step_s: 0.05        # fixed simulation step
   sensor_rate_hz: 10       # laser and camera frame rate
   time_limit_s: 900        # a run stops here at the latest
-  stop_progress: 1.0       # also stop once this fraction of the explorable area is observed
+  stop_progress: 0.99      # also stop once this fraction is observed (the last cells are mostly
+                           # ones no sensor resolves from a reachable pose; T95 is unaffected)
 ugv:
   radius_m: 0.3
   safety_margin_m: 0.15    # added to the radius for planning: the body never touches a cell

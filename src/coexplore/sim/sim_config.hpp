@@ -11,7 +11,7 @@ struct SimConfig {
         double time_step_s = 0.05;
         double sensor_rate_hz = 10.0;
         double time_limit_s = 900.0;
-        double stop_progress = 1.0;
+        double stop_progress = 0.99;
     } sim;
     struct Ugv {
         double radius_m = 0.3;

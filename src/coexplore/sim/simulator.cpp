@@ -49,6 +49,7 @@ struct MovingVehicle {
     double last_plan_s = -1e9;
     double next_attempt_s = 0;  // after a failed plan, wait before the next try
     Vec2 target{};
+    bool has_target = false;
     bool global_target = false;  // UAV: heading to a target of the global selector
 
     void follow(PiecewisePolynomial t, double now) {
@@ -115,7 +116,8 @@ public:
           uav_planner_(uav_params()),
           counted_(static_cast<std::size_t>(world.geometry().size()), 0),
           camera_misses_(static_cast<std::size_t>(world.geometry().size()), 0),
-          hopeless_(static_cast<std::size_t>(world.geometry().size()), 0) {
+          hopeless_(static_cast<std::size_t>(world.geometry().size()), 0),
+          ugv_ignored_(static_cast<std::size_t>(world.geometry().size()), 0) {
         validate(c_, "configuration");
         explorable_ = world.explorable_count();
         result_.world = world.name();
@@ -245,22 +247,33 @@ private:
 
     void plan_ugv_if_needed(double now) {
         const GridGeometry& g = belief_.geometry();
+        // Arrived, and the target is still a frontier: the laser cannot resolve it from where the
+        // UGV can stand. Give up on the frontier cells around it.
+        if (!ugv_.moving && ugv_.has_target && std::hypot(ugv_.p.x - ugv_.target.x, ugv_.p.y - ugv_.target.y) < 0.3 &&
+            frontiers_.type(g.index(g.cell_at(ugv_.target))) == FrontierType::A) {
+            for (int i : frontiers_.cells()) {
+                const Vec2 c = g.center(i);
+                if (std::hypot(c.x - ugv_.target.x, c.y - ugv_.target.y) <= 0.5) ugv_ignored_[i] = 1;
+            }
+            ugv_.has_target = false;
+        }
         const bool target_lost = ugv_.moving && frontiers_.type(g.index(g.cell_at(ugv_.target))) != FrontierType::A;
         const bool unsafe = !ugv_trajectory_safe(now);
         const bool periodic = now - ugv_.last_plan_s >= c_.ugv.replan_period_s;
         if (!(unsafe || target_lost || !ugv_.moving || periodic)) return;
         if (!ugv_.moving && now < ugv_.next_attempt_s) return;
+        if (!unsafe && now - ugv_.last_plan_s < kMinReplanInterval) return;
         const auto t0 = std::chrono::steady_clock::now();
         UgvPlan plan;
         if (o_.planner == PlannerKind::Paper) {
-            plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p);
+            plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, &ugv_ignored_);
             field_iterations_ += plan.stats.field.iterations;
             ++field_solves_;
         } else {
             const Cell start = g.cell_at(ugv_.p);
             const std::vector<int> cells = nearest_frontier_path(
                 g, g.index(start), [&](int i) { return ugv_planner_.traversable(i); },
-                [&](int i) { return frontiers_.type(i) == FrontierType::A && ugv_planner_.traversable(i); });
+                [&](int i) { return frontiers_.type(i) == FrontierType::A && !ugv_ignored_[i] && ugv_planner_.traversable(i); });
             if (cells.empty()) plan.failure = "no reachable frontier";
             else plan = ugv_planner_.plan_along(cells, ugv_.p);
         }
@@ -281,7 +294,7 @@ private:
         if (!trajectory) {
             ++result_.ugv.failure_reasons[failure];
             ++result_.ugv.plan_failures;
-            ugv_.next_attempt_s = now + 1.0;
+            ugv_.next_attempt_s = now + kRetryAfterFailure;
             if (unsafe || target_lost) {
                 if (ugv_.moving) ++result_.ugv.emergency_stops;
                 ugv_.stop();
@@ -294,6 +307,7 @@ private:
             trajectory->duration() > 0.8 * ugv_.remaining_s(now))
             return;
         ugv_.target = plan.target;
+        ugv_.has_target = true;
         ugv_.follow(*trajectory, now);
     }
 
@@ -363,7 +377,7 @@ private:
         if (!trajectory) {
             ++result_.uav.failure_reasons[waypoints.size() < 2 ? "no target" : "trajectory not feasible or not flyable"];
             ++result_.uav.plan_failures;
-            uav_.next_attempt_s = now + 1.0;
+            uav_.next_attempt_s = now + kRetryAfterFailure;
             return;
         }
         uav_.global_target = global;
@@ -392,10 +406,13 @@ private:
     MovingVehicle ugv_, uav_;
     std::vector<std::uint8_t> counted_;
     std::vector<int> changed_;
-    static constexpr int kHopelessAfter = 5;  // camera frames over an unknown cell before giving up on it
+    static constexpr int kHopelessAfter = 5;
+    static constexpr double kMinReplanInterval = 0.5;  // [s] between UGV replans unless unsafe
+    static constexpr double kRetryAfterFailure = 2.0;  // [s] before a vehicle at rest tries again  // camera frames over an unknown cell before giving up on it
     std::vector<int> footprint_;
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
+    std::vector<std::uint8_t> ugv_ignored_;
     double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
     double field_iterations_ = 0, field_solves_ = 0;
     double stalled_since_ = -1;

@@ -52,7 +52,7 @@ void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
     }
 }
 
-void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv) {
+void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
     update_configuration_space(belief);
     // Boundary conditions of the paper: occupied (and inflated) cells and the UGV 0, frontier-A
     // cells minus the length of their line (psi = +length), unknown cells outside the domain.
@@ -64,7 +64,7 @@ void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, 
         } else if (!traversable(i)) {
             kind_[i] = FieldCellKind::Fixed;
             fixed_[i] = 0.0;
-        } else if (frontiers.type(i) == FrontierType::A) {
+        } else if (frontiers.type(i) == FrontierType::A && !(ignored && (*ignored)[i])) {
             kind_[i] = FieldCellKind::Fixed;
             fixed_[i] = frontiers.lines()[frontiers.line_of(i)].length_m;
         } else {
@@ -80,9 +80,9 @@ void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, 
     field_.set_boundary(kind_, fixed_);
 }
 
-UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv) {
+UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
     const auto t0 = std::chrono::steady_clock::now();
-    prepare(belief, frontiers, ugv);
+    prepare(belief, frontiers, ugv, ignored);
     const double ms_setup = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
     const FieldSolveStats fs = field_.solve(params_.order);

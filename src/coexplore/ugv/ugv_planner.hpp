@@ -41,11 +41,13 @@ public:
 
     /// Plans from the UGV position over the belief map (frontiers computed by the caller from
     /// the same map). Keeps the field between calls: the next solve is a warm start.
-    UgvPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv);
+    /// ignored: optional per-cell flags of frontier-A cells the UGV has given up on (it reached
+    /// them and they stayed frontiers): they are ordinary domain cells, not boundary values.
+    UgvPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored = nullptr);
 
     /// Updates configuration space and boundary conditions without solving (field-bench uses
     /// it to solve the same update with both orders).
-    void prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv);
+    void prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored = nullptr);
     HarmonicField& field() { return field_; }
     const HarmonicField& field() const { return field_; }
     /// Whether a vehicle centre may be in cell i (free, known, not within the radius of an
