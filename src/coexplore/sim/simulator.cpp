@@ -1,6 +1,7 @@
 #include "coexplore/sim/simulator.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 
@@ -200,6 +201,7 @@ private:
         p.airspace_free = world_.airspace_free();
         p.camera = CameraParams{c_.uav.altitude_m, c_.uav.fov_x_deg, c_.uav.fov_y_deg};
         p.ugv_claim_radius_m = c_.uav.ugv_claim_radius_m;
+        p.claim_unknown = true;
         return p;
     }
 

@@ -162,6 +162,16 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             const double dx = c.x - ugv_target->x, dy = c.y - ugv_target->y;
             if (frontiers.type(i) == FrontierType::A && dx * dx + dy * dy <= r2) gain_[i] = 0.0;
         }
+        if (params_.claim_unknown) {
+            const Cell lo = g.cell_at({ugv_target->x - params_.ugv_claim_radius_m, ugv_target->y - params_.ugv_claim_radius_m});
+            const Cell hi = g.cell_at({ugv_target->x + params_.ugv_claim_radius_m, ugv_target->y + params_.ugv_claim_radius_m});
+            for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
+                for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x) {
+                    const Vec2 c = g.center(Cell{x, y});
+                    const double dx = c.x - ugv_target->x, dy = c.y - ugv_target->y;
+                    if (dx * dx + dy * dy <= r2 && belief.state(g.index(x, y)) == CellState::Unknown) gain_[g.index(x, y)] = 0.0;
+                }
+        }
     }
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
     std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {

@@ -27,6 +27,7 @@ struct UavPlannerParams {
     double rho = 1.0;              ///< time weight in Eq. cost
     int camera_samples = 2;        ///< camera poses sampled per primitive
     double ugv_claim_radius_m = 3.0;
+    bool claim_unknown = false;  ///< the claim also covers unknown cells (the UGV's laser will see them)
     CameraParams camera;
 };
 
