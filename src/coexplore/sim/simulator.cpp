@@ -1,7 +1,6 @@
 #include "coexplore/sim/simulator.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 
@@ -322,7 +321,7 @@ private:
         const auto t0 = std::chrono::steady_clock::now();
         std::vector<Vec2> waypoints;
         std::vector<double> durations;  // the primitive path's own timing, when it has one
-        bool global = false;
+        bool global = false, has_braking = false;
         if (o_.planner == PlannerKind::Paper) {
             const Vec2* claim = (result_.ugv.active && ugv_.moving) ? &ugv_.target : nullptr;
             const UavPlan plan = uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_);
@@ -339,6 +338,7 @@ private:
                     const double brake = 0.5 * c_.uav.max_accel_mps2, d = speed * speed / (2 * brake);
                     waypoints.push_back({waypoints.back().x + v_end.x / speed * d, waypoints.back().y + v_end.y / speed * d});
                     durations.push_back(2 * d / speed);
+                    has_braking = true;
                 }
             }
         } else {
@@ -364,6 +364,7 @@ private:
             thin.push_back(waypoints.back());
             waypoints = thin;
             durations.clear();
+            has_braking = false;
         }
         std::optional<PiecewisePolynomial> trajectory;
         if (waypoints.size() >= 2) {
@@ -372,6 +373,14 @@ private:
             mp.max_accel_mps2 = c_.uav.max_accel_mps2;
             const MinimumJerkResult r = plan_minimum_jerk(waypoints, uav_.v, uav_.a, mp, durations);
             if (r.ok && uav_trajectory_flyable(r.trajectory)) trajectory = r.trajectory;
+            // The braking segment may leave the map or the flyable cells: then stop at the
+            // primitive's end instead.
+            if (!trajectory && has_braking && waypoints.size() >= 3) {
+                waypoints.pop_back();
+                durations.pop_back();
+                const MinimumJerkResult s = plan_minimum_jerk(waypoints, uav_.v, uav_.a, mp, durations);
+                if (s.ok && uav_trajectory_flyable(s.trajectory)) trajectory = s.trajectory;
+            }
         }
         uav_.last_plan_s = now;
         result_.uav.planning.ms.push_back(ms_since(t0));
