@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "coexplore/util/yaml_file.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -54,14 +56,7 @@ SourceCell classify_grey(int grey, bool negate, double occupied_thresh, double f
 }
 
 SourceGrid load_ros_map(const std::string& yaml_path) {
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(yaml_path);
-    } catch (const YAML::BadFile&) {
-        throw InputError(yaml_path, 0, "no such file");
-    } catch (const YAML::Exception& e) {
-        throw InputError(yaml_path, e.mark.line + 1, "YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = load_yaml_file(yaml_path);
     if (!root.IsMap()) throw InputError(yaml_path, 1, "expected a YAML mapping of map_server keys");
 
     const std::string image_name = scalar<std::string>(required(root, "image", yaml_path), "image", yaml_path, "a file name");

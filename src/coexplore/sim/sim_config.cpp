@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "coexplore/util/yaml_file.hpp"
+
 #include <cmath>
 #include <map>
 
@@ -71,14 +73,7 @@ void validate(const SimConfig& config, const std::string& source) {
 }
 
 SimConfig load_sim_config(const std::string& path) {
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-        throw InputError(path, 0, "no such file");
-    } catch (const YAML::Exception& e) {
-        throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = load_yaml_file(path);
     SimConfig c;
     if (root.IsNull()) return c;
     if (!root.IsMap()) throw InputError(path, 1, "expected a mapping of sections (sim, ugv, uav, outdoor)");
