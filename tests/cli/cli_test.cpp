@@ -175,3 +175,17 @@ TEST(Cli, RunWritesSummaryProgressAndPictures) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+TEST(Cli, RunOnARosMapStartsWithRoomForTheUgv) {
+    test::TempDir dir;
+    const Result r = run_cli("run --map " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --mode collab --time-limit 15 --out " +
+                             dir.file("out"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
+    EXPECT_EQ(j["collisions"], 0);
+    EXPECT_GT(j["final_progress"].get<double>(), 0.1);
+}
+
+}  // namespace coex

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "coexplore/map/inflation.hpp"
 #include "coexplore/map/movingai_map.hpp"
 #include "coexplore/map/ros_map.hpp"
 #include "coexplore/util/error.hpp"
@@ -76,23 +77,41 @@ World world_from_source(const SourceGrid& source, const MapOptions& options) {
     world.set_name(grid.name);
     world.set_airspace_free(grid.airspace_free);
     const bool heights = !grid.height_m.empty();
-    bool start_set = false;
     for (int i = 0; i < grid.geometry.size(); ++i) {
         switch (grid.cells[i]) {
-            case SourceCell::Free:
-                world.set_free(i);
-                if (!start_set) {
-                    world.set_start(grid.geometry.center(i));
-                    start_set = true;
-                }
-                break;
+            case SourceCell::Free: world.set_free(i); break;
             case SourceCell::Occupied:
                 world.set_obstacle(i, heights ? grid.height_m[i] : options.obstacle_height_m);
                 break;
             case SourceCell::Unknown: world.set_outside(i); break;
         }
     }
+    world.set_start(default_start(world));
     return world;
+}
+
+Vec2 default_start(const World& world) {
+    // The first free cell (lowest y, then x) with kStartClearance of free space around it; the
+    // first free cell when no cell has that much room.
+    constexpr double kStartClearance = 0.5;  // [m] UGV radius 0.3 m + safety margin 0.15 m, rounded up
+    const GridGeometry& g = world.geometry();
+    const std::vector<Cell> disk = disk_offsets(kStartClearance, g.resolution_m);
+    int first_free = -1;
+    for (int i = 0; i < g.size(); ++i) {
+        if (!world.is_free(i)) continue;
+        if (first_free < 0) first_free = i;
+        const Cell c = g.cell_of_index(i);
+        bool clear = true;
+        for (const Cell& d : disk) {
+            const int nx = c.x + d.x, ny = c.y + d.y;
+            if (!g.contains(nx, ny) || !world.is_free(g.index(nx, ny))) {
+                clear = false;
+                break;
+            }
+        }
+        if (clear) return g.center(i);
+    }
+    return first_free >= 0 ? g.center(first_free) : world.start();
 }
 
 BeliefMap belief_from_source(const SourceGrid& source, const MapOptions& options) {

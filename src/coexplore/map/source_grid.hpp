@@ -37,6 +37,10 @@ SourceGrid load_source_grid(const std::string& path, const MapOptions& options);
 /// area; obstacles without a height get options.obstacle_height_m.
 World world_from_source(const SourceGrid& source, const MapOptions& options);
 
+/// Start for worlds from map files: the first free cell with 0.5 m of free space around it
+/// (room for the UGV and its safety margin), else the first free cell.
+Vec2 default_start(const World& world);
+
 /// Belief map at the planning resolution: free, occupied and unknown as the source says.
 BeliefMap belief_from_source(const SourceGrid& source, const MapOptions& options);
 
