@@ -38,6 +38,11 @@ void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const s
             psi_[i] = 0.0;
         }
         kind_[i] = k;
+        if (k == FieldCellKind::Solved) {
+            const Cell c = g_.cell_of_index(i);
+            require(c.x > 0 && c.y > 0 && c.x + 1 < g_.width && c.y + 1 < g_.height,
+                    "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+        }
     }
     // Cells new to the domain: the mean of their valued neighbours (a Jacobi step), a closer
     // start than zero where the field is tiny.
@@ -57,77 +62,75 @@ void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const s
     }
 }
 
-void HarmonicField::build_order(UpdateOrder order, std::vector<int>& out) const {
-    out.clear();
+void HarmonicField::build_order(UpdateOrder order) {
+    sweep_.clear();
     if (order == UpdateOrder::RowWise) {
         for (int i = 0; i < g_.size(); ++i)
-            if (kind_[i] == FieldCellKind::Solved) out.push_back(i);
+            if (kind_[i] == FieldCellKind::Solved) sweep_.push_back(i);
         return;
     }
     // Spreading order (paper Fig. 2e): breadth-first over the domain from the changed cells.
-    std::vector<std::uint8_t> seen(kind_.size(), 0);
+    // Solved cells are never on the grid border (checked in set_boundary), so i +- 1 and
+    // i +- width are always cells of the grid.
+    const int w = g_.width;
+    seen_.assign(kind_.size(), 0);
     auto visit = [&](int j) {
-        if (kind_[j] == FieldCellKind::Solved && !seen[j]) {
-            seen[j] = 1;
-            out.push_back(j);
+        if (kind_[j] == FieldCellKind::Solved && !seen_[j]) {
+            seen_[j] = 1;
+            sweep_.push_back(j);
         }
-    };
-    auto visit_neighbours = [&](int i) {
-        const Cell c = g_.cell_of_index(i);
-        for (int k = 0; k < 4; ++k)
-            if (g_.contains(c.x + kDx4[k], c.y + kDy4[k])) visit(g_.index(c.x + kDx4[k], c.y + kDy4[k]));
     };
     for (int s : seeds_) {
         visit(s);
-        visit_neighbours(s);
+        const Cell c = g_.cell_of_index(s);  // seeds may lie on the border
+        if (c.x + 1 < g_.width) visit(s + 1);
+        if (c.x > 0) visit(s - 1);
+        if (c.y + 1 < g_.height) visit(s + w);
+        if (c.y > 0) visit(s - w);
     }
-    for (std::size_t head = 0; head < out.size(); ++head) visit_neighbours(out[head]);
+    for (std::size_t head = 0; head < sweep_.size(); ++head) {
+        const int i = sweep_[head];
+        visit(i + 1);
+        visit(i - 1);
+        visit(i + w);
+        visit(i - w);
+    }
     // Domain cells not reached from a seed (components without change) keep their values.
 }
 
 FieldSolveStats HarmonicField::solve(UpdateOrder order) {
     FieldSolveStats stats;
     stats.seeds = static_cast<int>(seeds_.size());
-    std::vector<int> sweep;
-    build_order(order, sweep);
+    build_order(order);
     const int w = g_.width;
     const double omega = params_.omega, tol = params_.relative_tolerance, floor = params_.zero_floor;
+    double* psi = psi_.data();
+    std::uint8_t* dirty = dirty_.data();
     // Only cells next to a change are revisited: initially those in or beside the seeds.
     std::fill(dirty_.begin(), dirty_.end(), 0);
-    auto mark_neighbours = [&](int i) {
-        const Cell c = g_.cell_of_index(i);
-        if (c.x + 1 < g_.width) dirty_[i + 1] = 1;
-        if (c.x > 0) dirty_[i - 1] = 1;
-        if (c.y + 1 < g_.height) dirty_[i + w] = 1;
-        if (c.y > 0) dirty_[i - w] = 1;
-    };
     for (int s : seeds_) {
-        dirty_[s] = 1;
-        mark_neighbours(s);
+        dirty[s] = 1;
+        const Cell c = g_.cell_of_index(s);
+        if (c.x + 1 < g_.width) dirty[s + 1] = 1;
+        if (c.x > 0) dirty[s - 1] = 1;
+        if (c.y + 1 < g_.height) dirty[s + w] = 1;
+        if (c.y > 0) dirty[s - w] = 1;
     }
-    // Neighbour values outside the grid never occur: the border cells of any domain are Fixed
-    // or Outside, and Outside cells are never read (they are not 4-neighbours of Solved cells:
-    // a free cell beside an unknown one is a frontier, which is Fixed). Reading psi_ of an
-    // Outside cell gives 0 all the same.
+    // Outside cells are never 4-neighbours of Solved cells (a free cell beside an unknown one is
+    // a frontier, which is Fixed), and reading one would give 0 all the same.
     while (stats.iterations < params_.max_iterations) {
         bool any_change = false;
-        for (int i : sweep) {
-            if (!dirty_[i]) continue;
-            dirty_[i] = 0;
-            const Cell c = g_.cell_of_index(i);
-            const double right = c.x + 1 < g_.width ? psi_[i + 1] : 0.0;
-            const double left = c.x > 0 ? psi_[i - 1] : 0.0;
-            const double up = c.y + 1 < g_.height ? psi_[i + w] : 0.0;
-            const double down = c.y > 0 ? psi_[i - w] : 0.0;
-            const double old = psi_[i];
-            double value = (1.0 - omega) * old + 0.25 * omega * (right + left + up + down);  // Eq. SOR
+        for (const int i : sweep_) {
+            if (!dirty[i]) continue;
+            dirty[i] = 0;
+            const double old = psi[i];
+            double value = (1.0 - omega) * old + 0.25 * omega * (psi[i + 1] + psi[i - 1] + psi[i + w] + psi[i - w]);  // Eq. SOR
             if (value < floor) value = 0.0;  // over-relaxation may overshoot below zero near 0
-            psi_[i] = value;
+            psi[i] = value;
             ++stats.cell_updates;
             const double change = std::abs(value - old);
             if (change > tol * std::max(value, old) && change > 0.0) {
-                mark_neighbours(i);
-                dirty_[i] = 1;
+                dirty[i] = dirty[i + 1] = dirty[i - 1] = dirty[i + w] = dirty[i - w] = 1;
                 any_change = true;
             }
         }

@@ -65,7 +65,7 @@ public:
     const std::vector<double>& values() const { return psi_; }
 
 private:
-    void build_order(UpdateOrder order, std::vector<int>& out) const;
+    void build_order(UpdateOrder order);  // fills sweep_
 
     GridGeometry g_;
     FieldParams params_;
@@ -73,6 +73,9 @@ private:
     std::vector<double> psi_;
     std::vector<int> seeds_;
     std::vector<std::uint8_t> dirty_;
+    // Scratch kept between solves (allocation is not free on a small VM).
+    std::vector<int> sweep_;
+    std::vector<std::uint8_t> seen_;
 };
 
 }  // namespace coex

@@ -94,7 +94,12 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
         const double bl = axis == 0 ? boxes[k].xmin : boxes[k].ymin, bh = axis == 0 ? boxes[k].xmax : boxes[k].ymax;
         for (int i = 0; i < nc; ++i) add({{c(k, i), 1.0}}, bl, bh);
         for (int i = 0; i < n; ++i) {
-            const double lim = (k == 0 && i == 0) ? std::max(vmax, std::abs(v0)) : vmax;
+            // The first two velocity control points are v0 and v0 + a0 T0 / (n - 1): fixed by the
+            // start state, so a bound on them could only make the QP infeasible (a UGV at the
+            // speed limit that is still accelerating by a rounding error).
+            double lim = vmax;
+            if (k == 0 && i == 0) lim = std::max(vmax, std::abs(v0));
+            if (k == 0 && i == 1) lim = std::max(vmax, std::abs(v0 + a0 * T[0] / (n - 1)));
             add({{c(k, i + 1), n1 / T[k]}, {c(k, i), -n1 / T[k]}}, -lim, lim);
         }
         for (int i = 0; i + 1 < n; ++i) {
@@ -146,7 +151,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
     }
     points.push_back(goal);
     std::vector<double> T = trapezoidal_durations(points, prm.allocation_fraction * prm.max_speed_mps,
-                                                  prm.allocation_fraction * prm.max_accel_mps2);
+                                                  prm.allocation_fraction * prm.max_accel_mps2, prm.min_piece_duration_s);
     const Eigen::MatrixXd q_unit = bernstein_jerk_hessian(prm.degree);
     // Retries: at each stretch level (all durations x time_stretch^j) the first piece is also
     // tried at 1/2 and 1/4 of its duration: with the start velocity fixed, the first control

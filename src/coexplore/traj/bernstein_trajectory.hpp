@@ -26,6 +26,7 @@ struct BernsteinParams {
     double allocation_fraction = 0.6;  ///< trapezoidal profile at this fraction of the limits
     double time_stretch = 1.5;    ///< factor applied to all durations when the QP is infeasible
     int max_retries = 6;          ///< stretch levels; each also tries the first piece at 1/2 and 1/4
+    double min_piece_duration_s = 0.3;  ///< floor of the allocated durations
 };
 
 struct BernsteinResult {

@@ -69,10 +69,12 @@ std::vector<Box> build_corridor(const GridGeometry& g, const std::function<bool(
         const Cell c = g.cell_at(samples[k]);
         return c.x >= b.x0 && c.x <= b.x1 && c.y >= b.y0 && c.y <= b.y1;
     };
+    std::vector<CellBox> cells;
+    std::vector<std::size_t> first_held, last_held;  // samples each box was created to cover
     std::size_t k = 0;
     while (k < samples.size()) {
         // Seed at the last sample inside the previous box, so that consecutive boxes overlap.
-        CellBox cb = grow(g, free, g.cell_at(samples[boxes.empty() ? k : k - 1]), limit);
+        CellBox cb = grow(g, free, g.cell_at(samples[cells.empty() ? k : k - 1]), limit);
         if (!holds(cb, k)) {
             // Grow from the cell of the last sample inside towards the next one, one axis at a
             // time (x then y, or y then x), so that the new box still shares that cell with the
@@ -94,8 +96,41 @@ std::vector<Box> build_corridor(const GridGeometry& g, const std::function<bool(
             if (!pair) pair = extend(start, false);
             cb = pair ? grow_box(g, free, *pair, b, limit) : grow(g, free, b, limit);
         }
-        boxes.push_back(to_metric(g, cb));
+        cells.push_back(cb);
+        first_held.push_back(k);
         while (k < samples.size() && holds(cb, k)) ++k;
+        last_held.push_back(k - 1);
+    }
+    // Redundant boxes: around a corner the loop above makes several nearly equal boxes, each
+    // covering a few more samples; their overlaps are almost the same point, which gives the
+    // trajectory's time allocation near-zero pieces. Keep from each kept box the farthest later
+    // box that overlaps it (with area) such that every step between consecutive samples from
+    // the last one of the kept box to the first one of the later box lies in one of the two
+    // (both ends in the same box, which is convex), so that the path stays in the union.
+    std::vector<Box> metric;
+    for (const CellBox& cb : cells) metric.push_back(to_metric(g, cb));
+    auto overlap_area = [](const CellBox& a, const CellBox& b) {
+        return std::max(a.x0, b.x0) <= std::min(a.x1, b.x1) && std::max(a.y0, b.y0) <= std::min(a.y1, b.y1);
+    };
+    auto bridges = [&](std::size_t i, std::size_t j) {
+        for (std::size_t s = last_held[i]; s < first_held[j]; ++s) {
+            const bool in_i = metric[i].contains(samples[s]) && metric[i].contains(samples[s + 1]);
+            const bool in_j = metric[j].contains(samples[s]) && metric[j].contains(samples[s + 1]);
+            if (!in_i && !in_j) return false;
+        }
+        return true;
+    };
+    std::size_t i = 0;
+    boxes.push_back(metric[0]);
+    while (i + 1 < cells.size()) {
+        std::size_t next = i + 1;
+        for (std::size_t j = cells.size() - 1; params.prune_redundant && j > i + 1; --j)
+            if (overlap_area(cells[i], cells[j]) && bridges(i, j)) {
+                next = j;
+                break;
+            }
+        boxes.push_back(metric[next]);
+        i = next;
     }
     return boxes;
 }

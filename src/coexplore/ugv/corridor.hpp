@@ -27,6 +27,7 @@ struct Box {
 struct CorridorParams {
     double max_half_size_m = 2.0;  ///< growth limit from the seed cell in each direction
     double sample_step_m = 0.05;   ///< path sampling for seeding boxes
+    bool prune_redundant = true;   ///< drop boxes that a later overlapping box makes unnecessary
 };
 
 /// free(i): whether a vehicle centre may be anywhere in cell i. Boxes are unions of whole free
