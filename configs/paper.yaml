@@ -14,6 +14,8 @@ ugv:
   laser_range_m: 6.0
   laser_resolution_deg: 0.5
   replan_period_s: 2.0     # regular replanning; also on arrival, lost target, unsafe trajectory
+  uav_claim_radius_m: 2.0  # frontier-A cells this close to the UAV's target are left to the UAV
+  allocation_fraction: 0.6 # trajectory time allocation: trapezoid at this fraction of speed and acceleration
 uav:
   altitude_m: 2.0
   max_speed_mps: 1.4

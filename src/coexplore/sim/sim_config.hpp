@@ -21,6 +21,8 @@ struct SimConfig {
         double laser_range_m = 6.0;
         double laser_resolution_deg = 0.5;
         double replan_period_s = 2.0;
+        double uav_claim_radius_m = 2.0;  ///< frontier-A cells this close to the UAV's target are left to the UAV
+        double allocation_fraction = 0.6;  ///< trajectory time allocation: trapezoid at this fraction of the limits
     } ugv;
     struct Uav {
         double altitude_m = 2.0;

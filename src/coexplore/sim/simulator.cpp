@@ -267,7 +267,24 @@ private:
         const auto t0 = std::chrono::steady_clock::now();
         UgvPlan plan;
         if (o_.planner == PlannerKind::Paper) {
-            plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, &ugv_ignored_);
+            // The UAV's claim: frontier-A cells near where it is flying to are left to it (its
+            // camera will resolve them first), unless that leaves the UGV without a frontier.
+            const std::vector<std::uint8_t>* ignored = &ugv_ignored_;
+            if (result_.uav.active && uav_.moving && c_.ugv.uav_claim_radius_m > 0) {
+                ugv_claimed_ = ugv_ignored_;
+                const double r = c_.ugv.uav_claim_radius_m;
+                for (int i : frontiers_.cells()) {
+                    const Vec2 c = g.center(i);
+                    if (std::hypot(c.x - uav_.target.x, c.y - uav_.target.y) <= r) ugv_claimed_[i] = 1;
+                }
+                ignored = &ugv_claimed_;
+            }
+            plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, ignored);
+            if (!plan.reached_frontier && ignored != &ugv_ignored_) {
+                field_iterations_ += plan.stats.field.iterations;
+                ++field_solves_;
+                plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, &ugv_ignored_);
+            }
             field_iterations_ += plan.stats.field.iterations;
             ++field_solves_;
         } else {
@@ -286,6 +303,7 @@ private:
             BernsteinParams bp;
             bp.max_speed_mps = c_.ugv.max_speed_mps;
             bp.max_accel_mps2 = c_.ugv.max_accel_mps2;
+            bp.allocation_fraction = c_.ugv.allocation_fraction;
             const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv_.p, ugv_.v, ugv_.a, plan.path.back(), bp);
             if (r.ok) trajectory = r.trajectory;
             if (!r.ok) failure = "trajectory: " + r.failure.substr(0, r.failure.find(" for every") == std::string::npos ? r.failure.size() : r.failure.find(" for every"));
@@ -366,6 +384,15 @@ private:
             durations.clear();
             has_braking = false;
         }
+        // A straight global route gets a waypoint every metre: one quintic over the whole route
+        // would peak at 1.875 times its mean speed, so the time scaling would make the transit
+        // fly at about half the speed limit.
+        if (global && waypoints.size() == 2) {
+            const Vec2 a = waypoints[0], b = waypoints[1];
+            const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / 1.0)));
+            waypoints.resize(1);
+            for (int k = 1; k <= pieces; ++k) waypoints.push_back({a.x + (b.x - a.x) * k / pieces, a.y + (b.y - a.y) * k / pieces});
+        }
         std::optional<PiecewisePolynomial> trajectory;
         if (waypoints.size() >= 2) {
             MinimumJerkParams mp;
@@ -424,6 +451,7 @@ private:
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
+    std::vector<std::uint8_t> ugv_claimed_;  ///< ugv_ignored_ plus the UAV's claim, per plan
     double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
     double field_iterations_ = 0, field_solves_ = 0;
     double stalled_since_ = -1;

@@ -144,8 +144,9 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     if (hopeless) {
         for (int i = 0; i < g.size(); ++i)
             if ((*hopeless)[i]) gain_[i] = 0.0;
+        // A frontier cell of either type whose unknown neighbours are all hopeless cannot be
+        // resolved by flying over it (else the UAV shuttles over it for ever).
         for (int i : frontiers.cells()) {
-            if (frontiers.type(i) != FrontierType::B) continue;
             const Cell c = g.cell_of_index(i);
             bool hope = false;
             for (int k = 0; k < 4 && !hope; ++k) {

@@ -66,7 +66,7 @@ public:
     /// within ugv_claim_radius_m of it are left to the UGV: they count nothing for the UAV.
     /// hopeless: optional per-cell flags of unknown cells the camera has failed to observe
     /// though they lay in its footprint several times (occluded by tall obstacles): they give no
-    /// gain, and neither does a frontier-B cell whose unknown neighbours are all hopeless.
+    /// gain, and neither does a frontier cell (A or B) whose unknown neighbours are all hopeless.
     UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target = nullptr,
                  const std::vector<std::uint8_t>* hopeless = nullptr);
     /// Whether the UAV may fly over cell i.
