@@ -15,7 +15,7 @@ ugv:
   laser_resolution_deg: 0.5
   replan_period_s: 2.0     # regular replanning; also on arrival, lost target, unsafe trajectory
   uav_claim_radius_m: 2.0  # frontier-A cells this close to the UAV's target are left to the UAV
-  allocation_fraction: 0.6 # trajectory time allocation: trapezoid at this fraction of speed and acceleration
+  allocation_fraction: 0.8 # trajectory time allocation: trapezoid at this fraction of speed and acceleration
 uav:
   altitude_m: 2.0
   max_speed_mps: 1.4
@@ -27,6 +27,10 @@ uav:
   accel_weight: 0.05       # R = r I in Eq. cost (the paper gives no value)
   time_weight: 1.0         # rho in Eq. cost
   ugv_claim_radius_m: 3.0  # frontier-A cells this close to the UGV's target are left to the UGV
+team:
+  ground_frontiers_to_ugv: false  # true: the paper's split, the UAV leaves every frontier-A cell the
+                           # UGV can drive to to the UGV; false: only those near the UGV's target
+                           # (uav.ugv_claim_radius_m), and the UGV leaves those near the UAV's target
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5
   camera_footprint_m: 2.0

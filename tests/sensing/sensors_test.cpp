@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
 
 namespace coex {
@@ -11,6 +12,21 @@ namespace coex {
 namespace {
 World open_world(int n = 200) { return World(GridGeometry{n, n, 0.1, 0, 0}); }
 }  // namespace
+
+TEST(GridRay, SegmentThroughACornerTouchesTheCellsBesideIt) {
+    // A 45-degree segment through grid corners: a point exactly on a corner belongs to all four
+    // cells, so a blocked cell beside the corner makes the segment not clear (the corridor's
+    // samples on that corner would fall into it).
+    const GridGeometry g{10, 10, 0.1, 0, 0};
+    const int blocked = g.index(3, 2);  // beside the corner (0.3, 0.3) on the diagonal
+    auto ok = [&](int i) { return i != blocked; };
+    EXPECT_FALSE(segment_clear(g, {0.15, 0.15}, {0.75, 0.75}, ok));
+    EXPECT_TRUE(segment_clear(g, {0.15, 0.25}, {0.75, 0.85}, ok));  // the same slope off the corners
+    // The laser's traversal is unchanged: it steps into one cell at a corner.
+    int visited = 0;
+    traverse_segment(g, {0.15, 0.15}, {0.75, 0.75}, [&](Cell, double) { return ++visited > 0; });
+    EXPECT_EQ(visited, 13);
+}
 
 TEST(Laser, CoverageInTheOpenIsTheDiskOfItsRange) {
     const World w = open_world();

@@ -68,6 +68,13 @@ TEST(Simulator, CollisionCheckSeesTheBody) {
     EXPECT_TRUE(ugv_body_collides(w, {0.2, 2.5}, 0.3));    // leaves the map
 }
 
+TEST(SimConfig, TrueFalseKeysAreRead) {
+    test::TempDir dir;
+    write_file_atomically(dir.file("c.yaml"), "team:\n  ground_frontiers_to_ugv: true\n");
+    EXPECT_TRUE(load_sim_config(dir.file("c.yaml")).team.ground_frontiers_to_ugv);
+    EXPECT_FALSE(SimConfig{}.team.ground_frontiers_to_ugv);
+}
+
 TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     const SimConfig c = load_sim_config(std::string(COEX_TEST_DATA_DIR) + "/../../configs/paper.yaml");
     const SimConfig d;
@@ -76,6 +83,9 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.sim.time_step_s, d.sim.time_step_s);
     EXPECT_EQ(c.uav.accel_weight, d.uav.accel_weight);
     EXPECT_EQ(c.outdoor.ugv_max_speed_mps, 0.5);
+    EXPECT_EQ(c.ugv.allocation_fraction, d.ugv.allocation_fraction);
+    EXPECT_EQ(c.ugv.uav_claim_radius_m, d.ugv.uav_claim_radius_m);
+    EXPECT_EQ(c.team.ground_frontiers_to_ugv, d.team.ground_frontiers_to_ugv);
     EXPECT_NEAR(d.for_world("outdoor").uav.fov_x_deg, 53.13, 0.01);  // 2 m x 2 m footprint at 2 m
 }
 
@@ -95,6 +105,8 @@ TEST(SimConfig, BadValuesNameTheKeyAndLine) {
     expect_error("uav:\n  wings: 2\n", "c.yaml:2: unknown key 'uav.wings'");
     expect_error("robot:\n  x: 1\n", "unknown key 'robot'");
     expect_error("ugv:\n  radius_m: fast\n", "expected a number");
+    expect_error("ugv:\n  allocation_fraction: 1.5\n", "key 'ugv.allocation_fraction': must be > 0");
+    expect_error("team:\n  ground_frontiers_to_ugv: maybe\n", "c.yaml:2: key 'team.ground_frontiers_to_ugv': expected true or false");
     SimConfig bad;
     bad.uav.max_accel_mps2 = 0;
     EXPECT_THROW(validate(bad, "test"), InputError);

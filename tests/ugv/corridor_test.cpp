@@ -101,6 +101,36 @@ TEST(Corridor, PruningRedundantBoxesKeepsTheCorridorValidAndRemovesSomeOnTheMaze
     EXPECT_LT(pruned_total, raw_total);
 }
 
+TEST(UgvPlanner, PlansItsWayOutOfTheSafetyMarginOfAnObstacleSeenLate) {
+    // The UGV stands 0.35 m from an obstacle: outside the planning configuration space
+    // (radius 0.45 m) though its body (0.3 m) is clear. The plan must lead out, with a first box
+    // of its own cell and the next one, and a corridor through traversable cells after that.
+    World w(GridGeometry{100, 100, 0.1, 0, 0});
+    w.set_obstacle(w.geometry().index(24, 50), 1.0);
+    const Vec2 ugv{2.05, 5.05};
+    BeliefMap m = BeliefMap::for_world(w);
+    m.integrate(LaserScanner().scan(w, ugv), Observer::Ugv);
+    FrontierMap f;
+    f.recompute(m);
+    UgvPlannerParams params;
+    params.radius_m = 0.45;
+    UgvPlanner planner(params);
+    const UgvPlan plan = planner.plan(m, f, ugv);
+    const GridGeometry& g = w.geometry();
+    ASSERT_FALSE(planner.traversable(g.index(g.cell_at(ugv))));
+    ASSERT_TRUE(plan.reached_frontier) << plan.failure;
+    ASSERT_GE(plan.corridor.size(), 2u);
+    EXPECT_TRUE(plan.corridor.front().contains(ugv));
+    for (std::size_t k = 1; k < plan.corridor.size(); ++k) {
+        EXPECT_TRUE(plan.corridor[k - 1].connects(plan.corridor[k]));
+        const Box& b = plan.corridor[k];
+        for (double y = b.ymin + 0.05; y < b.ymax; y += 0.1)
+            for (double x = b.xmin + 0.05; x < b.xmax; x += 0.1) ASSERT_TRUE(planner.traversable(g.index(g.cell_at({x, y}))));
+    }
+    const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv, {0, 0}, {0, 0}, plan.path.back());
+    EXPECT_TRUE(r.ok) << r.failure;
+}
+
 TEST(Bernstein, StartAtTheSpeedLimitStillAcceleratingByARoundingErrorIsFeasible) {
     // A UGV cruising at the per-axis limit 1 / sqrt 2 with a tiny positive acceleration (what
     // evaluating the previous trajectory gives): the first two velocity control points are fixed

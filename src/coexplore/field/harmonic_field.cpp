@@ -98,12 +98,21 @@ void HarmonicField::build_order(UpdateOrder order) {
     // Domain cells not reached from a seed (components without change) keep their values.
 }
 
-FieldSolveStats HarmonicField::solve(UpdateOrder order) {
+void HarmonicField::mark_all_changed() {
+    seeds_.clear();
+    for (int i = 0; i < g_.size(); ++i)
+        if (kind_[i] == FieldCellKind::Solved) seeds_.push_back(i);
+}
+
+FieldSolveStats HarmonicField::solve(UpdateOrder order) { return solve(order, params_.relative_tolerance); }
+
+FieldSolveStats HarmonicField::solve(UpdateOrder order, double relative_tolerance) {
+    require(relative_tolerance > 0.0, "HarmonicField: tolerance must be positive");
     FieldSolveStats stats;
     stats.seeds = static_cast<int>(seeds_.size());
     build_order(order);
     const int w = g_.width;
-    const double omega = params_.omega, tol = params_.relative_tolerance, floor = params_.zero_floor;
+    const double omega = params_.omega, tol = relative_tolerance, floor = params_.zero_floor;
     double* psi = psi_.data();
     std::uint8_t* dirty = dirty_.data();
     // Only cells next to a change are revisited: initially those in or beside the seeds.

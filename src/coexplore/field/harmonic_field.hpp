@@ -53,8 +53,13 @@ public:
     /// Records the cells whose kind or fixed value changed since the previous call. Cells new to
     /// the domain start from the mean of their already-valued 4-neighbours (0 if none).
     void set_boundary(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
-    /// Solves from the current field (warm start) with the given order.
+    /// Solves from the current field (warm start) with the given order, at the relative
+    /// tolerance of the parameters or the one given.
     FieldSolveStats solve(UpdateOrder order);
+    FieldSolveStats solve(UpdateOrder order, double relative_tolerance);
+    /// Marks every domain cell as changed, so that the next solve revisits them all (to refine
+    /// a solved field at a tighter tolerance).
+    void mark_all_changed();
 
     const GridGeometry& geometry() const { return g_; }
     const FieldParams& params() const { return params_; }

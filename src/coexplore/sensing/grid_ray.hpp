@@ -1,7 +1,9 @@
 #pragma once
 // Cell-by-cell traversal of a segment over a grid (Amanatides & Woo, "A fast voxel traversal
 // algorithm", 1987). Calls visit(cell, t_enter) in order, t in [0, 1] along the segment;
-// stops early when visit returns false.
+// stops early when visit returns false. With corners_both, a segment through a grid corner
+// also visits the two cells beside the corner (else it steps into one of them only): a point
+// exactly on the corner belongs to all four cells.
 #include <cmath>
 #include <limits>
 
@@ -10,7 +12,7 @@
 namespace coex {
 
 template <typename Visit>
-void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit) {
+void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit, bool corners_both = false) {
     const double ax = (a.x - g.origin_x_m) / g.resolution_m, ay = (a.y - g.origin_y_m) / g.resolution_m;
     const double dx = (b.x - a.x) / g.resolution_m, dy = (b.y - a.y) / g.resolution_m;
     int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
@@ -25,6 +27,17 @@ void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit) {
     for (int guard = 0; guard < 1 << 20; ++guard) {
         if (!visit(Cell{cx, cy}, t)) return;
         if (cx == end_x && cy == end_y) return;
+        if (corners_both && std::abs(t_max_x - t_max_y) <= 1e-12 && t_max_x <= 1.0) {
+            if (!visit(Cell{cx + step_x, cy}, t_max_x)) return;
+            if (!visit(Cell{cx, cy + step_y}, t_max_y)) return;
+            t = t_max_x;
+            t_max_x += t_delta_x;
+            t_max_y += t_delta_y;
+            cx += step_x;
+            cy += step_y;
+            if (t > 1.0) return;
+            continue;
+        }
         if (t_max_x < t_max_y) {
             t = t_max_x;
             t_max_x += t_delta_x;
@@ -38,14 +51,17 @@ void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit) {
     }
 }
 
-/// Whether every cell the segment a-b passes through lies in the grid and satisfies ok(index).
+/// Whether every cell the segment a-b touches (corners included) lies in the grid and satisfies ok(index).
 template <typename CellOk>
 bool segment_clear(const GridGeometry& g, Vec2 a, Vec2 b, CellOk&& ok) {
     bool clear = true;
-    traverse_segment(g, a, b, [&](Cell c, double) {
-        clear = g.contains(c) && ok(g.index(c));
-        return clear;
-    });
+    traverse_segment(
+        g, a, b,
+        [&](Cell c, double) {
+            clear = g.contains(c) && ok(g.index(c));
+            return clear;
+        },
+        true);
     return clear;
 }
 

@@ -19,6 +19,7 @@ struct Field {
     double min;          // inclusive lower bound
     bool strict;         // min is exclusive
     double max;          // inclusive upper bound
+    bool* flag = nullptr;  // a true / false key instead of a number
 };
 
 std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
@@ -50,6 +51,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"accel_weight", {&c.uav.accel_weight, 0, false, 1e6}},
           {"time_weight", {&c.uav.time_weight, 0, true, 1e6}},
           {"ugv_claim_radius_m", {&c.uav.ugv_claim_radius_m, 0, false, 1000}}}},
+        {"team", {{"ground_frontiers_to_ugv", {nullptr, 0, false, 0, &c.team.ground_frontiers_to_ugv}}}},
         {"outdoor",
          {{"ugv_max_speed_mps", {&c.outdoor.ugv_max_speed_mps, 0, true, 100}},
           {"camera_footprint_m", {&c.outdoor.camera_footprint_m, 0, true, 1000}}}},
@@ -71,14 +73,14 @@ void validate(const SimConfig& config, const std::string& source) {
     SimConfig copy = config;
     for (const auto& [section, keys] : fields(copy))
         for (const auto& [key, f] : keys)
-            if (!in_range(f, *f.value)) throw InputError(source, 0, "key '" + section + "." + key + "': " + bound_text(f));
+            if (!f.flag && !in_range(f, *f.value)) throw InputError(source, 0, "key '" + section + "." + key + "': " + bound_text(f));
 }
 
 SimConfig load_sim_config(const std::string& path) {
     const YAML::Node root = load_yaml_file(path);
     SimConfig c;
     if (root.IsNull()) return c;
-    if (!root.IsMap()) throw InputError(path, 1, "expected a mapping of sections (sim, ugv, uav, outdoor)");
+    if (!root.IsMap()) throw InputError(path, 1, "expected a mapping of sections (sim, ugv, uav, team, outdoor)");
     auto table = fields(c);
     for (const auto& section : root) {
         const std::string name = section.first.as<std::string>();
@@ -90,6 +92,14 @@ SimConfig load_sim_config(const std::string& path) {
             const auto f = it->second.find(key);
             const int line = entry.first.Mark().line + 1;
             if (f == it->second.end()) throw InputError(path, line, "unknown key '" + name + "." + key + "'");
+            if (f->second.flag) {
+                try {
+                    *f->second.flag = entry.second.as<bool>();
+                } catch (const YAML::Exception&) {
+                    throw InputError(path, line, "key '" + name + "." + key + "': expected true or false");
+                }
+                continue;
+            }
             double v = 0;
             try {
                 v = entry.second.as<double>();

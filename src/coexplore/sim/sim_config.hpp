@@ -22,7 +22,7 @@ struct SimConfig {
         double laser_resolution_deg = 0.5;
         double replan_period_s = 2.0;
         double uav_claim_radius_m = 2.0;  ///< frontier-A cells this close to the UAV's target are left to the UAV
-        double allocation_fraction = 0.6;  ///< trajectory time allocation: trapezoid at this fraction of the limits
+        double allocation_fraction = 0.8;  ///< trajectory time allocation: trapezoid at this fraction of the limits
     } ugv;
     struct Uav {
         double altitude_m = 2.0;
@@ -36,6 +36,9 @@ struct SimConfig {
         double time_weight = 1.0;    ///< rho of Eq. cost
         double ugv_claim_radius_m = 3.0;
     } uav;
+    struct Team {
+        bool ground_frontiers_to_ugv = false;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it
+    } team;
     struct Outdoor {
         double ugv_max_speed_mps = 0.5;
         double camera_footprint_m = 2.0;

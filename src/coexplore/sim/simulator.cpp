@@ -239,8 +239,12 @@ private:
     bool ugv_trajectory_safe(double now) const {
         if (!ugv_.moving) return true;
         const GridGeometry& g = belief_.geometry();
+        // The cell the trajectory starts in is exempt: a UGV that finds itself within the
+        // safety margin of an obstacle seen late plans its way out of it (UgvPlanner::plan_along).
+        const Cell start = g.cell_at(ugv_.trajectory.evaluate(0.0));
         for (double s = now - ugv_.trajectory_start_s; s < ugv_.trajectory.duration(); s += 0.1) {
             const Cell c = g.cell_at(ugv_.trajectory.evaluate(s));
+            if (c == start) continue;
             if (!g.contains(c) || !ugv_planner_.traversable(g.index(c))) return false;
         }
         return true;
@@ -342,7 +346,20 @@ private:
         bool global = false, has_braking = false;
         if (o_.planner == PlannerKind::Paper) {
             const Vec2* claim = (result_.ugv.active && ugv_.moving) ? &ugv_.target : nullptr;
-            const UavPlan plan = uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_);
+            // The paper's division of labour: ground frontiers the UGV can drive to are the
+            // UGV's; the UAV takes obstacle tops, unknown space and the frontiers beyond reach.
+            const std::vector<std::uint8_t>* left_to_ugv = nullptr;
+            if (result_.ugv.active && c_.team.ground_frontiers_to_ugv) {
+                const Cell uc = g.cell_at(ugv_.p);
+                std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
+                for (int i = 0; i < g.size(); ++i) drivable[i] = ugv_planner_.traversable(i) ? 1 : 0;
+                if (g.contains(uc)) drivable[g.index(uc)] = 1;
+                uav_left_to_ugv_ = g.contains(uc) ? flood_fill(g, drivable, g.index(uc)) : std::vector<std::uint8_t>(drivable.size(), 0);
+                for (int i = 0; i < g.size(); ++i)
+                    if (frontiers_.type(i) != FrontierType::A) uav_left_to_ugv_[i] = 0;
+                left_to_ugv = &uav_left_to_ugv_;
+            }
+            const UavPlan plan = uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_, left_to_ugv);
             for (const TimedWaypoint& w : plan.path) waypoints.push_back(w.p);
             global = plan.selector == "global";
             if (!global && plan.best >= 0) {
@@ -452,6 +469,7 @@ private:
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<std::uint8_t> ugv_claimed_;  ///< ugv_ignored_ plus the UAV's claim, per plan
+    std::vector<std::uint8_t> uav_left_to_ugv_;  ///< frontier-A cells the UGV can drive to, per UAV plan
     double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
     double field_iterations_ = 0, field_solves_ = 0;
     double stalled_since_ = -1;

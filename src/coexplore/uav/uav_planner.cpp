@@ -95,7 +95,7 @@ std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec
 }
 
 UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target,
-                         const std::vector<std::uint8_t>* hopeless) {
+                         const std::vector<std::uint8_t>* hopeless, const std::vector<std::uint8_t>* left_to_ugv) {
     const auto t0 = std::chrono::steady_clock::now();
     const GridGeometry& g = belief.geometry();
     if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
@@ -174,6 +174,9 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 }
         }
     }
+    if (left_to_ugv)
+        for (int i : frontiers.cells())
+            if ((*left_to_ugv)[i]) gain_[i] = 0.0;
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
     std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {
         Primitive& p = out.tree[id];

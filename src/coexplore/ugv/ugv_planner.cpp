@@ -88,7 +88,18 @@ UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     const FieldSolveStats fs = field_.solve(params_.order);
     const double ms_field = ms_since(t1);
     UgvPlan plan = extract_plan(frontiers, ugv);
-    plan.stats.field = fs;
+    FieldSolveStats all = fs;
+    if (plan.stalled) {
+        // The tolerance rule bounds the update, not the error: where the field is still off by
+        // more than its local slope, the ascent can meet a false maximum. Refine everywhere.
+        field_.mark_all_changed();
+        const FieldSolveStats refine = field_.solve(params_.order, params_.field.relative_tolerance * 1e-4);
+        all.iterations += refine.iterations;
+        all.cell_updates += refine.cell_updates;
+        all.converged = refine.converged;
+        plan = extract_plan(frontiers, ugv);
+    }
+    plan.stats.field = all;
     plan.stats.ms_setup = ms_setup;
     plan.stats.ms_field = ms_field;
     plan.stats.ms_total = ms_since(t0);
@@ -134,8 +145,8 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
     if (!is_target(current)) {
         for (int i : cells) plan.descent_path.push_back(g_.center(i));
         plan.descent_path.front() = ugv;
-        plan.failure = value <= params_.field.zero_floor ? "no reachable frontier (field is zero around the UGV)"
-                                                         : "gradient descent stalled before a frontier";
+        plan.stalled = value > params_.field.zero_floor;
+        plan.failure = plan.stalled ? "gradient descent stalled before a frontier" : "no reachable frontier (field is zero around the UGV)";
         plan.stats.ms_path = ms_since(t0);
         return plan;
     }
@@ -156,6 +167,15 @@ UgvPlan UgvPlanner::plan_along(const std::vector<int>& cells, Vec2 ugv) const {
     // traversable cells.
     auto visible = [&](Vec2 a, Vec2 b) { return segment_clear(g_, a, b, [this](int k) { return traversable(k); }); };
     const std::vector<Vec2>& raw = plan.descent_path;
+    // Escape: the UGV's own cell may lie outside the configuration space (an obstacle seen late
+    // within radius_m of it). The first step of the descent enters the domain; a box of those two
+    // cells then leads the corridor, which starts at the second.
+    const bool escape = !traversable(cells[0]);
+    if (escape && (cells.size() < 2 || !traversable(cells[1]))) {
+        plan.reached_frontier = false;
+        plan.failure = "the UGV is inside the safety margin and no step leads out of it";
+        return plan;
+    }
     std::size_t i = 0;
     plan.path.push_back(raw[0]);
     while (i + 1 < raw.size()) {
@@ -167,7 +187,19 @@ UgvPlan UgvPlanner::plan_along(const std::vector<int>& cells, Vec2 ugv) const {
     for (std::size_t k = 1; k < plan.path.size(); ++k)
         plan.path_length_m += std::hypot(plan.path[k].x - plan.path[k - 1].x, plan.path[k].y - plan.path[k - 1].y);
     const auto t1 = std::chrono::steady_clock::now();
-    plan.corridor = build_corridor(g_, [this](int k) { return traversable(k); }, plan.path, params_.corridor);
+    if (escape) {
+        const Cell a = g_.cell_of_index(cells[0]), b = g_.cell_of_index(cells[1]);
+        const std::vector<Vec2> rest(plan.path.begin() + 1, plan.path.end());
+        std::vector<Box> boxes = build_corridor(g_, [this](int k) { return traversable(k); }, rest, params_.corridor);
+        if (!boxes.empty()) {
+            const double r = g_.resolution_m;
+            plan.corridor.push_back({g_.origin_x_m + std::min(a.x, b.x) * r, g_.origin_y_m + std::min(a.y, b.y) * r,
+                                     g_.origin_x_m + (std::max(a.x, b.x) + 1) * r, g_.origin_y_m + (std::max(a.y, b.y) + 1) * r});
+            plan.corridor.insert(plan.corridor.end(), boxes.begin(), boxes.end());
+        }
+    } else {
+        plan.corridor = build_corridor(g_, [this](int k) { return traversable(k); }, plan.path, params_.corridor);
+    }
     plan.stats.ms_corridor = ms_since(t1);
     return plan;
 }

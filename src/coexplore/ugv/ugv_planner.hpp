@@ -26,6 +26,7 @@ struct UgvPlanStats {
 struct UgvPlan {
     bool reached_frontier = false;
     std::string failure;            ///< why no plan, when reached_frontier is false
+    bool stalled = false;           ///< the ascent met a maximum of the field that is not a frontier
     std::vector<Vec2> descent_path; ///< cell centres of the gradient descent, UGV first
     std::vector<Vec2> path;         ///< shortcut path (UGV position first, target last)
     std::vector<Box> corridor;
