@@ -25,9 +25,10 @@ namespace coex {
 enum class UpdateOrder { RowWise, Spreading };
 
 struct FieldParams {
-    /// SOR relaxation parameter (1 = Gauss-Seidel, < 2 for convergence). 1.8 measured best on
-    /// the field-bench of maze/fence/random among 1.0 ... 1.95 (see README).
-    double omega = 1.8;
+    /// SOR relaxation parameter (1 = Gauss-Seidel, < 2 for convergence). 1.85 gives the fewest
+    /// spreading-order iterations summed over the field-benches of maze, fence and random
+    /// (3 seeds each) among 1.5, 1.8, 1.82, 1.85, 1.87 and 1.9 (see README).
+    double omega = 1.85;
     /// Relative stopping tolerance per cell update.
     double relative_tolerance = 1e-6;
     /// Values below this are treated as zero (disconnected from every frontier).
