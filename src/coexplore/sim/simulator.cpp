@@ -337,7 +337,9 @@ private:
     // --- UAV ---------------------------------------------------------------------------------
     void plan_uav_if_needed(double now) {
         const bool periodic = now - uav_.last_plan_s >= c_.uav.replan_period_s;
-        if (uav_.moving && !(periodic && !uav_.global_target)) return;
+        // Periodic replanning also during a flight to a global target: the UGV's laser may
+        // resolve the target first, or gain may show up on the way.
+        if (uav_.moving && !periodic) return;
         if (!uav_.moving && now < uav_.next_attempt_s) return;
         const GridGeometry& g = belief_.geometry();
         const auto t0 = std::chrono::steady_clock::now();
@@ -435,6 +437,10 @@ private:
             uav_.next_attempt_s = now + kRetryAfterFailure;
             return;
         }
+        // Consistency: still heading for the same global target, keep the trajectory flown.
+        const bool same_global = global && uav_.moving && uav_.global_target &&
+                                 std::hypot(waypoints.back().x - uav_.target.x, waypoints.back().y - uav_.target.y) < 0.5;
+        if (same_global) return;
         uav_.global_target = global;
         uav_.target = waypoints.back();
         uav_.follow(*trajectory, now);
