@@ -51,20 +51,9 @@ TEST(Corridor, CornerIsCoveredByFewSafeBoxesWithATrajectory) {
     // A path that cuts the corner diagonally, as the line-of-sight shortcut does.
     const std::vector<Vec2> path{{1.5, 1.6}, {8.5, 1.6}, {9.4, 2.5}, {9.4, 9.5}};
     const std::vector<Box> boxes = build_corridor(g, free, path);
-    ASSERT_FALSE(boxes.empty());
+    expect_valid_corridor(g, free, path, boxes);
     // Boxes are at most 4 m long, so the two legs need 8.
     EXPECT_LE(boxes.size(), 8u);
-    for (std::size_t k = 1; k < boxes.size(); ++k) EXPECT_TRUE(boxes[k - 1].connects(boxes[k])) << k;
-    for (std::size_t k = 1; k < path.size(); ++k)
-        for (double t = 0; t <= 1.0; t += 0.01) {
-            const Vec2 p{path[k - 1].x + t * (path[k].x - path[k - 1].x), path[k - 1].y + t * (path[k].y - path[k - 1].y)};
-            bool inside = false;
-            for (const Box& b : boxes) inside = inside || b.contains(p);
-            ASSERT_TRUE(inside) << p.x << ", " << p.y;
-        }
-    for (const Box& b : boxes)
-        for (double y = b.ymin + 0.05; y < b.ymax; y += 0.1)
-            for (double x = b.xmin + 0.05; x < b.xmax; x += 0.1) ASSERT_TRUE(free(g.index(g.cell_at({x, y}))));
     // A trajectory exists over it.
     const BernsteinResult r = plan_bernstein_trajectory(boxes, path.front(), {0, 0}, {0, 0}, path.back());
     ASSERT_TRUE(r.ok) << r.failure;
