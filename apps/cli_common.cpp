@@ -23,6 +23,9 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief) {
         ->capture_default_str();
     cmd->add_option("--resolution", o.map_options.planning_resolution_m, "planning grid resolution [m/cell]")
         ->capture_default_str();
+    cmd->add_flag("--airspace-free", o.airspace_free,
+                  "declare the airspace above a map file free (no obstacle reaches the UAV's altitude), so that the UAV "
+                  "may fly over unknown cells; generated worlds always are");
 }
 
 Scene load_scene(const SceneOptions& o) {
@@ -34,10 +37,12 @@ Scene load_scene(const SceneOptions& o) {
         scene.world = world_from_source(load_source_grid(o.map, o.map_options), o.map_options);
     } else if (!o.belief.empty()) {
         scene.belief = belief_from_source(load_source_grid(o.belief, o.map_options), o.map_options);
+        scene.airspace_free = o.airspace_free;
         return scene;
     } else {
         throw InputError("command line", 0, "give one of --env, --map" + std::string(" or --belief"));
     }
+    if (o.airspace_free) scene.world->set_airspace_free(true);
     scene.belief = BeliefMap::for_world(*scene.world);
     scene.airspace_free = scene.world->airspace_free();
     return scene;

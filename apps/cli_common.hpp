@@ -12,13 +12,14 @@
 
 namespace coex::cli {
 
-/// --env NAME [--seed N] | --map FILE [--map-resolution R] [--obstacle-height H] [--belief FILE]
+/// --env NAME [--seed N] | --map FILE [--map-resolution R] [--obstacle-height H] [--airspace-free] [--belief FILE]
 struct SceneOptions {
     std::string env;
     std::uint64_t seed = 1;
     std::string map;
     std::string belief;
     MapOptions map_options;
+    bool airspace_free = false;  ///< --airspace-free: the UAV may fly over unknown cells of a map file
 };
 
 void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief);

@@ -188,4 +188,20 @@ TEST(Cli, RunOnARosMapStartsWithRoomForTheUgv) {
     EXPECT_GT(j["final_progress"].get<double>(), 0.1);
 }
 
+TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
+    // MovingAI rooms at 0.2 m per character: 0.2 m doors stop the UGV, and unknown airspace is
+    // no-fly unless declared free, so without the flag the team stays in its first room.
+    test::TempDir dir;
+    const std::string base = "run --map " + test::data_path("maps/movingai/room-64-64-8.map") + " --map-resolution 0.2 --mode collab --out ";
+    const Result closed = run_cli(base + dir.file("closed"));
+    const Result open = run_cli(base + dir.file("open") + " --airspace-free");
+    ASSERT_EQ(closed.code, 0) << closed.output;
+    ASSERT_EQ(open.code, 0) << open.output;
+    const auto c = nlohmann::json::parse(read_file(dir.file("closed/summary.json")));
+    const auto o = nlohmann::json::parse(read_file(dir.file("open/summary.json")));
+    EXPECT_LT(c["final_progress"].get<double>(), 0.6);
+    EXPECT_GT(o["final_progress"].get<double>(), 0.95);
+    EXPECT_EQ(o["collisions"], 0);
+}
+
 }  // namespace coex

@@ -136,6 +136,24 @@ TEST(HarmonicField, ResolvesTinyValuesInALongCorridor) {
     for (int x = 1; x < 300; ++x) ASSERT_LT(f.psi(g.index(x, 2)), f.psi(g.index(x + 1, 2))) << x;
 }
 
+TEST(HarmonicField, AComponentWhoseFrontiersAreGoneIsZeroAtOnce) {
+    // Relaxing a field whose positive boundary values have all gone decays geometrically; the
+    // relative rule would follow it down to zero_floor. The exact solution, 0, is set directly.
+    const GridGeometry g{40, 30, 0.1, 0, 0};
+    std::vector<FieldCellKind> kind;
+    std::vector<double> fixed;
+    random_boundary(g, 7, kind, fixed);
+    HarmonicField f(g);
+    f.set_boundary(kind, fixed);
+    f.solve(UpdateOrder::Spreading);
+    std::fill(fixed.begin(), fixed.end(), 0.0);
+    f.set_boundary(kind, fixed);
+    const FieldSolveStats s = f.solve(UpdateOrder::Spreading);
+    EXPECT_TRUE(s.converged);
+    EXPECT_LE(s.iterations, 2);
+    for (int i = 0; i < g.size(); ++i) ASSERT_EQ(f.psi(i), 0.0);
+}
+
 TEST(UgvPlanner, SerpentineCorridorOneMetreWideIsFollowedToItsFarEnd) {
     // A serpentine of corridors 1 m wide (four 7 m legs joined at alternating ends, > 20 m of
     // path), known free; only the far end of the last leg borders unknown space.

@@ -93,7 +93,7 @@ UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         // The tolerance rule bounds the update, not the error: where the field is still off by
         // more than its local slope, the ascent can meet a false maximum. Refine everywhere.
         field_.mark_all_changed();
-        const FieldSolveStats refine = field_.solve(params_.order, params_.field.relative_tolerance * 1e-4);
+        const FieldSolveStats refine = field_.solve(params_.order, params_.field.relative_tolerance * 1e-2);
         all.iterations += refine.iterations;
         all.cell_updates += refine.cell_updates;
         all.converged = refine.converged;
