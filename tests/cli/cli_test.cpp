@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -165,7 +166,15 @@ TEST(Cli, RunWritesSummaryProgressAndPictures) {
     EXPECT_EQ(j["mode"], "collab");
     EXPECT_EQ(j["collisions"], 0);
     EXPECT_TRUE(j["planning_ms"]["ugv"].contains("median"));
-    for (const char* f : {"progress.csv", "trajectories.png", "final_map.png"}) EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("out/") + f)));
+    for (const char* f : {"progress.csv", "plans.csv", "trajectories.png", "final_map.png"})
+        EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("out/") + f)));
+    // plans.csv: a header and one row per planning call of either vehicle.
+    const std::string plans = read_file(dir.file("out/plans.csv"));
+    EXPECT_EQ(plans.rfind("time_s,vehicle,x,y,selector,outcome,target_x,target_y,duration_s,ms,failure\n", 0), 0u);
+    const long rows = std::count(plans.begin(), plans.end(), '\n') - 1;
+    EXPECT_EQ(rows, j["planning_ms"]["ugv"]["count"].get<long>() + j["planning_ms"]["uav"]["count"].get<long>());
+    EXPECT_NE(plans.find(",ugv,"), std::string::npos);
+    EXPECT_NE(plans.find(",uav,"), std::string::npos);
     write_file_atomically(dir.file("bad.yaml"), "ugv:\n  max_speed_mps: -2\n");
     const Result bad = run_cli("run --env maze --config " + dir.file("bad.yaml") + " --out " + dir.file("bad"));
     EXPECT_EQ(bad.code, 3);

@@ -74,6 +74,12 @@ void write_run_outputs(const std::string& dir, const World& world, const RunResu
     csv << "time_s,progress,progress_ugv,progress_uav\n";
     for (const ProgressSample& p : r.progress) csv << p.t_s << "," << p.total << "," << p.ugv << "," << p.uav << "\n";
     write_file_atomically(dir + "/progress.csv", csv.str());
+    std::ostringstream plans;
+    plans << "time_s,vehicle,x,y,selector,outcome,target_x,target_y,duration_s,ms,failure\n";
+    for (const PlanEvent& e : r.plans)
+        plans << e.t_s << "," << e.vehicle << "," << e.position.x << "," << e.position.y << "," << e.selector << "," << e.outcome
+              << "," << e.target.x << "," << e.target.y << "," << e.duration_s << "," << e.ms << ",\"" << e.failure << "\"\n";
+    write_file_atomically(dir + "/plans.csv", plans.str());
     std::ostringstream title;
     title.precision(4);
     title << r.world << " " << to_string(mode) << " (" << to_string(planner) << "): T95 = ";

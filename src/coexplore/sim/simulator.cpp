@@ -314,7 +314,10 @@ private:
         }
         result_.ugv.planning.ms.push_back(ms_since(t0));
         ++result_.ugv.replans;
+        PlanEvent event{now, "ugv", ugv_.p, o_.planner == PlannerKind::Paper ? "field" : "nearest", "failed",
+                        plan.target, trajectory ? trajectory->duration() : 0.0, result_.ugv.planning.ms.back(), failure};
         if (!trajectory) {
+            result_.plans.push_back(event);
             ++result_.ugv.failure_reasons[failure];
             ++result_.ugv.plan_failures;
             ugv_.next_attempt_s = now + kRetryAfterFailure;
@@ -326,9 +329,12 @@ private:
         }
         // Consistency: a periodic replan that only changes the target is accepted when the new
         // trajectory is clearly shorter than what remains of the current one.
-        if (ugv_.moving && !unsafe && !target_lost && std::hypot(plan.target.x - ugv_.target.x, plan.target.y - ugv_.target.y) > 0.5 &&
-            trajectory->duration() > 0.8 * ugv_.remaining_s(now))
-            return;
+        const bool keep = ugv_.moving && !unsafe && !target_lost &&
+                          std::hypot(plan.target.x - ugv_.target.x, plan.target.y - ugv_.target.y) > 0.5 &&
+                          trajectory->duration() > 0.8 * ugv_.remaining_s(now);
+        event.outcome = keep ? "kept" : "followed";
+        result_.plans.push_back(event);
+        if (keep) return;
         ugv_.target = plan.target;
         ugv_.has_target = true;
         ugv_.follow(*trajectory, now);
@@ -431,8 +437,13 @@ private:
         uav_.last_plan_s = now;
         result_.uav.planning.ms.push_back(ms_since(t0));
         ++result_.uav.replans;
+        const std::string uav_failure = waypoints.size() < 2 ? "no target" : "trajectory not feasible or not flyable";
+        PlanEvent event{now, "uav", uav_.p, o_.planner == PlannerKind::Paper ? (global ? "global" : "primitive") : "nearest", "failed",
+                        waypoints.empty() ? uav_.p : waypoints.back(), trajectory ? trajectory->duration() : 0.0,
+                        result_.uav.planning.ms.back(), trajectory ? "" : uav_failure};
         if (!trajectory) {
-            ++result_.uav.failure_reasons[waypoints.size() < 2 ? "no target" : "trajectory not feasible or not flyable"];
+            result_.plans.push_back(event);
+            ++result_.uav.failure_reasons[uav_failure];
             ++result_.uav.plan_failures;
             uav_.next_attempt_s = now + kRetryAfterFailure;
             return;
@@ -440,6 +451,8 @@ private:
         // Consistency: still heading for the same global target, keep the trajectory flown.
         const bool same_global = global && uav_.moving && uav_.global_target &&
                                  std::hypot(waypoints.back().x - uav_.target.x, waypoints.back().y - uav_.target.y) < 0.5;
+        event.outcome = same_global ? "kept" : "followed";
+        result_.plans.push_back(event);
         if (same_global) return;
         uav_.global_target = global;
         uav_.target = waypoints.back();

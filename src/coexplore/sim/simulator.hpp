@@ -50,6 +50,19 @@ struct VehicleLog {
     std::map<std::string, int> failure_reasons;
 };
 
+/// One planning call, for the plans.csv log: what the vehicle decided and why.
+struct PlanEvent {
+    double t_s = 0;
+    std::string vehicle;   ///< "ugv" or "uav"
+    Vec2 position{};
+    std::string selector;  ///< "field", "nearest", "primitive" or "global"
+    std::string outcome;   ///< "followed", "kept" (the current trajectory stays: consistency) or "failed"
+    Vec2 target{};
+    double duration_s = 0;  ///< of the new trajectory (0 when failed)
+    double ms = 0;          ///< wall-clock of the call
+    std::string failure;
+};
+
 struct Collision {
     double t_s = 0;
     std::string vehicle;
@@ -66,6 +79,7 @@ struct RunResult {
     VehicleLog ugv, uav;
     double field_iterations_mean = 0;
     std::vector<ProgressSample> progress;
+    std::vector<PlanEvent> plans;  ///< every planning call of both vehicles, in time order
     BeliefMap final_belief;
 };
 
