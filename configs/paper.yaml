@@ -27,6 +27,7 @@ uav:
   accel_weight: 0.05       # R = r I in Eq. cost (the paper gives no value)
   time_weight: 1.0         # rho in Eq. cost
   ugv_claim_radius_m: 3.0  # frontier-A cells this close to the UGV's target are left to the UGV
+  allocation_fraction: 0.9 # minimum-jerk time allocation: trapezoid at this fraction of speed and acceleration
 team:
   ground_frontiers_to_ugv: false  # true: the paper's split, the UAV leaves every frontier-A cell the
                            # UGV can drive to to the UGV; false: only those near the UGV's target

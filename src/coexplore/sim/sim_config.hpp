@@ -35,6 +35,7 @@ struct SimConfig {
         double accel_weight = 0.05;  ///< R = r I of Eq. cost
         double time_weight = 1.0;    ///< rho of Eq. cost
         double ugv_claim_radius_m = 3.0;
+        double allocation_fraction = 0.9;  ///< minimum-jerk time allocation: trapezoid at this fraction of the limits
     } uav;
     struct Team {
         bool ground_frontiers_to_ugv = false;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it

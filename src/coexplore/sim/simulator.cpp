@@ -423,6 +423,7 @@ private:
             MinimumJerkParams mp;
             mp.max_speed_mps = c_.uav.max_speed_mps;
             mp.max_accel_mps2 = c_.uav.max_accel_mps2;
+            mp.allocation_fraction = c_.uav.allocation_fraction;
             const MinimumJerkResult r = plan_minimum_jerk(waypoints, uav_.v, uav_.a, mp, durations);
             if (r.ok && uav_trajectory_flyable(r.trajectory)) trajectory = r.trajectory;
             // The braking segment may leave the map or the flyable cells: then stop at the
