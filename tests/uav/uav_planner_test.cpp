@@ -83,6 +83,35 @@ TEST(UavPlanner, GainCountsOnAHandMadeMap) {
     EXPECT_DOUBLE_EQ(planner.cell_gain(m, f, g.index(20, 20)), 0.89);
 }
 
+TEST(UavPlanner, CellsLeftToTheUgvAndFrontiersNextToHopelessCellsGiveNoGain) {
+    // A known free map with a 3 x 3 unknown block 1 m from the UAV: its 12 frontier-A cells and
+    // 9 unknown cells are all the gain there is.
+    BeliefMap m(GridGeometry{100, 100, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+    std::vector<std::uint8_t> hopeless(g.size(), 0), left_to_ugv(g.size(), 0);
+    for (int y = 50; y < 53; ++y)
+        for (int x = 50; x < 53; ++x) {
+            m.set(g.index(x, y), CellState::Unknown);
+            hopeless[g.index(x, y)] = 1;
+        }
+    FrontierMap f;
+    f.recompute(m);
+    for (int i : f.cells()) left_to_ugv[i] = 1;
+    UavPlannerParams p;
+    p.airspace_free = true;
+    UavPlanner planner(p);
+    const UavState uav{{4.1, 5.1}, {0, 0}};
+    EXPECT_TRUE(planner.plan(m, f, uav).ok);
+    // Unknown cells hopeless: they count nothing, and the A cells beside them neither.
+    const UavPlan none = planner.plan(m, f, uav, nullptr, &hopeless);
+    EXPECT_FALSE(none.ok);
+    // Frontier cells left to the UGV: only the unknown cells' w_U gain is left.
+    const UavPlan rest = planner.plan(m, f, uav, nullptr, nullptr, &left_to_ugv);
+    ASSERT_TRUE(rest.ok);
+    EXPECT_LE(rest.info_gain, 9 * 0.01 + 1e-12);
+}
+
 TEST(UavPlanner, NoDoubleCountingAlongAPath) {
     // Everything unknown: a primitive's gain is w_U x (distinct cells seen along its path),
     // which is less than the sum over its camera poses when footprints overlap.

@@ -354,8 +354,9 @@ private:
         bool global = false, has_braking = false;
         if (o_.planner == PlannerKind::Paper) {
             const Vec2* claim = (result_.ugv.active && ugv_.moving) ? &ugv_.target : nullptr;
-            // The paper's division of labour: ground frontiers the UGV can drive to are the
-            // UGV's; the UAV takes obstacle tops, unknown space and the frontiers beyond reach.
+            // Optional (team.ground_frontiers_to_ugv), the paper's division of labour: ground
+            // frontiers the UGV can drive to are the UGV's; the UAV takes obstacle tops, unknown
+            // space and the frontiers beyond its reach.
             const std::vector<std::uint8_t>* left_to_ugv = nullptr;
             if (result_.ugv.active && c_.team.ground_frontiers_to_ugv) {
                 const Cell uc = g.cell_at(ugv_.p);
