@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coexplore/map/inflation.hpp"
 #include "coexplore/util/error.hpp"
 
 namespace coex {
@@ -47,28 +48,15 @@ void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const s
     // A component of the domain that touches no positive boundary value (its frontiers are
     // gone) has the exact solution 0. Set it at once: relaxing there decays geometrically, and
     // the relative rule would follow the decay down to zero_floor (thousands of sweeps).
-    {
-        const int w = g_.width;
-        reached_.assign(kind_.size(), 0);
-        queue_.clear();
-        for (int i = 0; i < g_.size(); ++i)
-            if (kind_[i] == FieldCellKind::Fixed && psi_[i] > 0.0) {
-                reached_[i] = 1;
-                queue_.push_back(i);
-            }
-        for (std::size_t head = 0; head < queue_.size(); ++head) {
-            const int i = queue_[head];
-            const Cell c = g_.cell_of_index(i);
-            const int nb[4] = {c.x + 1 < g_.width ? i + 1 : -1, c.x > 0 ? i - 1 : -1, c.y + 1 < g_.height ? i + w : -1, c.y > 0 ? i - w : -1};
-            for (int j : nb)
-                if (j >= 0 && !reached_[j] && kind_[j] == FieldCellKind::Solved) {
-                    reached_[j] = 1;
-                    queue_.push_back(j);
-                }
-        }
-        for (int i = 0; i < g_.size(); ++i)
-            if (kind_[i] == FieldCellKind::Solved && !reached_[i]) psi_[i] = 0.0;
+    std::vector<std::uint8_t> domain(kind_.size(), 0);
+    std::vector<int> positive;
+    for (int i = 0; i < g_.size(); ++i) {
+        domain[i] = kind_[i] == FieldCellKind::Solved ? 1 : 0;
+        if (kind_[i] == FieldCellKind::Fixed && psi_[i] > 0.0) positive.push_back(i);
     }
+    const std::vector<std::uint8_t> reached = flood_fill(g_, domain, positive);
+    for (int i = 0; i < g_.size(); ++i)
+        if (domain[i] && !reached[i]) psi_[i] = 0.0;
     // Cells new to the domain: the mean of their valued neighbours (a Jacobi step), a closer
     // start than zero where the field is tiny.
     for (int i : new_cells) {

@@ -82,8 +82,6 @@ private:
     // Scratch kept between solves (allocation is not free on a small VM).
     std::vector<int> sweep_;
     std::vector<std::uint8_t> seen_;
-    std::vector<int> queue_;
-    std::vector<std::uint8_t> reached_;
 };
 
 }  // namespace coex

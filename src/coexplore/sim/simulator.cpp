@@ -283,14 +283,13 @@ private:
                 }
                 ignored = &ugv_claimed_;
             }
-            plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, ignored);
-            if (!plan.reached_frontier && ignored != &ugv_ignored_) {
+            auto solve = [&](const std::vector<std::uint8_t>* leave_out) {
+                plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, leave_out);
                 field_iterations_ += plan.stats.field.iterations;
                 ++field_solves_;
-                plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, &ugv_ignored_);
-            }
-            field_iterations_ += plan.stats.field.iterations;
-            ++field_solves_;
+            };
+            solve(ignored);
+            if (!plan.reached_frontier && ignored != &ugv_ignored_) solve(&ugv_ignored_);
         } else {
             const Cell start = g.cell_at(ugv_.p);
             const std::vector<int> cells = nearest_frontier_path(
@@ -482,9 +481,9 @@ private:
     MovingVehicle ugv_, uav_;
     std::vector<std::uint8_t> counted_;
     std::vector<int> changed_;
-    static constexpr int kHopelessAfter = 5;
+    static constexpr int kHopelessAfter = 5;           // camera frames over an unknown cell before giving up on it
     static constexpr double kMinReplanInterval = 0.5;  // [s] between UGV replans unless unsafe
-    static constexpr double kRetryAfterFailure = 2.0;  // [s] before a vehicle at rest tries again  // camera frames over an unknown cell before giving up on it
+    static constexpr double kRetryAfterFailure = 2.0;  // [s] before a vehicle at rest tries again
     std::vector<int> footprint_;
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
