@@ -86,14 +86,16 @@ UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     const double ms_setup = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
     const FieldSolveStats fs = field_.solve(params_.order);
-    const double ms_field = ms_since(t1);
+    double ms_field = ms_since(t1);
     UgvPlan plan = extract_plan(frontiers, ugv);
     FieldSolveStats all = fs;
     if (plan.stalled) {
         // The tolerance rule bounds the update, not the error: where the field is still off by
         // more than its local slope, the ascent can meet a false maximum. Refine everywhere.
+        const auto t2 = std::chrono::steady_clock::now();
         field_.mark_all_changed();
         const FieldSolveStats refine = field_.solve(params_.order, params_.field.relative_tolerance * 1e-2);
+        ms_field += ms_since(t2);
         all.iterations += refine.iterations;
         all.cell_updates += refine.cell_updates;
         all.converged = refine.converged;
