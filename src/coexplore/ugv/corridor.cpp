@@ -109,9 +109,6 @@ std::vector<Box> build_corridor(const GridGeometry& g, const std::function<bool(
     // (both ends in the same box, which is convex), so that the path stays in the union.
     std::vector<Box> metric;
     for (const CellBox& cb : cells) metric.push_back(to_metric(g, cb));
-    auto overlap_area = [](const CellBox& a, const CellBox& b) {
-        return std::max(a.x0, b.x0) <= std::min(a.x1, b.x1) && std::max(a.y0, b.y0) <= std::min(a.y1, b.y1);
-    };
     auto bridges = [&](std::size_t i, std::size_t j) {
         for (std::size_t s = last_held[i]; s < first_held[j]; ++s) {
             const bool in_i = metric[i].contains(samples[s]) && metric[i].contains(samples[s + 1]);
@@ -125,7 +122,7 @@ std::vector<Box> build_corridor(const GridGeometry& g, const std::function<bool(
     while (i + 1 < cells.size()) {
         std::size_t next = i + 1;
         for (std::size_t j = cells.size() - 1; params.prune_redundant && j > i + 1; --j)
-            if (overlap_area(cells[i], cells[j]) && bridges(i, j)) {
+            if (metric[i].overlaps(metric[j]) && bridges(i, j)) {  // overlaps: a shared area, not just a face
                 next = j;
                 break;
             }
