@@ -42,8 +42,9 @@ void BM_UgvFieldUpdateAfterOneScan(benchmark::State& state, UpdateOrder order) {
     m.planner.prepare(belief, frontiers, m.ugv);
     const HarmonicField start = m.planner.field();
     FieldSolveStats s;
+    HarmonicField f;
     for (auto _ : state) {
-        HarmonicField f = start;
+        f = start;  // assignment keeps the buffers of the previous iteration, like a planner that persists
         const auto t0 = std::chrono::steady_clock::now();
         s = f.solve(order);
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -59,8 +60,9 @@ void BM_UgvWholePlan(benchmark::State& state) {
     BeliefMap belief = m.belief;
     FrontierMap frontiers = m.frontiers;
     frontiers.update(belief, belief.integrate(m.next_scan, Observer::Ugv));
+    UgvPlanner planner;
     for (auto _ : state) {
-        UgvPlanner planner = m.planner;  // the warm state before this scan
+        planner = m.planner;  // the warm state before this scan (assignment keeps the buffers, as in a run)
         const auto t0 = std::chrono::steady_clock::now();
         const UgvPlan plan = planner.plan(belief, frontiers, m.ugv);
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

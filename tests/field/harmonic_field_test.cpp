@@ -154,6 +154,91 @@ TEST(HarmonicField, AComponentWhoseFrontiersAreGoneIsZeroAtOnce) {
     for (int i = 0; i < g.size(); ++i) ASSERT_EQ(f.psi(i), 0.0);
 }
 
+TEST(MultigridCorrection, SolvesFromZeroToRoundOffOnRandomAndWalledMaps) {
+    for (const GridGeometry g : {GridGeometry{40, 30, 0.1, 0, 0}, GridGeometry{121, 87, 0.1, 0, 0}}) {
+        for (std::uint64_t seed : {1u, 2u, 3u}) {
+            std::vector<FieldCellKind> kind;
+            std::vector<double> fixed;
+            random_boundary(g, seed, kind, fixed);
+            // Thin walls with one gap each: smooth error must still cross the coarse levels.
+            for (int y = 1; y + 1 < g.height; ++y)
+                if (y != g.height / 2) kind[g.index(g.width / 3, y)] = kind[g.index(2 * g.width / 3 + 1, y)] = FieldCellKind::Fixed;
+            HarmonicField f(g);
+            f.set_boundary(kind, fixed);
+            const std::vector<double> exact = direct_solve(f);
+            std::vector<std::uint8_t> solved(g.size(), 0);
+            std::vector<double> psi(g.size(), 0.0);
+            double largest = 0.0;
+            for (int i = 0; i < g.size(); ++i) {
+                solved[i] = kind[i] == FieldCellKind::Solved ? 1 : 0;
+                psi[i] = solved[i] ? 0.0 : fixed[i];
+                largest = std::max(largest, exact[i]);
+            }
+            MultigridParams mp;
+            mp.residual_tolerance = 1e-12;
+            const MultigridStats s = MultigridCorrection(mp).correct(g, solved, psi);
+            EXPECT_TRUE(s.converged) << g.width << " seed " << seed;
+            EXPECT_GE(s.levels, 2);
+            EXPECT_LE(s.iterations, 40) << g.width << " seed " << seed;  // 10 % isolated obstacles: hard for coarse grids
+            double worst = 0.0;
+            for (int i = 0; i < g.size(); ++i) worst = std::max(worst, std::abs(psi[i] - exact[i]));
+            EXPECT_LT(worst, 1e-9 * largest) << g.width << " seed " << seed;
+        }
+    }
+}
+
+TEST(HarmonicField, MultigridSolveAfterAChangeMatchesDirectSolveAndIsReproducible) {
+    const GridGeometry g{121, 87, 0.1, 0, 0};
+    std::vector<FieldCellKind> kind;
+    std::vector<double> fixed;
+    random_boundary(g, 5, kind, fixed);
+    FieldParams p;
+    p.relative_tolerance = 1e-10;
+    HarmonicField f(g, p);
+    f.set_boundary(kind, fixed);
+    f.solve(UpdateOrder::Spreading);
+    // Change: a moved Dirichlet 0 (the UGV) and a new frontier cell, which change the field
+    // everywhere.
+    kind[g.index(60, 40)] = FieldCellKind::Fixed;
+    fixed[g.index(60, 40)] = 0.0;
+    kind[g.index(100, 70)] = FieldCellKind::Fixed;
+    fixed[g.index(100, 70)] = 4.0;
+    f.set_boundary(kind, fixed);
+    HarmonicField sor = f, again = f;
+    const FieldSolveStats m = f.solve_multigrid(UpdateOrder::Spreading);
+    const FieldSolveStats s = sor.solve(UpdateOrder::Spreading);
+    again.solve_multigrid(UpdateOrder::Spreading);
+    EXPECT_TRUE(m.converged);
+    EXPECT_GT(m.multigrid_iterations, 0);
+    EXPECT_LT(m.iterations, s.iterations);
+    const std::vector<double> exact = direct_solve(f);
+    EXPECT_LT(max_relative_error(f, exact), 1e-6);
+    EXPECT_LT(max_relative_error(sor, exact), 1e-6);
+    for (int i = 0; i < g.size(); ++i) ASSERT_EQ(f.psi(i), again.psi(i));
+}
+
+TEST(HarmonicField, MultigridStepsAsideWhereTheFieldIsMostlyBeyondItsReach) {
+    // The long corridor of ResolvesTinyValuesInALongCorridor: most values are below 1e-12 of
+    // the largest, so solve_multigrid leaves them to SOR, and the relative accuracy holds.
+    const GridGeometry g{302, 6, 0.1, 0, 0};
+    std::vector<FieldCellKind> kind(g.size(), FieldCellKind::Fixed);
+    std::vector<double> fixed(g.size(), 0.0);
+    for (int x = 1; x <= 300; ++x)
+        for (int y = 1; y <= 4; ++y) kind[g.index(x, y)] = FieldCellKind::Solved;
+    for (int y = 1; y <= 4; ++y) fixed[g.index(301, y)] = 1.0;
+    FieldParams p;
+    p.relative_tolerance = 1e-10;
+    HarmonicField f(g, p);
+    f.set_boundary(kind, fixed);
+    f.solve(UpdateOrder::Spreading);
+    for (int y = 1; y <= 4; ++y) fixed[g.index(301, y)] = 2.0 + y;
+    f.set_boundary(kind, fixed);
+    const FieldSolveStats m = f.solve_multigrid(UpdateOrder::Spreading);
+    EXPECT_TRUE(m.converged);
+    EXPECT_EQ(m.multigrid_iterations, 0);
+    EXPECT_LT(max_relative_error(f, direct_solve(f)), 1e-6);
+}
+
 TEST(UgvPlanner, SerpentineCorridorOneMetreWideIsFollowedToItsFarEnd) {
     // A serpentine of corridors 1 m wide (four 7 m legs joined at alternating ends, > 20 m of
     // path), known free; only the far end of the last leg borders unknown space.

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
-#include "coexplore/map/inflation.hpp"
 #include "coexplore/util/error.hpp"
 
 namespace coex {
@@ -13,7 +13,8 @@ HarmonicField::HarmonicField(const GridGeometry& g, FieldParams params)
       params_(params),
       kind_(static_cast<std::size_t>(g.size()), FieldCellKind::Outside),
       psi_(static_cast<std::size_t>(g.size()), 0.0),
-      dirty_(static_cast<std::size_t>(g.size()), 0) {
+      dirty_(static_cast<std::size_t>(g.size()), 0),
+      multigrid_(params.multigrid) {
     require(params.omega > 0.0 && params.omega < 2.0, "HarmonicField: omega must be in (0, 2)");
     require(params.relative_tolerance > 0.0, "HarmonicField: tolerance must be positive");
 }
@@ -21,52 +22,73 @@ HarmonicField::HarmonicField(const GridGeometry& g, FieldParams params)
 void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
     require(static_cast<int>(kind.size()) == g_.size() && kind.size() == fixed_psi.size(),
             "HarmonicField: boundary arrays differ from the grid");
+    const int w = g_.width, h = g_.height;
+    for (int x = 0; x < w; ++x)
+        for (int y : {0, h - 1})
+            require(kind[g_.index(x, y)] != FieldCellKind::Solved,
+                    "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+    for (int y = 0; y < h; ++y)
+        for (int x : {0, w - 1})
+            require(kind[g_.index(x, y)] != FieldCellKind::Solved,
+                    "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
     seeds_.clear();
-    std::vector<int> new_cells;
+    new_cells_.clear();
+    queue_.clear();  // positive boundary values: the sources of the fill below
     for (int i = 0; i < g_.size(); ++i) {
         const FieldCellKind k = kind[i];
         const bool was_domain = kind_[i] == FieldCellKind::Solved;
         if (k == FieldCellKind::Fixed) {
             if (kind_[i] != k || psi_[i] != fixed_psi[i]) seeds_.push_back(i);
             psi_[i] = fixed_psi[i];
+            if (psi_[i] > 0.0) queue_.push_back(i);
         } else if (k == FieldCellKind::Solved) {
             if (!was_domain) {
                 seeds_.push_back(i);
-                new_cells.push_back(i);
+                new_cells_.push_back(i);
             }
         } else {
             if (kind_[i] != k) seeds_.push_back(i);
             psi_[i] = 0.0;
         }
         kind_[i] = k;
-        if (k == FieldCellKind::Solved) {
-            const Cell c = g_.cell_of_index(i);
-            require(c.x > 0 && c.y > 0 && c.x + 1 < g_.width && c.y + 1 < g_.height,
-                    "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
-        }
     }
     // A component of the domain that touches no positive boundary value (its frontiers are
     // gone) has the exact solution 0. Set it at once: relaxing there decays geometrically, and
     // the relative rule would follow the decay down to zero_floor (thousands of sweeps).
-    std::vector<std::uint8_t> domain(kind_.size(), 0);
-    std::vector<int> positive;
-    for (int i = 0; i < g_.size(); ++i) {
-        domain[i] = kind_[i] == FieldCellKind::Solved ? 1 : 0;
-        if (kind_[i] == FieldCellKind::Fixed && psi_[i] > 0.0) positive.push_back(i);
+    // Breadth-first fill from the positive cells through the domain (solved cells are interior,
+    // so only the sources need a border check).
+    reached_.assign(kind_.size(), 0);
+    for (int s : queue_) reached_[s] = 1;
+    auto enter = [&](int j) {
+        if (kind_[j] == FieldCellKind::Solved && !reached_[j]) {
+            reached_[j] = 1;
+            queue_.push_back(j);
+        }
+    };
+    const std::size_t sources = queue_.size();
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+        const int i = queue_[head];
+        if (head < sources) {
+            const Cell c = g_.cell_of_index(i);
+            if (c.x + 1 < w) enter(i + 1);
+            if (c.x > 0) enter(i - 1);
+            if (c.y + 1 < h) enter(i + w);
+            if (c.y > 0) enter(i - w);
+        } else {
+            enter(i + 1);
+            enter(i - 1);
+            enter(i + w);
+            enter(i - w);
+        }
     }
-    const std::vector<std::uint8_t> reached = flood_fill(g_, domain, positive);
     for (int i = 0; i < g_.size(); ++i)
-        if (domain[i] && !reached[i]) psi_[i] = 0.0;
+        if (kind_[i] == FieldCellKind::Solved && !reached_[i]) psi_[i] = 0.0;
     // Cells new to the domain: the mean of their valued neighbours (a Jacobi step), a closer
     // start than zero where the field is tiny.
-    for (int i : new_cells) {
-        const Cell c = g_.cell_of_index(i);
+    for (int i : new_cells_) {
         double sum = 0.0;
         int n = 0;
-        for (int k = 0; k < 4; ++k) {
-            const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
-            if (!g_.contains(nx, ny)) continue;
-            const int j = g_.index(nx, ny);
+        for (const int j : {i + 1, i - 1, i + w, i - w}) {
             if (kind_[j] == FieldCellKind::Outside) continue;
             sum += psi_[j];
             ++n;
@@ -117,6 +139,39 @@ void HarmonicField::mark_all_changed() {
         if (kind_[i] == FieldCellKind::Solved) seeds_.push_back(i);
 }
 
+FieldSolveStats HarmonicField::solve_multigrid(UpdateOrder order) {
+    if (seeds_.empty()) return solve(order);
+    // Multigrid resolves values down to about its residual tolerance times the largest one.
+    // Where much of the domain lies far below (long corridors, the maze), SOR under the relative
+    // rule has to do that part alone anyway: then skip multigrid.
+    double warm_scale = 0.0;
+    for (double v : psi_) warm_scale = std::max(warm_scale, v);
+    int domain = 0, unresolved = 0;
+    for (std::size_t i = 0; i < psi_.size(); ++i)
+        if (kind_[i] == FieldCellKind::Solved) {
+            ++domain;
+            if (psi_[i] < kMultigridReach * warm_scale) ++unresolved;
+        }
+    if (unresolved > params_.multigrid_skip_fraction * domain) return solve(order);
+    solved_mask_.resize(kind_.size());
+    for (std::size_t i = 0; i < kind_.size(); ++i) solved_mask_[i] = kind_[i] == FieldCellKind::Solved ? 1 : 0;
+    warm_ = psi_;
+    const MultigridStats mg = multigrid_.correct(g_, solved_mask_, psi_);
+    double scale = 0.0;
+    for (double v : psi_) scale = std::max(scale, v);
+    // Keep the correction where multigrid resolves the value (above its noise); the cells it
+    // changed join the seeds, so SOR revisits them and their neighbours (and no others).
+    const double floor = kMultigridFloor * scale, tol = params_.relative_tolerance;
+    for (std::size_t i = 0; i < psi_.size(); ++i) {
+        if (!solved_mask_[i]) continue;
+        if (!(psi_[i] >= floor)) psi_[i] = warm_[i];
+        if (std::abs(psi_[i] - warm_[i]) > tol * std::max(psi_[i], warm_[i])) seeds_.push_back(static_cast<int>(i));
+    }
+    FieldSolveStats stats = solve(order);
+    stats.multigrid_iterations = mg.iterations;
+    return stats;
+}
+
 FieldSolveStats HarmonicField::solve(UpdateOrder order) { return solve(order, params_.relative_tolerance); }
 
 FieldSolveStats HarmonicField::solve(UpdateOrder order, double relative_tolerance) {
@@ -140,20 +195,70 @@ FieldSolveStats HarmonicField::solve(UpdateOrder order, double relative_toleranc
     }
     // Outside cells are never 4-neighbours of Solved cells (a free cell beside an unknown one is
     // a frontier, which is Fixed), and reading one would give 0 all the same.
+    auto relax = [&](int i) {  // one update (Eq. SOR); true when it changed psi beyond the tolerance
+        const double old = psi[i];
+        double value = (1.0 - omega) * old + 0.25 * omega * (psi[i + 1] + psi[i - 1] + psi[i + w] + psi[i - w]);
+        if (value < floor) value = 0.0;  // over-relaxation may overshoot below zero near 0
+        psi[i] = value;
+        ++stats.cell_updates;
+        const double change = std::abs(value - old);
+        return change > tol * std::max(value, old) && change > 0.0;
+    };
+    // Two representations of the same sweep. Dense: flags per cell, every cell of the order
+    // checked. Sparse, once a sweep updates fewer than 1/16 of the cells: flags per position in
+    // the order, skipped 8 at a time. Both update the same cells in the same order.
+    const std::size_t cells = sweep_.size();
+    bool sparse = false;
+    long long updates_before = 0;
     while (stats.iterations < params_.max_iterations) {
         bool any_change = false;
-        for (const int i : sweep_) {
-            if (!dirty[i]) continue;
-            dirty[i] = 0;
-            const double old = psi[i];
-            double value = (1.0 - omega) * old + 0.25 * omega * (psi[i + 1] + psi[i - 1] + psi[i + w] + psi[i - w]);  // Eq. SOR
-            if (value < floor) value = 0.0;  // over-relaxation may overshoot below zero near 0
-            psi[i] = value;
-            ++stats.cell_updates;
-            const double change = std::abs(value - old);
-            if (change > tol * std::max(value, old) && change > 0.0) {
-                dirty[i] = dirty[i + 1] = dirty[i - 1] = dirty[i + w] = dirty[i - w] = 1;
-                any_change = true;
+        if (!sparse && stats.iterations > 0 && (stats.cell_updates - updates_before) * 16 < static_cast<long long>(cells)) {
+            sparse = true;
+            position_.assign(kind_.size(), -1);
+            dirty_at_.assign(cells, 0);
+            for (std::size_t k = 0; k < cells; ++k) {
+                position_[sweep_[k]] = static_cast<int>(k);
+                dirty_at_[k] = dirty[sweep_[k]];
+            }
+        }
+        updates_before = stats.cell_updates;
+        if (!sparse) {
+            for (const int i : sweep_) {
+                if (!dirty[i]) continue;
+                dirty[i] = 0;
+                if (relax(i)) {
+                    dirty[i] = dirty[i + 1] = dirty[i - 1] = dirty[i + w] = dirty[i - w] = 1;
+                    any_change = true;
+                }
+            }
+        } else {
+            std::uint8_t* at = dirty_at_.data();
+            const int* position = position_.data();
+            auto mark = [&](int j) {
+                if (position[j] >= 0) at[position[j]] = 1;
+            };
+            for (std::size_t k = 0; k < cells;) {
+                if (k % 8 == 0 && k + 8 <= cells) {
+                    std::uint64_t eight;
+                    std::memcpy(&eight, at + k, sizeof eight);
+                    if (eight == 0) {
+                        k += 8;
+                        continue;
+                    }
+                }
+                if (at[k]) {
+                    at[k] = 0;
+                    const int i = sweep_[k];
+                    if (relax(i)) {
+                        mark(i);
+                        mark(i + 1);
+                        mark(i - 1);
+                        mark(i + w);
+                        mark(i - w);
+                        any_change = true;
+                    }
+                }
+                ++k;
             }
         }
         ++stats.iterations;

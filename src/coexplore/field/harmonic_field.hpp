@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "coexplore/field/multigrid_correction.hpp"
 #include "coexplore/map/grid.hpp"
 
 namespace coex {
@@ -34,6 +35,10 @@ struct FieldParams {
     /// Values below this are treated as zero (disconnected from every frontier).
     double zero_floor = 1e-300;
     int max_iterations = 20000;
+    MultigridParams multigrid;  ///< for solve_multigrid
+    /// solve_multigrid falls back to SOR alone when more than this fraction of the domain lies
+    /// below HarmonicField::kMultigridReach of the largest value (before the solve).
+    double multigrid_skip_fraction = 0.2;
 };
 
 enum class FieldCellKind : std::uint8_t { Outside = 0, Fixed = 1, Solved = 2 };
@@ -43,6 +48,7 @@ struct FieldSolveStats {
     long long cell_updates = 0;  ///< cell updates summed over the sweeps
     int seeds = 0;               ///< cells whose boundary condition or domain changed
     bool converged = false;
+    int multigrid_iterations = 0;  ///< conjugate-gradient iterations of solve_multigrid (0 otherwise)
 };
 
 class HarmonicField {
@@ -58,6 +64,15 @@ public:
     /// tolerance of the parameters or the one given.
     FieldSolveStats solve(UpdateOrder order);
     FieldSolveStats solve(UpdateOrder order, double relative_tolerance);
+    /// The same fixed point under the same stopping rule, reached faster after a change: a
+    /// multigrid-preconditioned CG correction over the whole domain (multigrid_correction.hpp),
+    /// then SOR in the given order from the cells the correction changed. Where the corrected
+    /// value is below kMultigridFloor of the largest value (round-off of an absolute solver) the
+    /// cell keeps its warm start. When more than params().multigrid_skip_fraction of the domain
+    /// is below kMultigridReach of the largest value, multigrid cannot help and SOR runs alone.
+    FieldSolveStats solve_multigrid(UpdateOrder order);
+    static constexpr double kMultigridFloor = 1e-13;
+    static constexpr double kMultigridReach = 1e-12;
     /// Marks every domain cell as changed, so that the next solve revisits them all (to refine
     /// a solved field at a tighter tolerance).
     void mark_all_changed();
@@ -78,10 +93,17 @@ private:
     std::vector<FieldCellKind> kind_;
     std::vector<double> psi_;
     std::vector<int> seeds_;
-    std::vector<std::uint8_t> dirty_;
+    std::vector<int> new_cells_, queue_;  // scratch of set_boundary
+    std::vector<std::uint8_t> reached_;
     // Scratch kept between solves (allocation is not free on a small VM).
     std::vector<int> sweep_;
+    std::vector<std::uint8_t> dirty_;
     std::vector<std::uint8_t> seen_;
+    std::vector<int> position_;          // of each cell in sweep_, -1 if not in it (sparse sweeps)
+    std::vector<std::uint8_t> dirty_at_;  // per position in sweep_ (sparse sweeps)
+    MultigridCorrection multigrid_;
+    std::vector<std::uint8_t> solved_mask_;
+    std::vector<double> warm_;
 };
 
 }  // namespace coex

@@ -56,20 +56,26 @@ void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, 
     update_configuration_space(belief);
     // Boundary conditions of the paper: occupied (and inflated) cells and the UGV 0, frontier-A
     // cells minus the length of their line (psi = +length), unknown cells outside the domain.
-    for (int i = 0; i < g_.size(); ++i) {
-        const CellState s = known_[i];
-        if (s == CellState::Unknown || s == CellState::Outside) {
-            kind_[i] = FieldCellKind::Outside;
-            fixed_[i] = 0.0;
-        } else if (!traversable(i)) {
-            kind_[i] = FieldCellKind::Fixed;
-            fixed_[i] = 0.0;
-        } else if (frontiers.type(i) == FrontierType::A && !(ignored && (*ignored)[i])) {
-            kind_[i] = FieldCellKind::Fixed;
-            fixed_[i] = frontiers.lines()[frontiers.line_of(i)].length_m;
-        } else {
-            kind_[i] = FieldCellKind::Solved;
-            fixed_[i] = 0.0;
+    // (traversable() inlined: one pass over the grid, no index division.)
+    const int r = static_cast<int>(std::floor(params_.radius_m / g_.resolution_m + 1e-9));
+    const auto& lines = frontiers.lines();
+    for (int y = 0; y < g_.height; ++y) {
+        const bool row_inside = y >= r && y < g_.height - r;
+        for (int x = 0, i = y * g_.width; x < g_.width; ++x, ++i) {
+            const CellState s = known_[i];
+            if (s == CellState::Unknown || s == CellState::Outside) {
+                kind_[i] = FieldCellKind::Outside;
+                fixed_[i] = 0.0;
+            } else if (s != CellState::Free || occ_near_[i] > 0 || !row_inside || x < r || x >= g_.width - r) {
+                kind_[i] = FieldCellKind::Fixed;
+                fixed_[i] = 0.0;
+            } else if (frontiers.type(i) == FrontierType::A && !(ignored && (*ignored)[i])) {
+                kind_[i] = FieldCellKind::Fixed;
+                fixed_[i] = lines[frontiers.line_of(i)].length_m;
+            } else {
+                kind_[i] = FieldCellKind::Solved;
+                fixed_[i] = 0.0;
+            }
         }
     }
     const Cell uc = g_.cell_at(ugv);
@@ -85,7 +91,7 @@ UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     prepare(belief, frontiers, ugv, ignored);
     const double ms_setup = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
-    const FieldSolveStats fs = field_.solve(params_.order);
+    const FieldSolveStats fs = params_.multigrid ? field_.solve_multigrid(params_.order) : field_.solve(params_.order);
     double ms_field = ms_since(t1);
     UgvPlan plan = extract_plan(frontiers, ugv);
     FieldSolveStats all = fs;

@@ -15,6 +15,8 @@ struct UgvPlannerParams {
     double radius_m = 0.3;  ///< UGV radius: obstacles are inflated by it
     FieldParams field;
     UpdateOrder order = UpdateOrder::Spreading;
+    /// Correct the warm start by multigrid before the SOR sweeps (HarmonicField::solve_multigrid).
+    bool multigrid = true;
     CorridorParams corridor;
 };
 
