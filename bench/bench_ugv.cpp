@@ -1,5 +1,6 @@
 // UGV planning on a 200 x 200 map mid-exploration (issue 3): the field update after one laser
-// scan (warm start, spreading order), and the whole plan without trajectory optimisation.
+// scan (warm start; SOR in either order, and multigrid then SOR as the planner does), and the
+// whole plan without trajectory optimisation.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -34,7 +35,7 @@ struct MidExploration {
     }
 };
 
-void BM_UgvFieldUpdateAfterOneScan(benchmark::State& state, UpdateOrder order) {
+void BM_UgvFieldUpdateAfterOneScan(benchmark::State& state, UpdateOrder order, bool multigrid) {
     MidExploration m;
     BeliefMap belief = m.belief;
     FrontierMap frontiers = m.frontiers;
@@ -46,14 +47,17 @@ void BM_UgvFieldUpdateAfterOneScan(benchmark::State& state, UpdateOrder order) {
     for (auto _ : state) {
         f = start;  // assignment keeps the buffers of the previous iteration, like a planner that persists
         const auto t0 = std::chrono::steady_clock::now();
-        s = f.solve(order);
+        s = multigrid ? f.solve_multigrid(order) : f.solve(order);
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     state.counters["iterations"] = s.iterations;
     state.counters["cell_updates"] = static_cast<double>(s.cell_updates);
+    state.counters["cg_iterations"] = s.multigrid_iterations;
 }
-BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, spreading, UpdateOrder::Spreading)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, rowwise, UpdateOrder::RowWise)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, spreading, UpdateOrder::Spreading, false)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, rowwise, UpdateOrder::RowWise, false)->UseManualTime()->Unit(benchmark::kMillisecond);
+// What the planner runs: multigrid-preconditioned CG, then spreading-order SOR.
+BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, multigrid_then_spreading, UpdateOrder::Spreading, true)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 void BM_UgvWholePlan(benchmark::State& state) {
     MidExploration m;

@@ -8,6 +8,30 @@
 
 namespace coex {
 
+namespace {
+
+// Calls f on cell s and its 4-neighbours in the grid. Seeds may lie on the border; solved cells
+// never do, and need no bounds checks (the common case after a multigrid correction).
+template <class F>
+void for_cell_and_neighbours(const GridGeometry& g, const std::vector<FieldCellKind>& kind, int s, F&& f) {
+    f(s);
+    const int w = g.width;
+    if (kind[s] == FieldCellKind::Solved) {
+        f(s + 1);
+        f(s - 1);
+        f(s + w);
+        f(s - w);
+        return;
+    }
+    const Cell c = g.cell_of_index(s);
+    if (c.x + 1 < g.width) f(s + 1);
+    if (c.x > 0) f(s - 1);
+    if (c.y + 1 < g.height) f(s + w);
+    if (c.y > 0) f(s - w);
+}
+
+}  // namespace
+
 HarmonicField::HarmonicField(const GridGeometry& g, FieldParams params)
     : g_(g),
       params_(params),
@@ -115,14 +139,7 @@ void HarmonicField::build_order(UpdateOrder order) {
             sweep_.push_back(j);
         }
     };
-    for (int s : seeds_) {
-        visit(s);
-        const Cell c = g_.cell_of_index(s);  // seeds may lie on the border
-        if (c.x + 1 < g_.width) visit(s + 1);
-        if (c.x > 0) visit(s - 1);
-        if (c.y + 1 < g_.height) visit(s + w);
-        if (c.y > 0) visit(s - w);
-    }
+    for (int s : seeds_) for_cell_and_neighbours(g_, kind_, s, visit);
     for (std::size_t head = 0; head < sweep_.size(); ++head) {
         const int i = sweep_[head];
         visit(i + 1);
@@ -185,14 +202,7 @@ FieldSolveStats HarmonicField::solve(UpdateOrder order, double relative_toleranc
     std::uint8_t* dirty = dirty_.data();
     // Only cells next to a change are revisited: initially those in or beside the seeds.
     std::fill(dirty_.begin(), dirty_.end(), 0);
-    for (int s : seeds_) {
-        dirty[s] = 1;
-        const Cell c = g_.cell_of_index(s);
-        if (c.x + 1 < g_.width) dirty[s + 1] = 1;
-        if (c.x > 0) dirty[s - 1] = 1;
-        if (c.y + 1 < g_.height) dirty[s + w] = 1;
-        if (c.y > 0) dirty[s - w] = 1;
-    }
+    for (int s : seeds_) for_cell_and_neighbours(g_, kind_, s, [dirty](int j) { dirty[j] = 1; });
     // Outside cells are never 4-neighbours of Solved cells (a free cell beside an unknown one is
     // a frontier, which is Fixed), and reading one would give 0 all the same.
     auto relax = [&](int i) {  // one update (Eq. SOR); true when it changed psi beyond the tolerance

@@ -32,7 +32,7 @@ struct MultigridParams {
     int max_iterations = 60;
     double smoother_omega = 1.15;  ///< over-relaxation of the red-black smoother
     int smoothing_sweeps = 2;      ///< red-black sweeps before and after each coarse correction
-    int coarsest_size = 120;       ///< unknowns at which the hierarchy stops and solves directly
+    int coarsest_size = 40;        ///< unknowns at which the hierarchy stops and solves directly
 };
 
 struct MultigridStats {
