@@ -1,5 +1,5 @@
 // coexplore field (--env NAME [--seed N] | --map FILE | --belief FILE) --ugv X,Y
-//                 [--order rowwise|spreading] --json FILE [--png FILE]
+//                 [--order rowwise|spreading] [--solver multigrid|sor] --json FILE [--png FILE]
 // coexplore field-bench --env NAME [--seed N] [--json FILE]
 #include <algorithm>
 #include <cmath>
@@ -84,6 +84,7 @@ nlohmann::json ugv_plan_json(const UgvPlan& plan) {
     nlohmann::json boxes = nlohmann::json::array();
     for (const Box& b : plan.corridor) boxes.push_back({b.xmin, b.ymin, b.xmax, b.ymax});
     nlohmann::json j{{"iterations", plan.stats.field.iterations},
+                     {"multigrid_iterations", plan.stats.field.multigrid_iterations},
                      {"cell_updates", plan.stats.field.cell_updates},
                      {"converged", plan.stats.field.converged},
                      {"reached_frontier", plan.reached_frontier},
@@ -101,13 +102,14 @@ nlohmann::json ugv_plan_json(const UgvPlan& plan) {
 void register_field(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string ugv, order = "spreading", json, png;
+        std::string ugv, order = "spreading", solver = "multigrid", json, png;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("field", "harmonic field, descent path and corridor of the UGV planner");
     add_scene_options(cmd, o->scene, true);
     cmd->add_option("--ugv", o->ugv, "UGV position X,Y [m]")->required();
     cmd->add_option("--order", o->order, "SOR update order: rowwise or spreading")->capture_default_str();
+    cmd->add_option("--solver", o->solver, "multigrid (a multigrid correction, then SOR) or sor (SOR alone)")->capture_default_str();
     cmd->add_option("--json", o->json, "output JSON")->required();
     cmd->add_option("--png", o->png, "picture of the field, path and corridor");
     cmd->callback([o] {
@@ -116,6 +118,8 @@ void register_field(CLI::App& app) {
         check_pose(scene, ugv, "--ugv");
         UgvPlannerParams params;
         params.order = parse_order(o->order);
+        if (o->solver != "multigrid" && o->solver != "sor") throw InputError("--solver", 0, "expected multigrid or sor, got '" + o->solver + "'");
+        params.multigrid = o->solver == "multigrid";
         if (scene.world) scene.belief.integrate(LaserScanner().scan(*scene.world, ugv), Observer::Ugv);
         if (scene.belief.state(scene.geometry().index(scene.geometry().cell_at(ugv))) != CellState::Free)
             throw InputError("--ugv", 0, "the UGV must stand on a free cell of the belief map");
@@ -149,10 +153,12 @@ void register_field_bench(CLI::App& app) {
         params.field = o->field;
         const FieldBenchResult r = run_field_bench(world, params);
         const nlohmann::json j = field_bench_json(r);
-        std::cout << std::fixed << std::setprecision(2) << "| environment | updates | row-by-row mean iterations | spreading mean iterations | reduction |\n"
-                  << "|---|---|---|---|---|\n"
+        std::cout << std::fixed << std::setprecision(2)
+                  << "| environment | updates | row-by-row mean iterations | spreading mean iterations | reduction | multigrid: CG + sweeps |\n"
+                  << "|---|---|---|---|---|---|\n"
                   << "| " << o->env << " | " << r.updates << " | " << r.rowwise_mean_iterations << " | "
-                  << r.spreading_mean_iterations << " | " << r.reduction_percent << " % |\n";
+                  << r.spreading_mean_iterations << " | " << r.reduction_percent << " % | " << r.multigrid_mean_cg_iterations << " + "
+                  << r.multigrid_mean_sweeps << " |\n";
         if (!o->json.empty()) write_json(o->json, j);
     });
 }

@@ -247,18 +247,23 @@ void register_paper(CLI::App& app) {
         std::ostringstream md2, csv2;
         md2 << "# Table 2: SOR iterations per field update, row by row vs spreading order\n\n"
             << "UGV exploring alone (coexplore field-bench), means over " << o->seeds << " seeds. In brackets: the paper.\n\n"
-            << "| environment | updates | row-by-row | spreading | reduction |\n|---|---|---|---|---|\n";
-        csv2 << "environment,updates,rowwise_mean_iterations,spreading_mean_iterations,reduction_percent,paper_rowwise,paper_spreading,paper_reduction_percent\n";
+            << "The last column: the planner's solve, multigrid-preconditioned CG iterations + spreading-order SOR sweeps after it.\n\n"
+            << "| environment | updates | row-by-row | spreading | reduction | multigrid: CG + sweeps |\n|---|---|---|---|---|---|\n";
+        csv2 << "environment,updates,rowwise_mean_iterations,spreading_mean_iterations,reduction_percent,paper_rowwise,paper_spreading,paper_reduction_percent,"
+                "multigrid_mean_cg_iterations,multigrid_mean_sweeps\n";
         for (const auto& [env, runs] : bench) {
-            std::vector<double> row, spread, red, upd;
-            for (const FieldBenchResult& r : runs)
+            std::vector<double> row, spread, red, upd, cg, mg_sweeps;
+            for (const FieldBenchResult& r : runs) {
                 row.push_back(r.rowwise_mean_iterations), spread.push_back(r.spreading_mean_iterations), red.push_back(r.reduction_percent),
                     upd.push_back(r.updates);
+                cg.push_back(r.multigrid_mean_cg_iterations), mg_sweeps.push_back(r.multigrid_mean_sweeps);
+            }
             const auto& p = kPaperTable2.at(env);
             md2 << "| " << env << " | " << fmt(stat(upd), 0) << " | " << fmt(stat(row)) << " (" << p[0] << ") | " << fmt(stat(spread)) << " ("
-                << p[1] << ") | " << fmt(stat(red)) << " % (" << p[2] << " %) |\n";
+                << p[1] << ") | " << fmt(stat(red)) << " % (" << p[2] << " %) | " << num(stat(cg).mean, 1) << " + "
+                << num(stat(mg_sweeps).mean, 1) << " |\n";
             csv2 << env << "," << stat(upd).mean << "," << stat(row).mean << "," << stat(spread).mean << "," << stat(red).mean << "," << p[0]
-                 << "," << p[1] << "," << p[2] << "\n";
+                 << "," << p[1] << "," << p[2] << "," << stat(cg).mean << "," << stat(mg_sweeps).mean << "\n";
         }
         md << "\nWall-clock time of the whole experiment: " << num(wall_s, 1) << " s with " << o->jobs << " parallel runs.\n";
         write_file_atomically(o->out + "/table1.md", md.str());

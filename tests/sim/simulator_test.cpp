@@ -87,6 +87,7 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.uav.allocation_fraction, d.uav.allocation_fraction);
     EXPECT_EQ(c.ugv.uav_claim_radius_m, d.ugv.uav_claim_radius_m);
     EXPECT_EQ(c.team.ground_frontiers_to_ugv, d.team.ground_frontiers_to_ugv);
+    EXPECT_EQ(c.ugv.multigrid, d.ugv.multigrid);
     EXPECT_NEAR(d.for_world("outdoor").uav.fov_x_deg, 53.13, 0.01);  // 2 m x 2 m footprint at 2 m
 }
 

@@ -187,6 +187,7 @@ private:
     UgvPlannerParams ugv_params() const {
         UgvPlannerParams p;
         p.radius_m = c_.ugv.radius_m + c_.ugv.safety_margin_m;
+        p.multigrid = c_.ugv.multigrid;
         return p;
     }
     UavPlannerParams uav_params() const {

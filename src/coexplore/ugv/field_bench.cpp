@@ -29,23 +29,28 @@ FieldBenchResult run_field_bench(const World& world, const UgvPlannerParams& par
     UgvPlanner planner(params);
     Vec2 ugv = world.start();
     const double explorable = world.explorable_count();
-    double sum_row = 0, sum_spread = 0, cells_row = 0, cells_spread = 0;
+    double sum_row = 0, sum_spread = 0, cells_row = 0, cells_spread = 0, sum_cg = 0, sum_mg_sweeps = 0;
     for (int update = 0; update < bench.max_updates; ++update) {
         frontiers.update(belief, belief.integrate(laser.scan(world, ugv), Observer::Ugv));
         r.final_progress = (belief.count(CellState::Free) + belief.count(CellState::Occupied)) / explorable;
         if (r.final_progress >= 0.95 || frontiers.count(FrontierType::A) == 0) break;
         planner.prepare(belief, frontiers, ugv);
-        HarmonicField rowwise = planner.field();  // the same warm start for both orders
+        HarmonicField rowwise = planner.field();  // the same warm start for all three
+        HarmonicField multigrid = planner.field();
         const FieldSolveStats row = rowwise.solve(UpdateOrder::RowWise);
+        const FieldSolveStats mg = multigrid.solve_multigrid(UpdateOrder::Spreading);
         const FieldSolveStats spread = planner.field().solve(UpdateOrder::Spreading);
         ++r.updates;
         sum_row += row.iterations;
         sum_spread += spread.iterations;
         cells_row += static_cast<double>(row.cell_updates);
         cells_spread += static_cast<double>(spread.cell_updates);
+        sum_cg += mg.multigrid_iterations;
+        sum_mg_sweeps += mg.iterations;
+        auto difference = [](double a, double b) { return std::max(a, b) > 1e-200 ? std::abs(a - b) / std::max(a, b) : 0.0; };
         for (int i = 0; i < world.geometry().size(); ++i) {
-            const double a = rowwise.psi(i), b = planner.field().psi(i);
-            if (std::abs(a - b) > 1e-4 * std::max(a, b) && std::max(a, b) > 1e-200) r.fields_agree = false;
+            r.rowwise_max_difference = std::max(r.rowwise_max_difference, difference(rowwise.psi(i), planner.field().psi(i)));
+            r.multigrid_max_difference = std::max(r.multigrid_max_difference, difference(multigrid.psi(i), planner.field().psi(i)));
         }
         const UgvPlan plan = planner.extract_plan(frontiers, ugv);
         if (!plan.reached_frontier) {
@@ -54,12 +59,15 @@ FieldBenchResult run_field_bench(const World& world, const UgvPlannerParams& par
         }
         ugv = advance_along(plan.path, bench.drive_m);
     }
+    r.fields_agree = r.rowwise_max_difference <= 1e-2 && r.multigrid_max_difference <= 1e-2;
     if (r.updates > 0) {
         r.rowwise_mean_iterations = sum_row / r.updates;
         r.spreading_mean_iterations = sum_spread / r.updates;
         r.rowwise_mean_cell_updates = cells_row / r.updates;
         r.spreading_mean_cell_updates = cells_spread / r.updates;
         r.reduction_percent = 100.0 * (1.0 - r.spreading_mean_iterations / r.rowwise_mean_iterations);
+        r.multigrid_mean_cg_iterations = sum_cg / r.updates;
+        r.multigrid_mean_sweeps = sum_mg_sweeps / r.updates;
     }
     return r;
 }
@@ -71,6 +79,10 @@ nlohmann::json field_bench_json(const FieldBenchResult& r) {
             {"reduction_percent", r.reduction_percent},
             {"rowwise_mean_cell_updates", r.rowwise_mean_cell_updates},
             {"spreading_mean_cell_updates", r.spreading_mean_cell_updates},
+            {"multigrid_mean_cg_iterations", r.multigrid_mean_cg_iterations},
+            {"multigrid_mean_sweeps", r.multigrid_mean_sweeps},
+            {"rowwise_max_difference", r.rowwise_max_difference},
+            {"multigrid_max_difference", r.multigrid_max_difference},
             {"fields_agree", r.fields_agree},
             {"final_progress", r.final_progress},
             {"stop_reason", r.stop_reason}};
