@@ -154,11 +154,11 @@ void register_field_bench(CLI::App& app) {
         const FieldBenchResult r = run_field_bench(world, params);
         const nlohmann::json j = field_bench_json(r);
         std::cout << std::fixed << std::setprecision(2)
-                  << "| environment | updates | row-by-row mean iterations | spreading mean iterations | reduction | multigrid: CG + sweeps |\n"
-                  << "|---|---|---|---|---|---|\n"
+                  << "| environment | updates | row-by-row mean iterations | spreading mean iterations | reduction | multigrid: CG + sweeps | ms: spreading / multigrid |\n"
+                  << "|---|---|---|---|---|---|---|\n"
                   << "| " << o->env << " | " << r.updates << " | " << r.rowwise_mean_iterations << " | "
                   << r.spreading_mean_iterations << " | " << r.reduction_percent << " % | " << r.multigrid_mean_cg_iterations << " + "
-                  << r.multigrid_mean_sweeps << " |\n";
+                  << r.multigrid_mean_sweeps << " | " << r.spreading_mean_ms << " / " << r.multigrid_mean_ms << " |\n";
         if (!o->json.empty()) write_json(o->json, j);
     });
 }

@@ -1,5 +1,7 @@
 #include "coexplore/ugv/field_bench.hpp"
 
+#include <chrono>
+
 #include <cmath>
 
 #include "coexplore/sensing/laser_scanner.hpp"
@@ -29,17 +31,22 @@ FieldBenchResult run_field_bench(const World& world, const UgvPlannerParams& par
     UgvPlanner planner(params);
     Vec2 ugv = world.start();
     const double explorable = world.explorable_count();
-    double sum_row = 0, sum_spread = 0, cells_row = 0, cells_spread = 0, sum_cg = 0, sum_mg_sweeps = 0;
+    double sum_row = 0, sum_spread = 0, cells_row = 0, cells_spread = 0, sum_cg = 0, sum_mg_sweeps = 0, ms_spread = 0, ms_mg = 0;
+    HarmonicField rowwise, multigrid;
     for (int update = 0; update < bench.max_updates; ++update) {
         frontiers.update(belief, belief.integrate(laser.scan(world, ugv), Observer::Ugv));
         r.final_progress = (belief.count(CellState::Free) + belief.count(CellState::Occupied)) / explorable;
         if (r.final_progress >= 0.95 || frontiers.count(FrontierType::A) == 0) break;
         planner.prepare(belief, frontiers, ugv);
-        HarmonicField rowwise = planner.field();  // the same warm start for all three
-        HarmonicField multigrid = planner.field();
+        rowwise = planner.field();  // the same warm start for all three (assignment keeps the buffers)
+        multigrid = planner.field();
         const FieldSolveStats row = rowwise.solve(UpdateOrder::RowWise);
+        auto t0 = std::chrono::steady_clock::now();
         const FieldSolveStats mg = multigrid.solve_multigrid(UpdateOrder::Spreading);
+        ms_mg += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        t0 = std::chrono::steady_clock::now();
         const FieldSolveStats spread = planner.field().solve(UpdateOrder::Spreading);
+        ms_spread += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         ++r.updates;
         sum_row += row.iterations;
         sum_spread += spread.iterations;
@@ -68,6 +75,8 @@ FieldBenchResult run_field_bench(const World& world, const UgvPlannerParams& par
         r.reduction_percent = 100.0 * (1.0 - r.spreading_mean_iterations / r.rowwise_mean_iterations);
         r.multigrid_mean_cg_iterations = sum_cg / r.updates;
         r.multigrid_mean_sweeps = sum_mg_sweeps / r.updates;
+        r.spreading_mean_ms = ms_spread / r.updates;
+        r.multigrid_mean_ms = ms_mg / r.updates;
     }
     return r;
 }
@@ -81,6 +90,8 @@ nlohmann::json field_bench_json(const FieldBenchResult& r) {
             {"spreading_mean_cell_updates", r.spreading_mean_cell_updates},
             {"multigrid_mean_cg_iterations", r.multigrid_mean_cg_iterations},
             {"multigrid_mean_sweeps", r.multigrid_mean_sweeps},
+            {"spreading_mean_ms", r.spreading_mean_ms},
+            {"multigrid_mean_ms", r.multigrid_mean_ms},
             {"rowwise_max_difference", r.rowwise_max_difference},
             {"multigrid_max_difference", r.multigrid_max_difference},
             {"fields_agree", r.fields_agree},

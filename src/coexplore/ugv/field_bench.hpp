@@ -15,6 +15,7 @@ struct FieldBenchResult {
     double rowwise_mean_iterations = 0, spreading_mean_iterations = 0, reduction_percent = 0;
     double rowwise_mean_cell_updates = 0, spreading_mean_cell_updates = 0;
     double multigrid_mean_cg_iterations = 0, multigrid_mean_sweeps = 0;  ///< solve_multigrid: CG, then SOR sweeps
+    double spreading_mean_ms = 0, multigrid_mean_ms = 0;  ///< wall-clock per solve (timing fields)
     double final_progress = 0;
     std::string stop_reason;   ///< why the exploration ended early, empty when it finished
     /// Largest relative difference of the row-by-row and of the multigrid field from the
