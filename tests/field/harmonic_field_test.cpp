@@ -62,6 +62,46 @@ void random_boundary(const GridGeometry& g, std::uint64_t seed, std::vector<Fiel
     }
 }
 
+// A field solved on random_boundary(g, seed), then given the next boundary (not solved yet):
+// a cell turned Dirichlet 0 (a new obstacle, or the moved UGV) and a new frontier cell.
+HarmonicField field_after_a_change(const GridGeometry& g, std::uint64_t seed, UpdateOrder first, Cell zero, Cell frontier,
+                                   double frontier_value) {
+    std::vector<FieldCellKind> kind;
+    std::vector<double> fixed;
+    random_boundary(g, seed, kind, fixed);
+    FieldParams p;
+    p.relative_tolerance = 1e-10;
+    HarmonicField f(g, p);
+    f.set_boundary(kind, fixed);
+    f.solve(first);
+    kind[g.index(frontier)] = FieldCellKind::Fixed;
+    fixed[g.index(frontier)] = frontier_value;
+    kind[g.index(zero)] = FieldCellKind::Fixed;
+    fixed[g.index(zero)] = 0.0;
+    f.set_boundary(kind, fixed);
+    return f;
+}
+
+// A corridor 4 cells wide and 300 long with a frontier across its far end (tolerance 1e-10).
+struct LongCorridor {
+    GridGeometry g{302, 6, 0.1, 0, 0};
+    std::vector<FieldCellKind> kind = std::vector<FieldCellKind>(static_cast<std::size_t>(g.size()), FieldCellKind::Fixed);
+    std::vector<double> fixed = std::vector<double>(static_cast<std::size_t>(g.size()), 0.0);
+    HarmonicField field;
+    explicit LongCorridor(double frontier_value) {
+        FieldParams p;
+        p.relative_tolerance = 1e-10;
+        field = HarmonicField(g, p);
+        for (int x = 1; x <= 300; ++x)
+            for (int y = 1; y <= 4; ++y) kind[g.index(x, y)] = FieldCellKind::Solved;
+        set_frontier(frontier_value);
+    }
+    void set_frontier(double value) {
+        for (int y = 1; y <= 4; ++y) fixed[g.index(301, y)] = value;
+        field.set_boundary(kind, fixed);
+    }
+};
+
 double max_relative_error(const HarmonicField& f, const std::vector<double>& exact) {
     double worst = 0.0;
     for (int i = 0; i < f.geometry().size(); ++i)
@@ -92,20 +132,8 @@ TEST(HarmonicField, MatchesDirectSparseSolveWithBothOrders) {
 
 TEST(HarmonicField, WarmStartAfterAChangeMatchesDirectSolveWithBothOrders) {
     const GridGeometry g{40, 30, 0.1, 0, 0};
-    std::vector<FieldCellKind> kind;
-    std::vector<double> fixed;
-    random_boundary(g, 5, kind, fixed);
-    FieldParams p;
-    p.relative_tolerance = 1e-10;
-    HarmonicField row(g, p);
-    row.set_boundary(kind, fixed);
-    row.solve(UpdateOrder::RowWise);
-    // Change: a new frontier cell and a new obstacle cell.
-    kind[g.index(20, 15)] = FieldCellKind::Fixed;
-    fixed[g.index(20, 15)] = 3.0;
-    kind[g.index(10, 10)] = FieldCellKind::Fixed;
-    fixed[g.index(10, 10)] = 0.0;
-    row.set_boundary(kind, fixed);
+    // Change: a new obstacle cell and a new frontier cell.
+    HarmonicField row = field_after_a_change(g, 5, UpdateOrder::RowWise, {10, 10}, {20, 15}, 3.0);
     HarmonicField spread = row;
     const FieldSolveStats rs = row.solve(UpdateOrder::RowWise);
     spread.solve(UpdateOrder::Spreading);
@@ -118,16 +146,9 @@ TEST(HarmonicField, WarmStartAfterAChangeMatchesDirectSolveWithBothOrders) {
 TEST(HarmonicField, ResolvesTinyValuesInALongCorridor) {
     // A corridor 4 cells wide and 300 long, frontier at the far end: psi decays by ~0.5 per cell
     // to ~1e-80 at the other end, and the solver must still be relatively accurate there.
-    const GridGeometry g{302, 6, 0.1, 0, 0};
-    std::vector<FieldCellKind> kind(g.size(), FieldCellKind::Fixed);
-    std::vector<double> fixed(g.size(), 0.0);
-    for (int x = 1; x <= 300; ++x)
-        for (int y = 1; y <= 4; ++y) kind[g.index(x, y)] = FieldCellKind::Solved;
-    for (int y = 1; y <= 4; ++y) fixed[g.index(301, y)] = 1.0;
-    FieldParams p;
-    p.relative_tolerance = 1e-10;
-    HarmonicField f(g, p);
-    f.set_boundary(kind, fixed);
+    LongCorridor corridor(1.0);
+    const GridGeometry& g = corridor.g;
+    HarmonicField& f = corridor.field;
     EXPECT_TRUE(f.solve(UpdateOrder::Spreading).converged);
     EXPECT_LT(f.psi(g.index(1, 2)), 1e-50);
     EXPECT_GT(f.psi(g.index(1, 2)), 0.0);
@@ -189,21 +210,9 @@ TEST(MultigridCorrection, SolvesFromZeroToRoundOffOnRandomAndWalledMaps) {
 
 TEST(HarmonicField, MultigridSolveAfterAChangeMatchesDirectSolveAndIsReproducible) {
     const GridGeometry g{121, 87, 0.1, 0, 0};
-    std::vector<FieldCellKind> kind;
-    std::vector<double> fixed;
-    random_boundary(g, 5, kind, fixed);
-    FieldParams p;
-    p.relative_tolerance = 1e-10;
-    HarmonicField f(g, p);
-    f.set_boundary(kind, fixed);
-    f.solve(UpdateOrder::Spreading);
-    // Change: a moved Dirichlet 0 (the UGV) and a new frontier cell, which change the field
+    // Change: a new Dirichlet 0 (the moved UGV) and a new frontier cell, which change the field
     // everywhere.
-    kind[g.index(60, 40)] = FieldCellKind::Fixed;
-    fixed[g.index(60, 40)] = 0.0;
-    kind[g.index(100, 70)] = FieldCellKind::Fixed;
-    fixed[g.index(100, 70)] = 4.0;
-    f.set_boundary(kind, fixed);
+    HarmonicField f = field_after_a_change(g, 5, UpdateOrder::Spreading, {60, 40}, {100, 70}, 4.0);
     HarmonicField sor = f, again = f;
     const FieldSolveStats m = f.solve_multigrid(UpdateOrder::Spreading);
     const FieldSolveStats s = sor.solve(UpdateOrder::Spreading);
@@ -220,19 +229,10 @@ TEST(HarmonicField, MultigridSolveAfterAChangeMatchesDirectSolveAndIsReproducibl
 TEST(HarmonicField, MultigridStepsAsideWhereTheFieldIsMostlyBeyondItsReach) {
     // The long corridor of ResolvesTinyValuesInALongCorridor: most values are below 1e-12 of
     // the largest, so solve_multigrid leaves them to SOR, and the relative accuracy holds.
-    const GridGeometry g{302, 6, 0.1, 0, 0};
-    std::vector<FieldCellKind> kind(g.size(), FieldCellKind::Fixed);
-    std::vector<double> fixed(g.size(), 0.0);
-    for (int x = 1; x <= 300; ++x)
-        for (int y = 1; y <= 4; ++y) kind[g.index(x, y)] = FieldCellKind::Solved;
-    for (int y = 1; y <= 4; ++y) fixed[g.index(301, y)] = 1.0;
-    FieldParams p;
-    p.relative_tolerance = 1e-10;
-    HarmonicField f(g, p);
-    f.set_boundary(kind, fixed);
+    LongCorridor corridor(1.0);
+    HarmonicField& f = corridor.field;
     f.solve(UpdateOrder::Spreading);
-    for (int y = 1; y <= 4; ++y) fixed[g.index(301, y)] = 2.0 + y;
-    f.set_boundary(kind, fixed);
+    corridor.set_frontier(3.0);
     const FieldSolveStats m = f.solve_multigrid(UpdateOrder::Spreading);
     EXPECT_TRUE(m.converged);
     EXPECT_EQ(m.multigrid_iterations, 0);
