@@ -47,7 +47,8 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"planning_ms", planning},
             {"path_length_m", length},
             {"planner_events", events},
-            {"field_iterations_mean", r.field_iterations_mean}};
+            {"field_iterations_mean", r.field_iterations_mean},
+            {"field_cg_iterations_mean", r.field_cg_iterations_mean}};
 }
 
 void draw_trajectories(const World& world, const RunResult& r, const std::string& png, const std::string& title) {

@@ -179,6 +179,7 @@ public:
         result_.sim_time_s = t;
         result_.final_progress = known_ / explorable_;
         result_.field_iterations_mean = field_solves_ ? field_iterations_ / field_solves_ : 0.0;
+        result_.field_cg_iterations_mean = field_solves_ ? field_cg_iterations_ / field_solves_ : 0.0;
         result_.final_belief = belief_;
         return std::move(result_);
     }
@@ -287,6 +288,7 @@ private:
             auto solve = [&](const std::vector<std::uint8_t>* leave_out) {
                 plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, leave_out);
                 field_iterations_ += plan.stats.field.iterations;
+                field_cg_iterations_ += plan.stats.field.multigrid_iterations;
                 ++field_solves_;
             };
             solve(ignored);
@@ -492,7 +494,7 @@ private:
     std::vector<std::uint8_t> ugv_claimed_;  ///< ugv_ignored_ plus the UAV's claim, per plan
     std::vector<std::uint8_t> uav_left_to_ugv_;  ///< frontier-A cells the UGV can drive to, per UAV plan
     double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
-    double field_iterations_ = 0, field_solves_ = 0;
+    double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;
     double stalled_since_ = -1;
     RunResult result_;
 };

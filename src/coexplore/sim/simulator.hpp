@@ -77,7 +77,8 @@ struct RunResult {
     std::string end_reason;
     std::vector<Collision> collisions;
     VehicleLog ugv, uav;
-    double field_iterations_mean = 0;
+    double field_iterations_mean = 0;     ///< SOR sweeps per UGV field solve
+    double field_cg_iterations_mean = 0;  ///< multigrid CG iterations before them
     std::vector<ProgressSample> progress;
     std::vector<PlanEvent> plans;  ///< every planning call of both vehicles, in time order
     BeliefMap final_belief;
