@@ -123,6 +123,14 @@ double max_abs(const std::vector<double>& v) {
 
 }  // namespace
 
+MultigridCorrection::MultigridCorrection(MultigridParams params) : params_(params) {
+    require(params.residual_tolerance > 0.0, "MultigridCorrection: residual tolerance must be positive");
+    require(params.max_iterations >= 0, "MultigridCorrection: iterations must be non-negative");
+    require(params.smoother_omega > 0.0 && params.smoother_omega < 2.0, "MultigridCorrection: smoother omega must be in (0, 2)");
+    require(params.smoothing_sweeps >= 1, "MultigridCorrection: at least one smoothing sweep");
+    require(params.coarsest_size >= 1, "MultigridCorrection: the coarsest level needs a size");
+}
+
 void MultigridCorrection::build_hierarchy(const GridGeometry& g, const std::vector<std::uint8_t>& solved) {
     int x_min = g.width, y_min = g.height, x_max = -1, y_max = -1;
     for (int y = 0; y < g.height; ++y) {

@@ -44,7 +44,7 @@ struct MultigridStats {
 
 class MultigridCorrection {
 public:
-    explicit MultigridCorrection(MultigridParams params = {}) : params_(params) {}
+    explicit MultigridCorrection(MultigridParams params = {});
 
     /// Corrects psi in place over the cells with solved[i] != 0 (the others are Dirichlet with
     /// their current values). Solved cells must not lie on the grid border.
@@ -72,9 +72,9 @@ private:
     Eigen::LLT<Eigen::MatrixXd> coarsest_;
     std::vector<int> coarsest_cells_;  // rows of the coarsest dense matrix
     int box_x0_ = 0, box_y0_ = 0;
-    std::vector<double> mask_;                // level 0: 1 on active cells
+    std::vector<double> mask_;           // level 0: 1 on active cells
     std::vector<double> r_, p_, q_, e_;  // conjugate-gradient vectors on level 0
-    std::vector<float> row_;                 // prolongation buffer
+    std::vector<float> row_;             // prolongation buffer
 };
 
 }  // namespace coex
