@@ -28,6 +28,10 @@ uav:
   accel_weight: 0.05       # R = r I in Eq. cost (the paper gives no value)
   time_weight: 1.0         # rho in Eq. cost
   ugv_claim_radius_m: 3.0  # frontier-A cells this close to the UGV's target are left to the UGV
+  weight_frontier_b: 0.89  # Eq. UAV_info_gain: weight of a frontier-B cell (obstacle top next to unknown)
+  weight_frontier_a: 0.1   # ... of a frontier-A cell (free next to unknown)
+  weight_unknown: 0.15     # ... of an unknown cell. The paper: 0.01; 0.15 gives faster teams and a
+                           # faster UAV alone on all four environments (seeds 1-6, see README)
   allocation_fraction: 0.9 # minimum-jerk time allocation: trapezoid at this fraction of speed and acceleration
 team:
   ground_frontiers_to_ugv: false  # true: the paper's split, the UAV leaves every frontier-A cell the

@@ -88,6 +88,9 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.ugv.uav_claim_radius_m, d.ugv.uav_claim_radius_m);
     EXPECT_EQ(c.team.ground_frontiers_to_ugv, d.team.ground_frontiers_to_ugv);
     EXPECT_EQ(c.ugv.multigrid, d.ugv.multigrid);
+    EXPECT_EQ(c.uav.weight_frontier_a, d.uav.weight_frontier_a);
+    EXPECT_EQ(c.uav.weight_frontier_b, d.uav.weight_frontier_b);
+    EXPECT_EQ(c.uav.weight_unknown, d.uav.weight_unknown);
     EXPECT_NEAR(d.for_world("outdoor").uav.fov_x_deg, 53.13, 0.01);  // 2 m x 2 m footprint at 2 m
 }
 

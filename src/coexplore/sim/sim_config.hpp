@@ -36,6 +36,9 @@ struct SimConfig {
         double accel_weight = 0.05;  ///< R = r I of Eq. cost
         double time_weight = 1.0;    ///< rho of Eq. cost
         double ugv_claim_radius_m = 3.0;
+        /// Eq. UAV_info_gain weights. The paper's w_U is 0.01; 0.15 gives faster teams and a faster
+        /// UAV alone on all four environments over seeds 1-6 (README, "Results").
+        double weight_frontier_a = 0.1, weight_frontier_b = 0.89, weight_unknown = 0.15;
         double allocation_fraction = 0.9;  ///< minimum-jerk time allocation: trapezoid at this fraction of the limits
     } uav;
     struct Team {

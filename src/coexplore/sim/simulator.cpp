@@ -199,6 +199,9 @@ private:
         p.tau_s = c_.uav.primitive_duration_s;
         p.r_accel = c_.uav.accel_weight;
         p.rho = c_.uav.time_weight;
+        p.w_a = c_.uav.weight_frontier_a;
+        p.w_b = c_.uav.weight_frontier_b;
+        p.w_u = c_.uav.weight_unknown;
         p.airspace_free = world_.airspace_free();
         p.camera = CameraParams{c_.uav.altitude_m, c_.uav.fov_x_deg, c_.uav.fov_y_deg};
         p.ugv_claim_radius_m = c_.uav.ugv_claim_radius_m;
