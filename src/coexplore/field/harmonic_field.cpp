@@ -47,14 +47,12 @@ void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const s
     require(static_cast<int>(kind.size()) == g_.size() && kind.size() == fixed_psi.size(),
             "HarmonicField: boundary arrays differ from the grid");
     const int w = g_.width, h = g_.height;
-    for (int x = 0; x < w; ++x)
-        for (int y : {0, h - 1})
-            require(kind[g_.index(x, y)] != FieldCellKind::Solved,
-                    "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
-    for (int y = 0; y < h; ++y)
-        for (int x : {0, w - 1})
-            require(kind[g_.index(x, y)] != FieldCellKind::Solved,
-                    "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+    auto not_solved = [&](int x, int y) {
+        require(kind[g_.index(x, y)] != FieldCellKind::Solved,
+                "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+    };
+    for (int x = 0; x < w; ++x) not_solved(x, 0), not_solved(x, h - 1);
+    for (int y = 0; y < h; ++y) not_solved(0, y), not_solved(w - 1, y);
     seeds_.clear();
     new_cells_.clear();
     queue_.clear();  // positive boundary values: the sources of the fill below
@@ -79,8 +77,7 @@ void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const s
     // A component of the domain that touches no positive boundary value (its frontiers are
     // gone) has the exact solution 0. Set it at once: relaxing there decays geometrically, and
     // the relative rule would follow the decay down to zero_floor (thousands of sweeps).
-    // Breadth-first fill from the positive cells through the domain (solved cells are interior,
-    // so only the sources need a border check).
+    // Breadth-first fill from the positive cells through the domain.
     reached_.assign(kind_.size(), 0);
     for (int s : queue_) reached_[s] = 1;
     auto enter = [&](int j) {
@@ -89,22 +86,7 @@ void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const s
             queue_.push_back(j);
         }
     };
-    const std::size_t sources = queue_.size();
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
-        const int i = queue_[head];
-        if (head < sources) {
-            const Cell c = g_.cell_of_index(i);
-            if (c.x + 1 < w) enter(i + 1);
-            if (c.x > 0) enter(i - 1);
-            if (c.y + 1 < h) enter(i + w);
-            if (c.y > 0) enter(i - w);
-        } else {
-            enter(i + 1);
-            enter(i - 1);
-            enter(i + w);
-            enter(i - w);
-        }
-    }
+    for (std::size_t head = 0; head < queue_.size(); ++head) for_cell_and_neighbours(g_, kind_, queue_[head], enter);
     for (int i = 0; i < g_.size(); ++i)
         if (kind_[i] == FieldCellKind::Solved && !reached_[i]) psi_[i] = 0.0;
     // Cells new to the domain: the mean of their valued neighbours (a Jacobi step), a closer
@@ -123,30 +105,20 @@ void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const s
 
 void HarmonicField::build_order(UpdateOrder order) {
     sweep_.clear();
-    if (order == UpdateOrder::RowWise) {
-        for (int i = 0; i < g_.size(); ++i)
-            if (kind_[i] == FieldCellKind::Solved) sweep_.push_back(i);
-        return;
-    }
-    // Spreading order (paper Fig. 2e): breadth-first over the domain from the changed cells.
-    // Solved cells are never on the grid border (checked in set_boundary), so i +- 1 and
-    // i +- width are always cells of the grid.
-    const int w = g_.width;
-    seen_.assign(kind_.size(), 0);
+    position_.assign(kind_.size(), -1);
     auto visit = [&](int j) {
-        if (kind_[j] == FieldCellKind::Solved && !seen_[j]) {
-            seen_[j] = 1;
+        if (kind_[j] == FieldCellKind::Solved && position_[j] < 0) {
+            position_[j] = static_cast<int>(sweep_.size());
             sweep_.push_back(j);
         }
     };
-    for (int s : seeds_) for_cell_and_neighbours(g_, kind_, s, visit);
-    for (std::size_t head = 0; head < sweep_.size(); ++head) {
-        const int i = sweep_[head];
-        visit(i + 1);
-        visit(i - 1);
-        visit(i + w);
-        visit(i - w);
+    if (order == UpdateOrder::RowWise) {
+        for (int i = 0; i < g_.size(); ++i) visit(i);
+        return;
     }
+    // Spreading order (paper Fig. 2e): breadth-first over the domain from the changed cells.
+    for (int s : seeds_) for_cell_and_neighbours(g_, kind_, s, visit);
+    for (std::size_t head = 0; head < sweep_.size(); ++head) for_cell_and_neighbours(g_, kind_, sweep_[head], visit);
     // Domain cells not reached from a seed (components without change) keep their values.
 }
 
@@ -224,12 +196,8 @@ FieldSolveStats HarmonicField::solve(UpdateOrder order, double relative_toleranc
         bool any_change = false;
         if (!sparse && stats.iterations > 0 && (stats.cell_updates - updates_before) * 16 < static_cast<long long>(cells)) {
             sparse = true;
-            position_.assign(kind_.size(), -1);
-            dirty_at_.assign(cells, 0);
-            for (std::size_t k = 0; k < cells; ++k) {
-                position_[sweep_[k]] = static_cast<int>(k);
-                dirty_at_[k] = dirty[sweep_[k]];
-            }
+            dirty_at_.resize(cells);
+            for (std::size_t k = 0; k < cells; ++k) dirty_at_[k] = dirty[sweep_[k]];
         }
         updates_before = stats.cell_updates;
         if (!sparse) {

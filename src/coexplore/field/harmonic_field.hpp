@@ -98,8 +98,7 @@ private:
     // Scratch kept between solves (allocation is not free on a small VM).
     std::vector<int> sweep_;
     std::vector<std::uint8_t> dirty_;
-    std::vector<std::uint8_t> seen_;
-    std::vector<int> position_;          // of each cell in sweep_, -1 if not in it (sparse sweeps)
+    std::vector<int> position_;           // of each cell in sweep_, -1 if not in it
     std::vector<std::uint8_t> dirty_at_;  // per position in sweep_ (sparse sweeps)
     MultigridCorrection multigrid_;
     std::vector<std::uint8_t> solved_mask_;

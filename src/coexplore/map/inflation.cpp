@@ -33,18 +33,10 @@ std::vector<std::uint8_t> inflate(const GridGeometry& g, const std::vector<std::
 }
 
 std::vector<std::uint8_t> flood_fill(const GridGeometry& g, const std::vector<std::uint8_t>& passable, int start) {
-    if (start < 0 || start >= g.size() || !passable[start]) return std::vector<std::uint8_t>(passable.size(), 0);
-    return flood_fill(g, passable, std::vector<int>{start});
-}
-
-std::vector<std::uint8_t> flood_fill(const GridGeometry& g, const std::vector<std::uint8_t>& passable, const std::vector<int>& sources) {
     std::vector<std::uint8_t> reached(passable.size(), 0);
-    std::vector<int> queue;
-    for (int s : sources)
-        if (!reached[s]) {
-            reached[s] = 1;
-            queue.push_back(s);
-        }
+    if (start < 0 || start >= g.size() || !passable[start]) return reached;
+    std::vector<int> queue{start};
+    reached[start] = 1;
     for (std::size_t head = 0; head < queue.size(); ++head) {
         const Cell c = g.cell_of_index(queue[head]);
         for (int k = 0; k < 4; ++k) {

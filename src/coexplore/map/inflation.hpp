@@ -17,8 +17,5 @@ std::vector<std::uint8_t> inflate(const GridGeometry& g, const std::vector<std::
 
 /// 4-connected flood fill over cells with passable[i] != 0, from start. Returns 1 for reached.
 std::vector<std::uint8_t> flood_fill(const GridGeometry& g, const std::vector<std::uint8_t>& passable, int start);
-/// The same from several sources: the sources count as reached whether passable or not, and
-/// the fill spreads from them through passable cells.
-std::vector<std::uint8_t> flood_fill(const GridGeometry& g, const std::vector<std::uint8_t>& passable, const std::vector<int>& sources);
 
 }  // namespace coex
