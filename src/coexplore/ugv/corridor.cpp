@@ -37,12 +37,14 @@ CellBox grow(const GridGeometry& g, const std::function<bool(int)>& free, Cell s
     return grow_box(g, free, CellBox{seed.x, seed.y, seed.x, seed.y}, seed, limit);
 }
 
-Box to_metric(const GridGeometry& g, const CellBox& b) {
-    return {g.origin_x_m + b.x0 * g.resolution_m, g.origin_y_m + b.y0 * g.resolution_m,
-            g.origin_x_m + (b.x1 + 1) * g.resolution_m, g.origin_y_m + (b.y1 + 1) * g.resolution_m};
-}
+Box to_metric(const GridGeometry& g, const CellBox& b) { return cell_range_box(g, {b.x0, b.y0}, {b.x1, b.y1}); }
 
 }  // namespace
+
+Box cell_range_box(const GridGeometry& g, Cell lo, Cell hi) {
+    return {g.origin_x_m + lo.x * g.resolution_m, g.origin_y_m + lo.y * g.resolution_m,
+            g.origin_x_m + (hi.x + 1) * g.resolution_m, g.origin_y_m + (hi.y + 1) * g.resolution_m};
+}
 
 std::vector<Box> build_corridor(const GridGeometry& g, const std::function<bool(int)>& free,
                                 const std::vector<Vec2>& path, const CorridorParams& params) {

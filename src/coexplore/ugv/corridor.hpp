@@ -24,6 +24,9 @@ struct Box {
     }
 };
 
+/// The metric box covered by the cells lo .. hi (inclusive, lo <= hi on both axes).
+Box cell_range_box(const GridGeometry& g, Cell lo, Cell hi);
+
 struct CorridorParams {
     double max_half_size_m = 2.0;  ///< growth limit from the seed cell in each direction
     double sample_step_m = 0.05;   ///< path sampling for seeding boxes

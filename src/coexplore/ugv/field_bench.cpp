@@ -1,7 +1,6 @@
 #include "coexplore/ugv/field_bench.hpp"
 
 #include <chrono>
-
 #include <cmath>
 
 #include "coexplore/sensing/laser_scanner.hpp"

@@ -19,10 +19,13 @@ UgvPlanner::UgvPlanner(UgvPlannerParams params) : params_(params) {
 }
 
 bool UgvPlanner::traversable(int i) const {
-    if (known_[i] != CellState::Free || occ_near_[i] > 0) return false;
     const Cell c = g_.cell_of_index(i);
-    const int r = static_cast<int>(std::floor(params_.radius_m / g_.resolution_m + 1e-9));
-    return c.x >= r && c.y >= r && c.x < g_.width - r && c.y < g_.height - r;
+    return traversable_at(c.x, c.y, i);
+}
+
+bool UgvPlanner::traversable_at(int x, int y, int i) const {
+    const int r = border_cells_;
+    return known_[i] == CellState::Free && occ_near_[i] == 0 && x >= r && y >= r && x < g_.width - r && y < g_.height - r;
 }
 
 void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
@@ -32,6 +35,7 @@ void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
         known_.assign(static_cast<std::size_t>(g_.size()), CellState::Unknown);
         occ_near_.assign(static_cast<std::size_t>(g_.size()), 0);
         disk_ = disk_offsets(params_.radius_m, g_.resolution_m);
+        border_cells_ = static_cast<int>(std::floor(params_.radius_m / g_.resolution_m + 1e-9));
         kind_.assign(static_cast<std::size_t>(g_.size()), FieldCellKind::Outside);
         fixed_.assign(static_cast<std::size_t>(g_.size()), 0.0);
     }
@@ -56,17 +60,15 @@ void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, 
     update_configuration_space(belief);
     // Boundary conditions of the paper: occupied (and inflated) cells and the UGV 0, frontier-A
     // cells minus the length of their line (psi = +length), unknown cells outside the domain.
-    // (traversable() inlined: one pass over the grid, no index division.)
-    const int r = static_cast<int>(std::floor(params_.radius_m / g_.resolution_m + 1e-9));
+    // One pass over the grid by rows: traversable_at needs no index division.
     const auto& lines = frontiers.lines();
     for (int y = 0; y < g_.height; ++y) {
-        const bool row_inside = y >= r && y < g_.height - r;
         for (int x = 0, i = y * g_.width; x < g_.width; ++x, ++i) {
             const CellState s = known_[i];
             if (s == CellState::Unknown || s == CellState::Outside) {
                 kind_[i] = FieldCellKind::Outside;
                 fixed_[i] = 0.0;
-            } else if (s != CellState::Free || occ_near_[i] > 0 || !row_inside || x < r || x >= g_.width - r) {
+            } else if (!traversable_at(x, y, i)) {
                 kind_[i] = FieldCellKind::Fixed;
                 fixed_[i] = 0.0;
             } else if (frontiers.type(i) == FrontierType::A && !(ignored && (*ignored)[i])) {
@@ -200,9 +202,7 @@ UgvPlan UgvPlanner::plan_along(const std::vector<int>& cells, Vec2 ugv) const {
         const std::vector<Vec2> rest(plan.path.begin() + 1, plan.path.end());
         std::vector<Box> boxes = build_corridor(g_, [this](int k) { return traversable(k); }, rest, params_.corridor);
         if (!boxes.empty()) {
-            const double r = g_.resolution_m;
-            plan.corridor.push_back({g_.origin_x_m + std::min(a.x, b.x) * r, g_.origin_y_m + std::min(a.y, b.y) * r,
-                                     g_.origin_x_m + (std::max(a.x, b.x) + 1) * r, g_.origin_y_m + (std::max(a.y, b.y) + 1) * r});
+            plan.corridor.push_back(cell_range_box(g_, {std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}));
             plan.corridor.insert(plan.corridor.end(), boxes.begin(), boxes.end());
         }
     } else {

@@ -67,6 +67,7 @@ public:
     void update_configuration_space(const BeliefMap& belief);
 
 private:
+    bool traversable_at(int x, int y, int i) const;  // traversable(i), with i's cell (x, y) given
 
     UgvPlannerParams params_;
     GridGeometry g_;
@@ -74,6 +75,7 @@ private:
     std::vector<CellState> known_;       // belief states at the last update
     std::vector<int> occ_near_;      // occupied cells within the radius, per cell
     std::vector<Cell> disk_;
+    int border_cells_ = 0;           // cells within radius_m of the map border are blocked
     std::vector<FieldCellKind> kind_;
     std::vector<double> fixed_;
 };
