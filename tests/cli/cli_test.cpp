@@ -116,6 +116,17 @@ TEST(Cli, FieldAndUavPlanWriteTheirJson) {
     const Result bad = run_cli("field --env maze --ugv 1,1 --order diagonal --json " + dir.file("g.json"));
     EXPECT_EQ(bad.code, 3) << bad.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("g.json")));
+    // --solver sor: the same target without the multigrid correction; a bad solver is refused.
+    const Result sor = run_cli("field --env maze --ugv 1,1 --solver sor --json " + dir.file("s.json"));
+    ASSERT_EQ(sor.code, 0) << sor.output;
+    const auto sj = nlohmann::json::parse(read_file(dir.file("s.json")));
+    EXPECT_EQ(sj["multigrid_iterations"].get<int>(), 0);
+    EXPECT_GT(fj["multigrid_iterations"].get<int>(), 0);
+    EXPECT_EQ(sj["target"], fj["target"]);
+    const Result bad_solver = run_cli("field --env maze --ugv 1,1 --solver fast --json " + dir.file("h.json"));
+    EXPECT_EQ(bad_solver.code, 3) << bad_solver.output;
+    EXPECT_NE(bad_solver.output.find("--solver"), std::string::npos) << bad_solver.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("h.json")));
     // --belief: a partly explored ROS map is a belief map.
     const Result b = run_cli("field --belief " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --ugv -2,-0.5 --json " + dir.file("b.json"));
     EXPECT_EQ(b.code, 0) << b.output;

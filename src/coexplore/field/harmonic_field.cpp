@@ -132,14 +132,15 @@ FieldSolveStats HarmonicField::solve_multigrid(UpdateOrder order) {
     if (seeds_.empty()) return solve(order);
     // Multigrid resolves values down to about its residual tolerance times the largest one.
     // Where much of the domain lies far below (long corridors, the maze), SOR under the relative
-    // rule has to do that part alone anyway: then skip multigrid.
+    // rule has to do that part alone anyway: then skip multigrid. A value of exactly 0 says
+    // nothing (a cold start, a component without frontiers), only tiny positive ones count.
     double warm_scale = 0.0;
     for (double v : psi_) warm_scale = std::max(warm_scale, v);
     int domain = 0, unresolved = 0;
     for (std::size_t i = 0; i < psi_.size(); ++i)
         if (kind_[i] == FieldCellKind::Solved) {
             ++domain;
-            if (psi_[i] < kMultigridReach * warm_scale) ++unresolved;
+            if (psi_[i] > 0.0 && psi_[i] < kMultigridReach * warm_scale) ++unresolved;
         }
     if (unresolved > params_.multigrid_skip_fraction * domain) return solve(order);
     solved_mask_.resize(kind_.size());

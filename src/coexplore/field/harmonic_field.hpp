@@ -36,8 +36,8 @@ struct FieldParams {
     double zero_floor = 1e-300;
     int max_iterations = 20000;
     MultigridParams multigrid;  ///< for solve_multigrid
-    /// solve_multigrid falls back to SOR alone when more than this fraction of the domain lies
-    /// below HarmonicField::kMultigridReach of the largest value (before the solve).
+    /// solve_multigrid falls back to SOR alone when more than this fraction of the domain is
+    /// positive but below HarmonicField::kMultigridReach of the largest value (before the solve).
     double multigrid_skip_fraction = 0.2;
 };
 
@@ -69,7 +69,8 @@ public:
     /// then SOR in the given order from the cells the correction changed. Where the corrected
     /// value is below kMultigridFloor of the largest value (round-off of an absolute solver) the
     /// cell keeps its warm start. When more than params().multigrid_skip_fraction of the domain
-    /// is below kMultigridReach of the largest value, multigrid cannot help and SOR runs alone.
+    /// is positive but below kMultigridReach of the largest value, multigrid cannot help and SOR
+    /// runs alone.
     FieldSolveStats solve_multigrid(UpdateOrder order);
     static constexpr double kMultigridFloor = 1e-13;
     static constexpr double kMultigridReach = 1e-12;
