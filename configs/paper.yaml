@@ -33,6 +33,8 @@ uav:
   weight_unknown: 0.15     # ... of an unknown cell. The paper: 0.01; 0.15 gives faster teams and a
                            # faster UAV alone on all four environments (seeds 1-6, see README)
   allocation_fraction: 0.9 # minimum-jerk time allocation: trapezoid at this fraction of speed and acceleration
+  global_rate_factor: 3    # fly to the best global frontier target also when it gains 3 times more per second
+                           # than the best primitive (0: the paper, global only when no primitive gains)
 team:
   ground_frontiers_to_ugv: false  # true: the paper's split, the UAV leaves every frontier-A cell the
                            # UGV can drive to to the UGV; false: only those near the UGV's target

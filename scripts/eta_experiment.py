@@ -13,20 +13,21 @@ import argparse, itertools, json, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
 
 ENVS = ["maze", "fence", "random", "outdoor"]
-TOOL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "coexplore")
+TOOL = os.environ.get("COEX_TOOL", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "coexplore"))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True)
     ap.add_argument("--seeds", type=int, default=6)
+    ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--envs", default=",".join(ENVS))
     ap.add_argument("--modes", default="collab,ugv,uav")
     ap.add_argument("--config")
     ap.add_argument("--alone-from", help="a previous --out whose ugv and uav runs to compare with")
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
-    envs, modes, seeds = a.envs.split(","), a.modes.split(","), range(1, a.seeds + 1)
+    envs, modes, seeds = a.envs.split(","), a.modes.split(","), range(a.first_seed, a.first_seed + a.seeds)
 
     def run(job):
         env, seed, mode = job

@@ -144,7 +144,7 @@ TEST(Cli, TrajForCorridorAndWaypoints) {
     ASSERT_EQ(c.code, 0) << c.output;
     const auto cj = nlohmann::json::parse(read_file(dir.file("t.json")));
     EXPECT_TRUE(cj["inside_corridor"].get<bool>());
-    EXPECT_EQ(cj["pieces"], 3);
+    EXPECT_GE(cj["pieces"], 3);  // at least one per box; long ones are split
     EXPECT_LE(cj["max_speed_mps"].get<double>(), 1.0 + 1e-6);
     EXPECT_GT(cj["samples"].size(), 10u);
     write_file_atomically(dir.file("w.json"), R"({"waypoints": [[0, 0], [1, 0.5], [2, 0], [3, 1]]})");
@@ -210,7 +210,8 @@ TEST(Cli, RunOnARosMapStartsWithRoomForTheUgv) {
 
 TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     // MovingAI rooms at 0.2 m per character: 0.2 m doors stop the UGV, and unknown airspace is
-    // no-fly unless declared free, so without the flag the team stays in its first room.
+    // no-fly unless declared free. Without the flag the UAV gets out of the first room only by
+    // hopping onto the (1 m) walls it has seen from above, and leaves a quarter of the map.
     test::TempDir dir;
     const std::string base = "run --map " + test::data_path("maps/movingai/room-64-64-8.map") + " --map-resolution 0.2 --mode collab --out ";
     const Result closed = run_cli(base + dir.file("closed"));
@@ -219,8 +220,9 @@ TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     ASSERT_EQ(open.code, 0) << open.output;
     const auto c = nlohmann::json::parse(read_file(dir.file("closed/summary.json")));
     const auto o = nlohmann::json::parse(read_file(dir.file("open/summary.json")));
-    EXPECT_LT(c["final_progress"].get<double>(), 0.6);
+    EXPECT_LT(c["final_progress"].get<double>(), 0.85);
     EXPECT_GT(o["final_progress"].get<double>(), 0.95);
+    EXPECT_EQ(c["collisions"], 0);
     EXPECT_EQ(o["collisions"], 0);
 }
 

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coexplore/traj/bernstein_trajectory.hpp"
 #include "coexplore/traj/minimum_jerk.hpp"
+#include "coexplore/traj/time_allocation.hpp"
 #include "coexplore/util/rng.hpp"
 
 namespace coex {
@@ -71,6 +73,12 @@ TEST(Bernstein, RandomCorridorsStayInsideWithinLimitsAndContinuous) {
         ASSERT_TRUE(r.ok) << "trial " << trial << ": " << r.failure;
         ++ok;
         const PiecewisePolynomial& t = r.trajectory;
+        // Long pieces are split: every piece names its box, in corridor order, each box used.
+        ASSERT_EQ(static_cast<int>(r.piece_box.size()), t.pieces());
+        EXPECT_EQ(r.piece_box.front(), 0);
+        EXPECT_EQ(r.piece_box.back(), static_cast<int>(boxes.size()) - 1);
+        for (std::size_t k = 1; k < r.piece_box.size(); ++k) EXPECT_LE(r.piece_box[k] - r.piece_box[k - 1], 1);
+        for (std::size_t k = 1; k < r.piece_box.size(); ++k) EXPECT_GE(r.piece_box[k] - r.piece_box[k - 1], 0);
         EXPECT_NEAR(t.evaluate(0).x, start.x, 1e-9);
         EXPECT_NEAR(t.evaluate(0, 1).x, v0.x, 1e-7);
         EXPECT_NEAR(t.evaluate(t.duration()).x, goal.x, 1e-7);
@@ -80,7 +88,7 @@ TEST(Bernstein, RandomCorridorsStayInsideWithinLimitsAndContinuous) {
             for (int i = 0; i <= 200; ++i) {
                 const double tt = T * i / 200;
                 const Vec2 q = t.evaluate_piece(k, tt, 0), v = t.evaluate_piece(k, tt, 1), a = t.evaluate_piece(k, tt, 2);
-                ASSERT_TRUE(boxes[k].contains(q, 1e-7)) << "trial " << trial << " piece " << k;
+                ASSERT_TRUE(boxes[r.piece_box[k]].contains(q, 1e-7)) << "trial " << trial << " piece " << k;
                 ASSERT_LE(std::hypot(v.x, v.y), p.max_speed_mps + 1e-6);
                 ASSERT_LE(std::hypot(a.x, a.y), p.max_accel_mps2 + 1e-6);
             }
@@ -93,6 +101,51 @@ TEST(Bernstein, RandomCorridorsStayInsideWithinLimitsAndContinuous) {
         }
     }
     EXPECT_EQ(ok, 20);
+}
+
+TEST(Bernstein, AxisAlignedCorridorCruisesAboveTheDiagonalSplitLimit) {
+    // Along x, per-axis bounds of v / sqrt 2 would cap the speed at 0.71 m/s; the direction-
+    // dependent split lets the UGV cruise near the limit, and the allocation (a trapezoid at
+    // 0.8 v) is feasible without stretching.
+    BernsteinParams p;
+    p.allocation_fraction = 0.8;
+    const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 7, 1}, {6, 0, 10, 1}};
+    const BernsteinResult r = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {9.5, 0.5}, p);
+    ASSERT_TRUE(r.ok) << r.failure;
+    EXPECT_EQ(r.retries, 0);
+    EXPECT_GT(r.trajectory.pieces(), 3);  // pieces of at most 1 s
+    double peak = 0;
+    for (double s = 0; s <= r.trajectory.duration(); s += 0.01) {
+        const Vec2 v = r.trajectory.evaluate(s, 1), a = r.trajectory.evaluate(s, 2);
+        peak = std::max(peak, std::hypot(v.x, v.y));
+        ASSERT_LE(std::hypot(v.x, v.y), p.max_speed_mps + 1e-6);
+        ASSERT_LE(std::hypot(a.x, a.y), p.max_accel_mps2 + 1e-6);
+    }
+    EXPECT_GT(peak, 0.78);
+    EXPECT_LT(r.trajectory.duration(), 9.0 / 0.8 + 2.0);
+}
+
+TEST(TimeAllocation, TrapezoidFromTheStartSpeed) {
+    std::vector<Vec2> line;
+    for (int k = 0; k <= 10; ++k) line.push_back({static_cast<double>(k), 0.0});
+    auto total = [](const std::vector<double>& d) {
+        double t = 0;
+        for (double x : d) t += x;
+        return t;
+    };
+    // From rest: 0.5 m ramps at both ends (1 s each) and 9 m of cruise at 1 m/s.
+    EXPECT_NEAR(total(trapezoidal_durations(line, 1.0, 1.0, 0.0)), 11.0, 1e-9);
+    // At cruise speed already: no ramp up, 9.5 m cruise and 1 s of braking.
+    const std::vector<double> moving = trapezoidal_durations(line, 1.0, 1.0, 0.0, 1.0);
+    EXPECT_NEAR(total(moving), 10.5, 1e-9);
+    EXPECT_NEAR(moving[0], 1.0, 1e-9);
+    // Faster than the cruise speed counts as the cruise speed; too fast to stop at a: braking
+    // over the whole length, 2 L / v0.
+    EXPECT_NEAR(total(trapezoidal_durations(line, 1.0, 1.0, 0.0, 3.0)), 10.5, 1e-9);
+    EXPECT_NEAR(total(trapezoidal_durations({{0, 0}, {0.2, 0}}, 1.0, 1.0, 0.0, 1.0)), 0.4, 1e-9);
+    // A short path from a slow start: triangle with the peak sqrt((2 a L + v0^2) / 2).
+    const double peak = std::sqrt((2 * 1.0 + 0.25) / 2);
+    EXPECT_NEAR(total(trapezoidal_durations({{0, 0}, {1, 0}}, 2.0, 1.0, 0.0, 0.5)), (peak - 0.5) + peak, 1e-9);
 }
 
 TEST(Bernstein, StretchesTimeWhenInfeasibleAndReportsFailure) {

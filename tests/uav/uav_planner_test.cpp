@@ -180,6 +180,42 @@ TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
     EXPECT_EQ(planner.plan(m, f, uav).selector, "primitive");
 }
 
+TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
+    // One unknown cell beside the UAV and a large unknown square far away: the paper's rule
+    // takes the leftover cell; with global_rate_factor the far square wins when its gain per
+    // second of flight is more than that many times the primitive's score, and not otherwise.
+    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+    m.set(g.index(35, 35), CellState::Unknown);
+    for (int y = 120; y < 200; ++y)
+        for (int x = 120; x < 200; ++x) m.set(g.index(x, y), CellState::Unknown);
+    FrontierMap f;
+    f.recompute(m);
+    const UavState uav{{2, 2}, {0, 0}};
+    UavPlannerParams p;
+    p.w_u = 0.15;
+    UavPlanner paper(p);
+    const UavPlan local = paper.plan(m, f, uav);
+    ASSERT_TRUE(local.ok) << local.failure;
+    EXPECT_EQ(local.selector, "primitive");
+    p.global_rate_factor = 1.0;
+    UavPlanner eager(p);
+    const UavPlan global = eager.plan(m, f, uav);
+    ASSERT_TRUE(global.ok) << global.failure;
+    EXPECT_EQ(global.selector, "global");
+    EXPECT_GT(global.target.x, 11.5);
+    EXPECT_GT(global.target.y, 11.5);
+    // The switch happens exactly where the ratio of the two rates lies.
+    const double ratio = global.score * p.max_speed_mps / local.score;
+    p.global_rate_factor = ratio * 1.01;
+    EXPECT_EQ(UavPlanner(p).plan(m, f, uav).selector, "primitive");
+    p.global_rate_factor = ratio * 0.99;
+    EXPECT_EQ(UavPlanner(p).plan(m, f, uav).selector, "global");
+    p.global_rate_factor = -1;
+    EXPECT_THROW(UavPlanner{p}, std::exception);
+}
+
 TEST(UavPlanner, NoPrimitiveOrRouteEntersANoFlyCell) {
     // A tall wall (2.5 m, above the flight altitude) with one gap; airspace not declared free.
     BeliefMap m(GridGeometry{120, 120, 0.1, 0, 0});

@@ -40,6 +40,9 @@ struct SimConfig {
         /// UAV alone on all four environments over seeds 1-6 (README, "Results").
         double weight_frontier_a = 0.1, weight_frontier_b = 0.89, weight_unknown = 0.15;
         double allocation_fraction = 0.9;  ///< minimum-jerk time allocation: trapezoid at this fraction of the limits
+        /// A global target replaces the best primitive when it gains this many times more per
+        /// second (UavPlannerParams::global_rate_factor; 0: the paper's fallback-only rule).
+        double global_rate_factor = 3.0;
     } uav;
     struct Team {
         bool ground_frontiers_to_ugv = false;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it

@@ -206,6 +206,7 @@ private:
         p.camera = CameraParams{c_.uav.altitude_m, c_.uav.fov_x_deg, c_.uav.fov_y_deg};
         p.ugv_claim_radius_m = c_.uav.ugv_claim_radius_m;
         p.claim_unknown = true;
+        p.global_rate_factor = c_.uav.global_rate_factor;
         return p;
     }
 

@@ -1,7 +1,9 @@
 #include "coexplore/traj/bernstein_trajectory.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "coexplore/traj/qp_solver.hpp"
 #include "coexplore/traj/time_allocation.hpp"
@@ -52,10 +54,11 @@ Eigen::VectorXd bernstein_to_monomial(const Eigen::VectorXd& c, double T) {
 namespace {
 
 // The QP of one axis for the given durations; returns the control points or an empty vector.
-Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<double>& T, int axis, double p0, double v0,
-                           double a0, double p1, const BernsteinParams& prm, const Eigen::MatrixXd& q_unit, QpStatus& status) {
+// share[k]: this axis's share of the Euclidean limits on piece k (AxisShares).
+Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<double>& T, const std::vector<double>& share, int axis,
+                           double p0, double v0, double a0, double p1, const BernsteinParams& prm, const Eigen::MatrixXd& q_unit,
+                           QpStatus& status) {
     const int n = prm.degree, K = static_cast<int>(boxes.size()), nc = n + 1, nv = K * nc;
-    const double vmax = prm.max_speed_mps / std::sqrt(2.0), amax = prm.max_accel_mps2 / std::sqrt(2.0);
     std::vector<Eigen::Triplet<double>> pt, at;
     std::vector<double> lo, hi;
     for (int k = 0; k < K; ++k)
@@ -91,6 +94,7 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
     // Safety: position control points inside the box; feasibility: velocity and acceleration
     // control points within the limits (the first ones may carry the current state beyond them).
     for (int k = 0; k < K; ++k) {
+        const double vmax = prm.max_speed_mps * share[k], amax = prm.max_accel_mps2 * share[k];
         const double bl = axis == 0 ? boxes[k].xmin : boxes[k].ymin, bh = axis == 0 ? boxes[k].xmax : boxes[k].ymax;
         for (int i = 0; i < nc; ++i) add({{c(k, i), 1.0}}, bl, bh);
         for (int i = 0; i < n; ++i) {
@@ -123,8 +127,9 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
 
 }  // namespace
 
-BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc, Vec2 goal,
+BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes_in, Vec2 start, Vec2 start_vel, Vec2 start_acc, Vec2 goal,
                                           const BernsteinParams& prm) {
+    std::vector<Box> boxes = boxes_in;  // one per piece once long pieces are split
     const auto t0 = std::chrono::steady_clock::now();
     BernsteinResult out;
     require(prm.degree >= 5, "plan_bernstein_trajectory: degree must be at least 5 (position, velocity, acceleration at both ends)");
@@ -150,8 +155,48 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         points.push_back({(std::max(a.xmin, b.xmin) + std::min(a.xmax, b.xmax)) / 2, (std::max(a.ymin, b.ymin) + std::min(a.ymax, b.ymax)) / 2});
     }
     points.push_back(goal);
+    // The profile starts at the current speed along the first segment: a vehicle that replans on
+    // the move keeps its speed instead of being allocated a ramp from rest.
+    const double first_len = std::hypot(points[1].x - points[0].x, points[1].y - points[0].y);
+    const double start_speed =
+        first_len > 1e-9 ? std::max(0.0, (start_vel.x * (points[1].x - points[0].x) + start_vel.y * (points[1].y - points[0].y)) / first_len) : 0.0;
     std::vector<double> T = trapezoidal_durations(points, prm.allocation_fraction * prm.max_speed_mps,
-                                                  prm.allocation_fraction * prm.max_accel_mps2, prm.min_piece_duration_s);
+                                                  prm.allocation_fraction * prm.max_accel_mps2, prm.min_piece_duration_s, start_speed);
+    // Per-axis limits of each piece: the control points of piece k are bounded by
+    // (v cos theta_k, v sin theta_k) on (x, y), a rectangle inside the disc of radius v, so the
+    // convex hull keeps the Euclidean speed (and acceleration) within the limit. theta_k follows
+    // the direction of the piece's allocation segment, clamped to [min, 90 deg - min] so that the
+    // cross axis keeps room for corrections. A fixed theta of 45 deg (v / sqrt 2 on both axes)
+    // caps travel along an axis-aligned corridor at 0.71 v.
+    std::vector<double> share_x, share_y;
+    const double min_angle = prm.min_axis_angle_deg * std::numbers::pi / 180.0;
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+        const double dx = std::abs(points[k + 1].x - points[k].x), dy = std::abs(points[k + 1].y - points[k].y);
+        const double theta = std::clamp(dx + dy > 1e-9 ? std::atan2(dy, dx) : std::numbers::pi / 4, min_angle, std::numbers::pi / 2 - min_angle);
+        share_x.push_back(std::cos(theta));
+        share_y.push_back(std::sin(theta));
+    }
+    // Long pieces are split into pieces of at most max_piece_duration_s in the same box: one
+    // degree-n piece over several seconds cannot hold a cruise between its ramps inside the
+    // convex-hull limits, so the QP needed stretched (slow) allocations.
+    {
+        std::vector<Box> split_boxes;
+        std::vector<double> split_T, split_x, split_y;
+        for (std::size_t k = 0; k < boxes_in.size(); ++k) {
+            const int m = prm.max_piece_duration_s > 0 ? std::max(1, static_cast<int>(std::ceil(T[k] / prm.max_piece_duration_s - 1e-9))) : 1;
+            for (int j = 0; j < m; ++j) {
+                split_boxes.push_back(boxes_in[k]);
+                split_T.push_back(T[k] / m);
+                split_x.push_back(share_x[k]);
+                split_y.push_back(share_y[k]);
+                out.piece_box.push_back(static_cast<int>(k));
+            }
+        }
+        boxes = std::move(split_boxes);
+        T = std::move(split_T);
+        share_x = std::move(split_x);
+        share_y = std::move(split_y);
+    }
     const Eigen::MatrixXd q_unit = bernstein_jerk_hessian(prm.degree);
     // Retries: at each stretch level (all durations x time_stretch^j) the first piece is also
     // tried at 1/2 and 1/4 of its duration: with the start velocity fixed, the first control
@@ -163,8 +208,8 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             const double stretch = std::pow(prm.time_stretch, level);
             for (std::size_t k = 0; k < T.size(); ++k) T[k] = base[k] * stretch * (k == 0 ? first : 1.0);
             QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
-            const Eigen::VectorXd cx = solve_axis(boxes, T, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx);
-            const Eigen::VectorXd cy = cx.size() ? solve_axis(boxes, T, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy)
+            const Eigen::VectorXd cx = solve_axis(boxes, T, share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx);
+            const Eigen::VectorXd cy = cx.size() ? solve_axis(boxes, T, share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy)
                                                  : Eigen::VectorXd();
             last = cx.size() ? sy : sx;
             if (!(cx.size() && cy.size())) {

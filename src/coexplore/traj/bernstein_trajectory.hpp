@@ -21,12 +21,16 @@ namespace coex {
 
 struct BernsteinParams {
     int degree = 6;
-    double max_speed_mps = 1.0;   ///< Euclidean limit; control points are bounded per axis by it / sqrt 2
+    double max_speed_mps = 1.0;   ///< Euclidean limit; control points are bounded per axis by a share of it
     double max_accel_mps2 = 1.0;  ///< same
     double allocation_fraction = 0.6;  ///< trapezoidal profile at this fraction of the limits
     double time_stretch = 1.5;    ///< factor applied to all durations when the QP is infeasible
     int max_retries = 6;          ///< stretch levels; each also tries the first piece at 1/2 and 1/4
     double min_piece_duration_s = 0.3;  ///< floor of the allocated durations
+    /// Per-axis limits follow each piece's direction, at least this angle from an axis
+    /// (plan_bernstein_trajectory); 45 gives the fixed v / sqrt 2 on both axes.
+    double min_axis_angle_deg = 20.0;
+    double max_piece_duration_s = 1.0;  ///< longer pieces are split (several pieces per box); 0: one per box
 };
 
 struct BernsteinResult {
@@ -34,6 +38,7 @@ struct BernsteinResult {
     std::string failure;
     PiecewisePolynomial trajectory;
     std::vector<std::vector<Vec2>> control_points;  ///< per piece
+    std::vector<int> piece_box;  ///< per piece, the index of its corridor box
     int retries = 0;  ///< QP attempts that failed before the one that succeeded
     double solve_ms = 0.0;
 };

@@ -1,7 +1,7 @@
 #pragma once
-// Time allocation along a polyline: a trapezoidal velocity profile (accelerate at a, cruise at
-// v, decelerate at a; a triangle when the path is too short) over the whole length, and each
-// segment gets the time the profile spends on it.
+// Time allocation along a polyline: a trapezoidal velocity profile (accelerate at a from the
+// start speed, cruise at v, decelerate at a to rest; a triangle when the path is too short) over
+// the whole length, and each segment gets the time the profile spends on it.
 #include <vector>
 
 #include "coexplore/map/grid.hpp"
@@ -9,7 +9,8 @@
 namespace coex {
 
 /// Durations of the segments between consecutive points [s]; each at least min_duration_s.
+/// start_speed_mps: the speed along the path at the first point (0: from rest).
 std::vector<double> trapezoidal_durations(const std::vector<Vec2>& points, double speed_mps, double accel_mps2,
-                                          double min_duration_s = 0.1);
+                                          double min_duration_s = 0.1, double start_speed_mps = 0.0);
 
 }  // namespace coex

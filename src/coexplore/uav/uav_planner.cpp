@@ -16,6 +16,7 @@ UavPlanner::UavPlanner(UavPlannerParams params) : params_(params), camera_(param
                 params.max_accel_mps2 > 0 && params.camera_samples >= 1,
             "UavPlanner: bad primitive parameters");
     require(params.rho > 0 || params.r_accel > 0, "UavPlanner: cost weights must not both be zero");
+    require(params.global_rate_factor >= 0, "UavPlanner: global_rate_factor must not be negative");
     params_.camera.altitude_m = params.altitude_m;
     camera_ = DepthCamera(params_.camera);
 }
@@ -210,7 +211,60 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         const Primitive& p = out.tree[id];
         if (p.trimmed == TrimReason::None && p.score > 0 && (out.best < 0 || p.score > out.tree[out.best].score)) out.best = id;
     }
-    if (out.best >= 0) {
+    // Global target selector: every frontier cell; gain as if hovering above it, cost the
+    // Euclidean distance from the UAV; the best score wins (lowest index on ties).
+    double best_score = 0;
+    int best_cell = -1;
+    double best_gain = 0, best_cost = 0;
+    if (out.best < 0 || params_.global_rate_factor > 0) {
+        for (int c : frontiers.cells()) {
+            if (!flyable(belief, c)) continue;
+            const Vec2 q = g.center(c);
+            const double dist = std::hypot(q.x - uav.p.x, q.y - uav.p.y);
+            if (dist < 1e-9) continue;
+            camera_.footprint_cells(g, q, footprint_);
+            double gain = 0;
+            for (int k : footprint_) gain += gain_[k];
+            if (gain / dist > best_score) {
+                best_score = gain / dist;
+                best_cell = c;
+                best_gain = gain;
+                best_cost = dist;
+            }
+        }
+    }
+    // Beyond the paper, which flies to a global target only when no primitive gains anything:
+    // the global target also wins when its gain per second of flight at full speed exceeds
+    // global_rate_factor times the best primitive's score (gain per unit of Eq. cost, about per
+    // second with rho = 1), so that the UAV leaves a few leftover cells for a large unknown area.
+    // The primitive stays the answer when the global target turns out unreachable.
+    const bool prefer_global = out.best < 0 || (best_cell >= 0 && params_.global_rate_factor > 0 &&
+                                                best_score * params_.max_speed_mps > params_.global_rate_factor * out.tree[out.best].score);
+    if (prefer_global && best_cell >= 0) {
+        const Vec2 target = g.center(best_cell);
+        const bool straight = params_.airspace_free && segment_clear(g, uav.p, target, [&](int k) { return flyable(belief, k); });
+        const std::vector<Vec2> route = straight ? std::vector<Vec2>{uav.p, target} : grid_route(belief, uav.p, target);
+        if (!route.empty()) {
+            out.best = -1;
+            out.ok = true;
+            out.selector = "global";
+            out.target = target;
+            out.score = best_score;
+            out.info_gain = best_gain;
+            out.cost = best_cost;
+            double t = 0;
+            out.path.push_back({0.0, route[0]});
+            for (std::size_t k = 1; k < route.size(); ++k) {
+                t += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y) / params_.max_speed_mps;
+                out.path.push_back({t, route[k]});
+            }
+        } else if (out.best < 0) {
+            out.failure = "the global target cannot be reached without entering no-fly cells";
+        }
+    } else if (out.best < 0) {
+        out.failure = "no primitive scores above zero and no frontier is left";
+    }
+    if (!out.ok && out.best >= 0) {
         out.ok = true;
         out.selector = "primitive";
         const Primitive& best = out.tree[out.best];
@@ -227,51 +281,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             const Primitive& p = out.tree[id];
             for (int k = 1; k <= 4; ++k) out.path.push_back({t + params_.tau_s * k / 4, propagate(p.start, p.accel, params_.tau_s * k / 4).p});
             t += params_.tau_s;
-        }
-    } else {
-        // Global target selector: every frontier cell; gain as if hovering above it, cost the
-        // Euclidean distance from the UAV; the best score wins (lowest index on ties).
-        double best_score = 0;
-        int best_cell = -1;
-        double best_gain = 0, best_cost = 0;
-        for (int c : frontiers.cells()) {
-            if (!flyable(belief, c)) continue;
-            const Vec2 q = g.center(c);
-            const double dist = std::hypot(q.x - uav.p.x, q.y - uav.p.y);
-            if (dist < 1e-9) continue;
-            camera_.footprint_cells(g, q, footprint_);
-            double gain = 0;
-            for (int k : footprint_) gain += gain_[k];
-            if (gain / dist > best_score) {
-                best_score = gain / dist;
-                best_cell = c;
-                best_gain = gain;
-                best_cost = dist;
-            }
-        }
-        if (best_cell < 0) {
-            out.failure = "no primitive scores above zero and no frontier is left";
-        } else {
-            out.target = g.center(best_cell);
-            std::vector<Vec2> route;
-            const bool straight = params_.airspace_free &&
-                                  segment_clear(g, uav.p, out.target, [&](int k) { return flyable(belief, k); });
-            route = straight ? std::vector<Vec2>{uav.p, out.target} : grid_route(belief, uav.p, out.target);
-            if (route.empty()) {
-                out.failure = "the global target cannot be reached without entering no-fly cells";
-            } else {
-                out.ok = true;
-                out.selector = "global";
-                out.score = best_score;
-                out.info_gain = best_gain;
-                out.cost = best_cost;
-                double t = 0;
-                out.path.push_back({0.0, route[0]});
-                for (std::size_t k = 1; k < route.size(); ++k) {
-                    t += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y) / params_.max_speed_mps;
-                    out.path.push_back({t, route[k]});
-                }
-            }
         }
     }
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

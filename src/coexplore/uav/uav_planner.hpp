@@ -27,6 +27,10 @@ struct UavPlannerParams {
     double rho = 1.0;              ///< time weight in Eq. cost
     int camera_samples = 2;        ///< camera poses sampled per primitive
     double ugv_claim_radius_m = 3.0;
+    /// > 0: the global target also replaces the best primitive when its gain per second of
+    /// flight at full speed exceeds this many times the primitive's score (0: the paper, global
+    /// only when no primitive scores above zero).
+    double global_rate_factor = 0.0;
     bool claim_unknown = false;  ///< the claim also covers unknown cells (the UGV's laser will see them)
     CameraParams camera;
 };
