@@ -39,6 +39,24 @@ void BM_BernsteinTenBoxCorridor(benchmark::State& state) {
 }
 BENCHMARK(BM_BernsteinTenBoxCorridor)->Unit(benchmark::kMillisecond);
 
+// The simulator's setting (ugv.max_piece_duration_s = 1): pieces of at most 1 s, a larger QP.
+void BM_BernsteinTenBoxCorridorSplitPieces(benchmark::State& state) {
+    const std::vector<Box> boxes = staircase();
+    const Box& last = boxes.back();
+    const Vec2 goal{(last.xmin + last.xmax) / 2, (last.ymin + last.ymax) / 2};
+    BernsteinParams p;
+    p.max_piece_duration_s = 1.0;
+    BernsteinResult r;
+    for (auto _ : state) {
+        r = plan_bernstein_trajectory(boxes, {0.4, 0.4}, {0.2, 0.0}, {0, 0}, goal, p);
+        benchmark::DoNotOptimize(r.trajectory.duration());
+    }
+    if (!r.ok) state.SkipWithError(r.failure.c_str());
+    state.counters["retries"] = r.retries;
+    state.counters["pieces"] = r.trajectory.pieces();
+}
+BENCHMARK(BM_BernsteinTenBoxCorridorSplitPieces)->Unit(benchmark::kMillisecond);
+
 void BM_MinimumJerkTenWaypoints(benchmark::State& state) {
     std::vector<Vec2> wp;
     for (int k = 0; k < 10; ++k) wp.push_back({0.8 * k, (k % 3) * 0.5});

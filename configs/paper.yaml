@@ -16,6 +16,7 @@ ugv:
   replan_period_s: 2.0     # regular replanning; also on arrival, lost target, unsafe trajectory
   uav_claim_radius_m: 2.0  # frontier-A cells this close to the UAV's target are left to the UAV
   allocation_fraction: 0.8 # trajectory time allocation: trapezoid at this fraction of speed and acceleration
+  max_piece_duration_s: 1.0  # Bernstein pieces longer than this are split (0: one piece per corridor box)
   multigrid: true          # field solves start with a multigrid correction (false: SOR alone; same field)
 uav:
   altitude_m: 2.0

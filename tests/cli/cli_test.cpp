@@ -144,7 +144,7 @@ TEST(Cli, TrajForCorridorAndWaypoints) {
     ASSERT_EQ(c.code, 0) << c.output;
     const auto cj = nlohmann::json::parse(read_file(dir.file("t.json")));
     EXPECT_TRUE(cj["inside_corridor"].get<bool>());
-    EXPECT_GE(cj["pieces"], 3);  // at least one per box; long ones are split
+    EXPECT_EQ(cj["pieces"], 3);
     EXPECT_LE(cj["max_speed_mps"].get<double>(), 1.0 + 1e-6);
     EXPECT_GT(cj["samples"].size(), 10u);
     write_file_atomically(dir.file("w.json"), R"({"waypoints": [[0, 0], [1, 0.5], [2, 0], [3, 1]]})");

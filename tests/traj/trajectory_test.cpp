@@ -66,6 +66,7 @@ TEST(Bernstein, RandomCorridorsStayInsideWithinLimitsAndContinuous) {
         Vec2 goal;
         const std::vector<Box> boxes = random_corridor(rng, 2 + trial % 9, goal);
         BernsteinParams p;
+        p.max_piece_duration_s = trial % 2 ? 1.0 : 0.0;  // odd trials split long pieces
         // Start velocities point into the corridor, as a UGV following its previous trajectory
         // does (towards a wall 0.3 m away the hull constraints can be infeasible: see the header).
         const Vec2 start{0.3, 0.3}, v0{rng.uniform(0.0, 0.4), rng.uniform(0.0, 0.3)};
@@ -109,6 +110,7 @@ TEST(Bernstein, AxisAlignedCorridorCruisesAboveTheDiagonalSplitLimit) {
     // 0.8 v) is feasible without stretching.
     BernsteinParams p;
     p.allocation_fraction = 0.8;
+    p.max_piece_duration_s = 1.0;
     const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 7, 1}, {6, 0, 10, 1}};
     const BernsteinResult r = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {9.5, 0.5}, p);
     ASSERT_TRUE(r.ok) << r.failure;

@@ -40,6 +40,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"replan_period_s", {&c.ugv.replan_period_s, 0, true, inf}},
           {"uav_claim_radius_m", {&c.ugv.uav_claim_radius_m, 0, false, 1000}},
           {"allocation_fraction", {&c.ugv.allocation_fraction, 0, true, 1}},
+          {"max_piece_duration_s", {&c.ugv.max_piece_duration_s, 0, false, 1e6}},
           {"multigrid", {nullptr, 0, false, 0, &c.ugv.multigrid}}}},
         {"uav",
          {{"altitude_m", {&c.uav.altitude_m, 0, true, 1000}},

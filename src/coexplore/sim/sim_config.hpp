@@ -23,6 +23,7 @@ struct SimConfig {
         double replan_period_s = 2.0;
         double uav_claim_radius_m = 2.0;  ///< frontier-A cells this close to the UAV's target are left to the UAV
         double allocation_fraction = 0.8;  ///< trajectory time allocation: trapezoid at this fraction of the limits
+        double max_piece_duration_s = 1.0;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
         bool multigrid = true;             ///< field solves start with the multigrid correction (HarmonicField::solve_multigrid)
     } ugv;
     struct Uav {

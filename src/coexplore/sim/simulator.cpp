@@ -314,6 +314,7 @@ private:
             bp.max_speed_mps = c_.ugv.max_speed_mps;
             bp.max_accel_mps2 = c_.ugv.max_accel_mps2;
             bp.allocation_fraction = c_.ugv.allocation_fraction;
+            bp.max_piece_duration_s = c_.ugv.max_piece_duration_s;
             const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv_.p, ugv_.v, ugv_.a, plan.path.back(), bp);
             if (r.ok) trajectory = r.trajectory;
             if (!r.ok) failure = "trajectory: " + r.failure.substr(0, r.failure.find(" for every") == std::string::npos ? r.failure.size() : r.failure.find(" for every"));

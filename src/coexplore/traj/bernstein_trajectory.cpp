@@ -54,7 +54,7 @@ Eigen::VectorXd bernstein_to_monomial(const Eigen::VectorXd& c, double T) {
 namespace {
 
 // The QP of one axis for the given durations; returns the control points or an empty vector.
-// share[k]: this axis's share of the Euclidean limits on piece k (AxisShares).
+// share[k]: this axis's share of the speed limit on piece k (schedule_pieces).
 Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<double>& T, const std::vector<double>& share, int axis,
                            double p0, double v0, double a0, double p1, const BernsteinParams& prm, const Eigen::MatrixXd& q_unit,
                            QpStatus& status) {
@@ -94,7 +94,7 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
     // Safety: position control points inside the box; feasibility: velocity and acceleration
     // control points within the limits (the first ones may carry the current state beyond them).
     for (int k = 0; k < K; ++k) {
-        const double vmax = prm.max_speed_mps * share[k], amax = prm.max_accel_mps2 * share[k];
+        const double vmax = prm.max_speed_mps * share[k], amax = prm.max_accel_mps2 / std::sqrt(2.0);
         const double bl = axis == 0 ? boxes[k].xmin : boxes[k].ymin, bh = axis == 0 ? boxes[k].xmax : boxes[k].ymax;
         for (int i = 0; i < nc; ++i) add({{c(k, i), 1.0}}, bl, bh);
         for (int i = 0; i < n; ++i) {
@@ -125,11 +125,48 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
     return r.status == QpStatus::Solved ? r.x : Eigen::VectorXd();
 }
 
+// The pieces of one time allocation: a trapezoidal profile from v_start over start, the overlap
+// centres and the goal gives each box its duration, and a box whose duration exceeds
+// max_piece_duration_s gets several equal pieces (one degree-n piece over several seconds cannot
+// hold a cruise between its ramps inside the convex-hull limits, so the QP needed stretched,
+// slow allocations).
+//
+// Per-axis limits of each piece: the velocity control points of a piece are bounded by
+// (v cos theta, v sin theta) on (x, y), a rectangle inside the disc of radius v, so the convex
+// hull keeps the Euclidean speed within the limit. theta follows the direction of the box's
+// allocation segment, clamped to [min, 90 deg - min] so that the cross axis keeps room for
+// corrections; a fixed 45 deg (v / sqrt 2 on both axes) caps travel along an axis-aligned
+// corridor at 0.71 v. Accelerations keep a / sqrt 2 per axis: turns need both axes.
+struct PieceSchedule {
+    std::vector<Box> boxes;
+    std::vector<double> durations, share_x, share_y;
+    std::vector<int> piece_box;
+};
+
+PieceSchedule schedule_pieces(const std::vector<Box>& boxes, const std::vector<Vec2>& points, const BernsteinParams& prm, double v_start) {
+    const std::vector<double> T = trapezoidal_durations(points, prm.allocation_fraction * prm.max_speed_mps,
+                                                        prm.allocation_fraction * prm.max_accel_mps2, prm.min_piece_duration_s, v_start);
+    const double min_angle = prm.min_axis_angle_deg * std::numbers::pi / 180.0;
+    PieceSchedule out;
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+        const double dx = std::abs(points[k + 1].x - points[k].x), dy = std::abs(points[k + 1].y - points[k].y);
+        const double theta = std::clamp(dx + dy > 1e-9 ? std::atan2(dy, dx) : std::numbers::pi / 4, min_angle, std::numbers::pi / 2 - min_angle);
+        const int m = prm.max_piece_duration_s > 0 ? std::max(1, static_cast<int>(std::ceil(T[k] / prm.max_piece_duration_s - 1e-9))) : 1;
+        for (int j = 0; j < m; ++j) {
+            out.boxes.push_back(boxes[k]);
+            out.durations.push_back(T[k] / m);
+            out.share_x.push_back(std::cos(theta));
+            out.share_y.push_back(std::sin(theta));
+            out.piece_box.push_back(static_cast<int>(k));
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
-BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes_in, Vec2 start, Vec2 start_vel, Vec2 start_acc, Vec2 goal,
+BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc, Vec2 goal,
                                           const BernsteinParams& prm) {
-    std::vector<Box> boxes = boxes_in;  // one per piece once long pieces are split
     const auto t0 = std::chrono::steady_clock::now();
     BernsteinResult out;
     require(prm.degree >= 5, "plan_bernstein_trajectory: degree must be at least 5 (position, velocity, acceleration at both ends)");
@@ -156,79 +193,52 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes_in, Vec2
     }
     points.push_back(goal);
     // The profile starts at the current speed along the first segment: a vehicle that replans on
-    // the move keeps its speed instead of being allocated a ramp from rest.
+    // the move keeps its speed instead of being allocated a ramp from rest. Where no stretch of
+    // that allocation is feasible, the allocation from rest is tried as well.
     const double first_len = std::hypot(points[1].x - points[0].x, points[1].y - points[0].y);
     const double start_speed =
         first_len > 1e-9 ? std::max(0.0, (start_vel.x * (points[1].x - points[0].x) + start_vel.y * (points[1].y - points[0].y)) / first_len) : 0.0;
-    std::vector<double> T = trapezoidal_durations(points, prm.allocation_fraction * prm.max_speed_mps,
-                                                  prm.allocation_fraction * prm.max_accel_mps2, prm.min_piece_duration_s, start_speed);
-    // Per-axis limits of each piece: the control points of piece k are bounded by
-    // (v cos theta_k, v sin theta_k) on (x, y), a rectangle inside the disc of radius v, so the
-    // convex hull keeps the Euclidean speed (and acceleration) within the limit. theta_k follows
-    // the direction of the piece's allocation segment, clamped to [min, 90 deg - min] so that the
-    // cross axis keeps room for corrections. A fixed theta of 45 deg (v / sqrt 2 on both axes)
-    // caps travel along an axis-aligned corridor at 0.71 v.
-    std::vector<double> share_x, share_y;
-    const double min_angle = prm.min_axis_angle_deg * std::numbers::pi / 180.0;
-    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-        const double dx = std::abs(points[k + 1].x - points[k].x), dy = std::abs(points[k + 1].y - points[k].y);
-        const double theta = std::clamp(dx + dy > 1e-9 ? std::atan2(dy, dx) : std::numbers::pi / 4, min_angle, std::numbers::pi / 2 - min_angle);
-        share_x.push_back(std::cos(theta));
-        share_y.push_back(std::sin(theta));
-    }
-    // Long pieces are split into pieces of at most max_piece_duration_s in the same box: one
-    // degree-n piece over several seconds cannot hold a cruise between its ramps inside the
-    // convex-hull limits, so the QP needed stretched (slow) allocations.
-    {
-        std::vector<Box> split_boxes;
-        std::vector<double> split_T, split_x, split_y;
-        for (std::size_t k = 0; k < boxes_in.size(); ++k) {
-            const int m = prm.max_piece_duration_s > 0 ? std::max(1, static_cast<int>(std::ceil(T[k] / prm.max_piece_duration_s - 1e-9))) : 1;
-            for (int j = 0; j < m; ++j) {
-                split_boxes.push_back(boxes_in[k]);
-                split_T.push_back(T[k] / m);
-                split_x.push_back(share_x[k]);
-                split_y.push_back(share_y[k]);
-                out.piece_box.push_back(static_cast<int>(k));
-            }
-        }
-        boxes = std::move(split_boxes);
-        T = std::move(split_T);
-        share_x = std::move(split_x);
-        share_y = std::move(split_y);
-    }
     const Eigen::MatrixXd q_unit = bernstein_jerk_hessian(prm.degree);
-    // Retries: at each stretch level (all durations x time_stretch^j) the first piece is also
-    // tried at 1/2 and 1/4 of its duration: with the start velocity fixed, the first control
-    // points move by v0 T_0 / n, so a start velocity towards a near wall needs a short first piece.
-    const std::vector<double> base = T;
     QpStatus last = QpStatus::NumericalError;
-    for (int level = 0; level <= prm.max_retries && !out.ok; ++level)
-        for (double first : {1.0, 0.5, 0.25}) {
-            const double stretch = std::pow(prm.time_stretch, level);
-            for (std::size_t k = 0; k < T.size(); ++k) T[k] = base[k] * stretch * (k == 0 ? first : 1.0);
-            QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
-            const Eigen::VectorXd cx = solve_axis(boxes, T, share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx);
-            const Eigen::VectorXd cy = cx.size() ? solve_axis(boxes, T, share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy)
-                                                 : Eigen::VectorXd();
-            last = cx.size() ? sy : sx;
-            if (!(cx.size() && cy.size())) {
-                ++out.retries;
-                continue;
+    std::vector<double> start_speeds{start_speed};
+    if (start_speed > 0) start_speeds.push_back(0.0);
+    for (const double v_start : start_speeds) {
+        if (out.ok) break;
+        const PieceSchedule schedule = schedule_pieces(boxes, points, prm, v_start);
+        // Retries: at each stretch level (all durations x time_stretch^j) the first piece is also
+        // tried at 1/2 and 1/4 of its duration: with the start velocity fixed, the first control
+        // points move by v0 T_0 / n, so a start velocity towards a near wall needs a short first piece.
+        std::vector<double> T = schedule.durations;
+        for (int level = 0; level <= prm.max_retries && !out.ok; ++level)
+            for (double first : {1.0, 0.5, 0.25}) {
+                const double stretch = std::pow(prm.time_stretch, level);
+                for (std::size_t k = 0; k < T.size(); ++k) T[k] = schedule.durations[k] * stretch * (k == 0 ? first : 1.0);
+                QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
+                const Eigen::VectorXd cx =
+                    solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx);
+                const Eigen::VectorXd cy =
+                    cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy)
+                              : Eigen::VectorXd();
+                last = cx.size() ? sy : sx;
+                if (!(cx.size() && cy.size())) {
+                    ++out.retries;
+                    continue;
+                }
+                const int nc = prm.degree + 1;
+                std::vector<PolynomialPiece> pieces;
+                for (std::size_t k = 0; k < schedule.boxes.size(); ++k) {
+                    const Eigen::VectorXd px = cx.segment(static_cast<Eigen::Index>(k) * nc, nc), py = cy.segment(static_cast<Eigen::Index>(k) * nc, nc);
+                    pieces.push_back({T[k], bernstein_to_monomial(px, T[k]), bernstein_to_monomial(py, T[k])});
+                    std::vector<Vec2> cps;
+                    for (int i = 0; i < nc; ++i) cps.push_back({px[i], py[i]});
+                    out.control_points.push_back(cps);
+                }
+                out.trajectory = PiecewisePolynomial(std::move(pieces));
+                out.piece_box = schedule.piece_box;
+                out.ok = true;
+                break;
             }
-            const int nc = prm.degree + 1;
-            std::vector<PolynomialPiece> pieces;
-            for (std::size_t k = 0; k < boxes.size(); ++k) {
-                const Eigen::VectorXd px = cx.segment(static_cast<Eigen::Index>(k) * nc, nc), py = cy.segment(static_cast<Eigen::Index>(k) * nc, nc);
-                pieces.push_back({T[k], bernstein_to_monomial(px, T[k]), bernstein_to_monomial(py, T[k])});
-                std::vector<Vec2> cps;
-                for (int i = 0; i < nc; ++i) cps.push_back({px[i], py[i]});
-                out.control_points.push_back(cps);
-            }
-            out.trajectory = PiecewisePolynomial(std::move(pieces));
-            out.ok = true;
-            break;
-        }
+    }
     if (!out.ok)
         out.failure = std::string("QP ") + to_string(last) + " for every time allocation tried (" + std::to_string(out.retries) + ")";
     out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

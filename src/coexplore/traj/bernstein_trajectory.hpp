@@ -29,8 +29,10 @@ struct BernsteinParams {
     double min_piece_duration_s = 0.3;  ///< floor of the allocated durations
     /// Per-axis limits follow each piece's direction, at least this angle from an axis
     /// (plan_bernstein_trajectory); 45 gives the fixed v / sqrt 2 on both axes.
-    double min_axis_angle_deg = 20.0;
-    double max_piece_duration_s = 1.0;  ///< longer pieces are split (several pieces per box); 0: one per box
+    double min_axis_angle_deg = 30.0;
+    /// > 0: longer pieces are split into pieces of at most this duration in the same box (a
+    /// larger QP, but cruising between the ramps fits the hull limits); 0: one piece per box.
+    double max_piece_duration_s = 0.0;
 };
 
 struct BernsteinResult {
