@@ -334,11 +334,12 @@ private:
             }
             return;
         }
-        // Consistency: a periodic replan that only changes the target is accepted when the new
-        // trajectory is clearly shorter than what remains of the current one.
-        const bool keep = ugv_.moving && !unsafe && !target_lost &&
-                          std::hypot(plan.target.x - ugv_.target.x, plan.target.y - ugv_.target.y) > 0.5 &&
-                          trajectory->duration() > 0.8 * ugv_.remaining_s(now);
+        // Consistency: a periodic replan (the current trajectory is safe and its target still a
+        // frontier) is accepted only when the new trajectory is clearly shorter than what remains
+        // of the current one, whether it changes the target or only the way there: the descent
+        // around an obstacle can flip sides from one replan to the next when both are nearly as
+        // good, and following each flip turned the UGV back and forth.
+        const bool keep = ugv_.moving && !unsafe && !target_lost && trajectory->duration() > 0.8 * ugv_.remaining_s(now);
         event.outcome = keep ? "kept" : "followed";
         result_.plans.push_back(event);
         if (keep) return;
