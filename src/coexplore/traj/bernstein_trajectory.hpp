@@ -1,13 +1,16 @@
 #pragma once
 // The ground vehicle's trajectory (paper Sec. 3.3, after Gao et al., "Online safe trajectory
 // generation for quadrotors using fast marching method and Bernstein basis polynomial", ICRA
-// 2018): one Bernstein polynomial piece of degree n per corridor box,
+// 2018): Bernstein polynomial pieces of degree n, one per corridor box (or several of at most
+// max_piece_duration_s each, all in that box),
 // p_k(t) = sum_i c_{k,i} b_n^i(t / T_k), b_n^i(s) = C(n, i) s^i (1 - s)^{n - i},
 // minimising the integral of squared jerk subject to: start position, velocity, acceleration =
 // the current state; end position = the goal, end velocity and acceleration 0; continuity of
 // position, velocity and acceleration at the joints; every position control point inside its box
 // (safety) and every velocity / acceleration control point within the limits (feasibility), both
-// by the convex-hull property. Axis-aligned boxes decouple x and y: one QP per axis.
+// by the convex-hull property. Axis-aligned boxes decouple x and y: one QP per axis, so the
+// Euclidean limits become per-axis ones: a / sqrt 2 for accelerations, and for velocities a
+// split (v cos theta, v sin theta) that follows the direction of travel in the box.
 // With the start state fixed, the first control points are start + v0 T_0 / n (and a0 = 0 puts
 // the third at start + 2 v0 T_0 / n), so a start velocity towards a near wall of the first box
 // needs a short first piece: the retries also shorten it.
