@@ -7,7 +7,10 @@ always against alone runs of the same code:
     scripts/eta_experiment.py --out /tmp/base                       # seeds 1-6, all environments
     scripts/eta_experiment.py --out /tmp/try --config my.yaml --modes collab --alone-from /tmp/base
 
-Uses build/coexplore (run `make build` first); writes DIR/<env>_<seed>_<mode>/ and DIR/t95.json.
+Seeds are --first-seed .. --first-seed + --seeds - 1 (default 1-6). Uses build/coexplore (run
+`make build` first), or the binary named by the environment variable COEX_TOOL (copy the build
+there to keep a long batch on one version while you rebuild); writes DIR/<env>_<seed>_<mode>/
+and DIR/t95.json.
 """
 import argparse, itertools, json, os, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor

@@ -38,10 +38,11 @@ std::vector<double> trapezoidal_durations(const std::vector<Vec2>& points, doubl
         cumulative.push_back(cumulative.back() + std::hypot(points[k].x - points[k - 1].x, points[k].y - points[k - 1].y));
     const double total = cumulative.back();
     std::vector<double> durations;
+    double before = 0.0;  // the profile's time at the previous point
     for (std::size_t k = 1; k < cumulative.size(); ++k) {
-        const double t = total > 0 ? time_at(cumulative[k], total, start_speed_mps, v, a) - time_at(cumulative[k - 1], total, start_speed_mps, v, a)
-                                   : 0.0;
-        durations.push_back(std::max(min_duration_s, t));
+        const double at = total > 0 ? time_at(cumulative[k], total, start_speed_mps, v, a) : 0.0;
+        durations.push_back(std::max(min_duration_s, at - before));
+        before = at;
     }
     return durations;
 }
