@@ -37,9 +37,9 @@ uav:
   global_rate_factor: 3    # fly to the best global frontier target also when it gains 3 times more per second
                            # than the best primitive (0: the paper, global only when no primitive gains)
 team:
-  ground_frontiers_to_ugv: false  # true: the paper's split, the UAV leaves every frontier-A cell the
-                           # UGV can drive to to the UGV; false: only those near the UGV's target
-                           # (uav.ugv_claim_radius_m), and the UGV leaves those near the UAV's target
+  ground_frontiers_to_ugv: true  # the paper's split: every frontier-A cell the UGV can drive to gives
+                           # the UAV no gain (false: only those within uav.ugv_claim_radius_m of the
+                           # UGV's target). Both claim radii apply either way.
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5
   camera_footprint_m: 2.0

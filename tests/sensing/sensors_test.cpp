@@ -81,6 +81,25 @@ TEST(Camera, FootprintAt2mAnd60DegreesIs533SquareMetres) {
     EXPECT_NEAR(single, 5.33, 0.09 * 5.33) << "one pose: within one cell row per side";
 }
 
+TEST(Camera, FootprintRangeIsTheBoxOfTheFootprintCells) {
+    // The UAV's global selector sums gains over footprint_range with a summed-area table; it must
+    // be exactly the cells footprint_cells lists, also where the footprint is cut by the border.
+    const GridGeometry g{200, 150, 0.1, -1.0, 2.0};
+    DepthCamera camera;
+    std::vector<int> cells;
+    for (const Vec2 p : {Vec2{5.0, 9.0}, Vec2{-0.95, 2.1}, Vec2{18.9, 16.9}, Vec2{7.33, 2.0}, Vec2{-3.0, 8.0}}) {
+        camera.footprint_cells(g, p, cells);
+        int x0, x1, y0, y1;
+        camera.footprint_range(g, p, x0, x1, y0, y1);
+        std::vector<int> box;
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) box.push_back(g.index(x, y));
+        EXPECT_EQ(box, cells) << p.x << ", " << p.y;
+    }
+    camera.footprint_cells(g, {-3.0, 8.0}, cells);
+    EXPECT_TRUE(cells.empty()) << "a pose 2 m off the map sees none of it";
+}
+
 TEST(Camera, SeesObstacleTopsWithHeightsAndNotWhatTheyHide) {
     World w = open_world();
     const GridGeometry& g = w.geometry();

@@ -70,9 +70,9 @@ TEST(Simulator, CollisionCheckSeesTheBody) {
 
 TEST(SimConfig, TrueFalseKeysAreRead) {
     test::TempDir dir;
-    write_file_atomically(dir.file("c.yaml"), "team:\n  ground_frontiers_to_ugv: true\n");
-    EXPECT_TRUE(load_sim_config(dir.file("c.yaml")).team.ground_frontiers_to_ugv);
-    EXPECT_FALSE(SimConfig{}.team.ground_frontiers_to_ugv);
+    write_file_atomically(dir.file("c.yaml"), "team:\n  ground_frontiers_to_ugv: false\n");
+    EXPECT_FALSE(load_sim_config(dir.file("c.yaml")).team.ground_frontiers_to_ugv);
+    EXPECT_TRUE(SimConfig{}.team.ground_frontiers_to_ugv);
 }
 
 TEST(SimConfig, ShippedFileHoldsTheDefaults) {

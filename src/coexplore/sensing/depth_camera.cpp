@@ -29,8 +29,7 @@ DepthCamera::DepthCamera(CameraParams params) : params_(params) {
     tan_half_y_ = std::tan(deg2rad(params.fov_y_deg) / 2.0);
 }
 
-void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const {
-    out.clear();
+void DepthCamera::footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1) const {
     const double hx = params_.altitude_m * tan_half_x_, hy = params_.altitude_m * tan_half_y_;
     // The footprint is a rectangle: the cells whose centres lie in it form one range per axis,
     // centre_x(ix) = origin + (ix + 0.5) res within [p.x - hx, p.x + hx].
@@ -40,9 +39,14 @@ void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int
         while (first <= last && origin + (first + 0.5) * res < lo_m) ++first;   // guard rounding
         while (last >= first && origin + (last + 0.5) * res > hi_m) --last;
     };
-    int x0, x1, y0, y1;
     range(p.x - hx, p.x + hx, g.origin_x_m, g.resolution_m, g.width, x0, x1);
     range(p.y - hy, p.y + hy, g.origin_y_m, g.resolution_m, g.height, y0, y1);
+}
+
+void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const {
+    out.clear();
+    int x0, x1, y0, y1;
+    footprint_range(g, p, x0, x1, y0, y1);
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) out.push_back(g.index(x, y));
 }

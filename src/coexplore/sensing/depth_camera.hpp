@@ -31,6 +31,8 @@ public:
     Observation capture(const World& world, Vec2 p) const;
     /// Cells of the flat-ground footprint (no occlusion), used to predict what a pose would see.
     void footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const;
+    /// The same footprint as an inclusive cell range (empty when x0 > x1 or y0 > y1).
+    void footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1) const;
 
 private:
     CameraParams params_;

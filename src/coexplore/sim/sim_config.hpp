@@ -46,7 +46,7 @@ struct SimConfig {
         double global_rate_factor = 3.0;
     } uav;
     struct Team {
-        bool ground_frontiers_to_ugv = false;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it
+        bool ground_frontiers_to_ugv = true;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it
     } team;
     struct Outdoor {
         double ugv_max_speed_mps = 0.5;

@@ -328,7 +328,11 @@ private:
             ++result_.ugv.failure_reasons[failure];
             ++result_.ugv.plan_failures;
             ugv_.next_attempt_s = now + kRetryAfterFailure;
-            if (unsafe || target_lost) {
+            // A trajectory that is still safe is kept when only its target is lost and no new
+            // plan came out (no QP solution from the current state in a narrow diagonal gap, say):
+            // it still leads to where the frontier was, and stopping would cost a restart from
+            // rest and kRetryAfterFailure of standing still.
+            if (unsafe) {
                 if (ugv_.moving) ++result_.ugv.emergency_stops;
                 ugv_.stop();
             }

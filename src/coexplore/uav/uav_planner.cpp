@@ -217,14 +217,30 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     int best_cell = -1;
     double best_gain = 0, best_cost = 0;
     if (out.best < 0 || params_.global_rate_factor > 0) {
+        // Summed-area table of the cell gains: each hover footprint is a box sum in O(1).
+        const int W = g.width + 1;
+        gain_sum_.assign(static_cast<std::size_t>(W) * (g.height + 1), 0.0);
+        for (int y = 0; y < g.height; ++y) {
+            double row = 0;
+            for (int x = 0; x < g.width; ++x) {
+                row += gain_[g.index(x, y)];
+                gain_sum_[(y + 1) * W + x + 1] = gain_sum_[y * W + x + 1] + row;
+            }
+        }
+        auto box_sum = [&](int x0, int x1, int y0, int y1) {
+            x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, g.width - 1), y1 = std::min(y1, g.height - 1);
+            if (x0 > x1 || y0 > y1) return 0.0;
+            return gain_sum_[(y1 + 1) * W + x1 + 1] - gain_sum_[y0 * W + x1 + 1] - gain_sum_[(y1 + 1) * W + x0] + gain_sum_[y0 * W + x0];
+        };
         for (int c : frontiers.cells()) {
             if (!flyable(belief, c)) continue;
             const Vec2 q = g.center(c);
             const double dist = std::hypot(q.x - uav.p.x, q.y - uav.p.y);
             if (dist < 1e-9) continue;
-            camera_.footprint_cells(g, q, footprint_);
-            double gain = 0;
-            for (int k : footprint_) gain += gain_[k];
+            int x0, x1, y0, y1;
+            camera_.footprint_range(g, q, x0, x1, y0, y1);
+            const double gain = box_sum(x0, x1, y0, y1);
+            if (gain < 1e-9) continue;  // rounding of the table: an all-zero footprint gains nothing
             if (gain / dist > best_score) {
                 best_score = gain / dist;
                 best_cell = c;

@@ -90,6 +90,7 @@ private:
     std::vector<int> seen_count_;
     std::vector<int> footprint_;
     std::vector<double> gain_;
+    std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector
 };
 
 }  // namespace coex
