@@ -11,8 +11,10 @@ namespace {
 
 using namespace coex;
 
-void BM_UavWholePlan(benchmark::State& state) {
-    const World world = generate_world("fence", 1);
+// A belief map mid-exploration: laser and camera along the bottom of the fence world, and with
+// `wide`, laser scans over the left half too (620 frontier cells against 283: the global
+// selector scores every frontier cell).
+BeliefMap fence_belief(const World& world, bool wide) {
     BeliefMap belief = BeliefMap::for_world(world);
     LaserScanner laser;
     DepthCamera camera;
@@ -20,10 +22,24 @@ void BM_UavWholePlan(benchmark::State& state) {
         belief.integrate(laser.scan(world, {x, 1.0}), Observer::Ugv);
         belief.integrate(camera.capture(world, {x, 3.0}), Observer::Uav);
     }
+    if (wide)
+        for (double y = 4.0; y < 19.0; y += 3.5)
+            for (double x = 1.5; x < 10.0; x += 4.0)
+                if (!world.is_obstacle(world.geometry().index(world.geometry().cell_at({x, y}))))
+                    belief.integrate(laser.scan(world, {x, y}), Observer::Ugv);
+    return belief;
+}
+
+// global_rate_factor: 0 is the library default (the paper: the global selector runs only when
+// no primitive gains); 3 is the simulator's, where the global selector runs on every plan.
+void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wide) {
+    const World world = generate_world("fence", 1);
+    const BeliefMap belief = fence_belief(world, wide);
     FrontierMap frontiers;
     frontiers.recompute(belief);
     UavPlannerParams params;
     params.airspace_free = world.airspace_free();
+    params.global_rate_factor = global_rate_factor;
     UavPlanner planner(params);
     const UavState uav{{9.0, 3.0}, {0.4, 0.2}};
     UavPlan plan;
@@ -34,7 +50,16 @@ void BM_UavWholePlan(benchmark::State& state) {
     state.counters["primitives"] = plan.primitives;
     state.counters["trimmed"] = plan.trimmed;
     state.counters["global"] = plan.selector == "global";
+    state.counters["frontier_cells"] = static_cast<double>(frontiers.cells().size());
 }
+
+void BM_UavWholePlan(benchmark::State& state) { uav_whole_plan(state, 0.0, false); }
 BENCHMARK(BM_UavWholePlan)->Unit(benchmark::kMillisecond);
+
+void BM_UavWholePlanGlobalRateFactor3(benchmark::State& state) { uav_whole_plan(state, 3.0, false); }
+BENCHMARK(BM_UavWholePlanGlobalRateFactor3)->Unit(benchmark::kMillisecond);
+
+void BM_UavWholePlanGlobalRateFactor3WideMap(benchmark::State& state) { uav_whole_plan(state, 3.0, true); }
+BENCHMARK(BM_UavWholePlanGlobalRateFactor3WideMap)->Unit(benchmark::kMillisecond);
 
 }  // namespace
