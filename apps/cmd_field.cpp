@@ -103,11 +103,14 @@ void register_field(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
         std::string ugv, order = "spreading", solver = "multigrid", json, png;
+        double radius_m = 0.45;  // the simulator's: UGV radius 0.3 m + safety margin 0.15 m
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("field", "harmonic field, descent path and corridor of the UGV planner");
     add_scene_options(cmd, o->scene, true);
     cmd->add_option("--ugv", o->ugv, "UGV position X,Y [m]")->required();
+    cmd->add_option("--radius", o->radius_m, "obstacle inflation [m]: the UGV's radius plus its safety margin, as the simulator plans")
+        ->capture_default_str();
     cmd->add_option("--order", o->order, "SOR update order: rowwise or spreading")->capture_default_str();
     cmd->add_option("--solver", o->solver, "multigrid (a multigrid correction, then SOR) or sor (SOR alone)")->capture_default_str();
     cmd->add_option("--json", o->json, "output JSON")->required();
@@ -117,6 +120,8 @@ void register_field(CLI::App& app) {
         const Vec2 ugv = parse_xy(o->ugv, "--ugv");
         check_pose(scene, ugv, "--ugv");
         UgvPlannerParams params;
+        if (!(o->radius_m >= 0.0)) throw InputError("--radius", 0, "expected a non-negative radius in metres");
+        params.radius_m = o->radius_m;
         params.order = parse_order(o->order);
         if (o->solver != "multigrid" && o->solver != "sor") throw InputError("--solver", 0, "expected multigrid or sor, got '" + o->solver + "'");
         params.multigrid = o->solver == "multigrid";

@@ -376,8 +376,10 @@ private:
                 for (int i = 0; i < g.size(); ++i) drivable[i] = ugv_planner_.traversable(i) ? 1 : 0;
                 if (g.contains(uc)) drivable[g.index(uc)] = 1;
                 uav_left_to_ugv_ = g.contains(uc) ? flood_fill(g, drivable, g.index(uc)) : std::vector<std::uint8_t>(drivable.size(), 0);
+                // Cells the UGV has given up on (it arrived and its laser could not resolve them)
+                // go back to the UAV, else no one would take them.
                 for (int i = 0; i < g.size(); ++i)
-                    if (frontiers_.type(i) != FrontierType::A) uav_left_to_ugv_[i] = 0;
+                    if (frontiers_.type(i) != FrontierType::A || ugv_ignored_[i]) uav_left_to_ugv_[i] = 0;
                 left_to_ugv = &uav_left_to_ugv_;
             }
             const UavPlan plan = uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_, left_to_ugv);
@@ -406,19 +408,26 @@ private:
             global = true;
         }
         // Keep one waypoint about every metre of a long grid route (min-jerk through every cell
-        // centre would be needlessly slow); the primitive path is kept as it is.
-        if (waypoints.size() > 12) {
-            std::vector<Vec2> thin{waypoints.front()};
+        // centre would be needlessly slow); the primitive path is kept as it is. Where the
+        // smooth curve through the thinned route cuts a corner into no-fly cells (a narrow
+        // passage between unknown cells of a map file), denser waypoints are tried below.
+        const std::vector<Vec2> route = waypoints;
+        auto thinned = [&](double step_m) {
+            std::vector<Vec2> thin{route.front()};
             double run = 0;
-            for (std::size_t k = 1; k + 1 < waypoints.size(); ++k) {
-                run += std::hypot(waypoints[k].x - waypoints[k - 1].x, waypoints[k].y - waypoints[k - 1].y);
-                if (run >= 1.0) {
-                    thin.push_back(waypoints[k]);
+            for (std::size_t k = 1; k + 1 < route.size(); ++k) {
+                run += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y);
+                if (run >= step_m) {
+                    thin.push_back(route[k]);
                     run = 0;
                 }
             }
-            thin.push_back(waypoints.back());
-            waypoints = thin;
+            thin.push_back(route.back());
+            return thin;
+        };
+        const bool thin_route = waypoints.size() > 12;
+        if (thin_route) {
+            waypoints = thinned(1.0);
             durations.clear();
             has_braking = false;
         }
@@ -445,6 +454,12 @@ private:
                 waypoints.pop_back();
                 durations.pop_back();
                 const MinimumJerkResult s = plan_minimum_jerk(waypoints, uav_.v, uav_.a, mp, durations);
+                if (s.ok && uav_trajectory_flyable(s.trajectory)) trajectory = s.trajectory;
+            }
+            for (const double step_m : {0.4, 0.0}) {
+                if (trajectory || !thin_route) break;
+                waypoints = thinned(step_m);
+                const MinimumJerkResult s = plan_minimum_jerk(waypoints, uav_.v, uav_.a, mp);
                 if (s.ok && uav_trajectory_flyable(s.trajectory)) trajectory = s.trajectory;
             }
         }
