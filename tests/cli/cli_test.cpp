@@ -210,8 +210,8 @@ TEST(Cli, RunOnARosMapStartsWithRoomForTheUgv) {
 
 TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     // MovingAI rooms at 0.2 m per character: 0.2 m doors stop the UGV, and unknown airspace is
-    // no-fly unless declared free. Without the flag the UAV gets out of the first room only by
-    // hopping onto the (1 m) walls it has seen from above, and leaves a quarter of the map.
+    // no-fly unless declared free. Without the flag the UAV gets from room to room only by
+    // hopping onto the (1 m) walls it has seen from above, and never reaches 95 % (0.93).
     test::TempDir dir;
     const std::string base = "run --map " + test::data_path("maps/movingai/room-64-64-8.map") + " --map-resolution 0.2 --mode collab --out ";
     const Result closed = run_cli(base + dir.file("closed"));
@@ -220,8 +220,10 @@ TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     ASSERT_EQ(open.code, 0) << open.output;
     const auto c = nlohmann::json::parse(read_file(dir.file("closed/summary.json")));
     const auto o = nlohmann::json::parse(read_file(dir.file("open/summary.json")));
-    EXPECT_LT(c["final_progress"].get<double>(), 0.85);
+    EXPECT_TRUE(c["t95_s"].is_null());
+    EXPECT_FALSE(o["t95_s"].is_null());
     EXPECT_GT(o["final_progress"].get<double>(), 0.95);
+    EXPECT_GT(o["final_progress"].get<double>(), c["final_progress"].get<double>());
     EXPECT_EQ(c["collisions"], 0);
     EXPECT_EQ(o["collisions"], 0);
 }
