@@ -36,6 +36,11 @@ uav:
   allocation_fraction: 0.9 # minimum-jerk time allocation: trapezoid at this fraction of speed and acceleration
   global_rate_factor: 3    # fly to the best global frontier target also when it gains 3 times more per second
                            # than the best primitive (0: the paper, global only when no primitive gains)
+  height_aware_prediction: false  # true: predict what a pose sees (and give up on cells as hopeless)
+                           # with the cells' expected surface heights: a top close below the camera
+                           # is seen in a narrow strip. Helps on 2D maps with thick walls
+                           # (turtlebot3_world); slower teams on the generated worlds (README)
+  unseen_obstacle_height_m: 1.0  # expected height of an obstacle only the laser has seen (with the above)
 team:
   ground_frontiers_to_ugv: true  # the paper's split: every frontier-A cell the UGV can drive to gives
                            # the UAV no gain (false: only those within uav.ugv_claim_radius_m of the

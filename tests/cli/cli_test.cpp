@@ -208,6 +208,22 @@ TEST(Cli, RunOnARosMapStartsWithRoomForTheUgv) {
     EXPECT_GT(j["final_progress"].get<double>(), 0.1);
 }
 
+TEST(Cli, HeightAwarePredictionLetsTheUavFinishTheTurtlebotWorld) {
+    // The UGV (0.45 m inflation) cannot leave the strip it starts in between the pillars, so the
+    // UAV explores alone. With the flat-footprint prediction it gives up on wall cells the camera
+    // sees only within 0.58 m of a 1 m wall (0.948 in the README); predicting with the expected
+    // surface heights it finishes.
+    test::TempDir dir;
+    write_file_atomically(dir.file("c.yaml"), "uav:\n  height_aware_prediction: true\n");
+    const Result r = run_cli("run --map " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --config " + dir.file("c.yaml") +
+                             " --out " + dir.file("out"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(dir.file("out/summary.json")));
+    EXPECT_FALSE(j["t95_s"].is_null());
+    EXPECT_GT(j["final_progress"].get<double>(), 0.95);
+    EXPECT_EQ(j["collisions"], 0);
+}
+
 TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     // MovingAI rooms at 0.2 m per character: 0.2 m doors stop the UGV, and unknown airspace is
     // no-fly unless declared free. Without the flag the UAV gets from room to room only by

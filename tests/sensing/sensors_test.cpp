@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/sensing/surface_heights.hpp"
 
 namespace coex {
 
@@ -98,6 +100,48 @@ TEST(Camera, FootprintRangeIsTheBoxOfTheFootprintCells) {
     }
     camera.footprint_cells(g, {-3.0, 8.0}, cells);
     EXPECT_TRUE(cells.empty()) << "a pose 2 m off the map sees none of it";
+}
+
+TEST(SurfaceHeights, UnknownCellsTakeTheTallestObstacleBesideThem) {
+    BeliefMap b(GridGeometry{20, 20, 0.1, 0, 0});
+    const GridGeometry& g = b.geometry();
+    b.set(g.index(5, 5), CellState::Free);
+    b.set(g.index(10, 10), CellState::Occupied, 1.8f);  // top seen by the camera
+    b.set(g.index(12, 10), CellState::Occupied);        // side seen by the laser only
+    std::vector<float> z;
+    expected_surface_heights(b, 1.0f, z);
+    EXPECT_FLOAT_EQ(z[g.index(5, 5)], 0.0f);
+    EXPECT_FLOAT_EQ(z[g.index(10, 10)], 1.8f);
+    EXPECT_FLOAT_EQ(z[g.index(12, 10)], 1.0f);
+    EXPECT_FLOAT_EQ(z[g.index(11, 11)], 1.8f) << "beside both: the taller";
+    EXPECT_FLOAT_EQ(z[g.index(13, 9)], 1.0f);
+    EXPECT_FLOAT_EQ(z[g.index(2, 2)], 0.0f) << "unknown, no obstacle beside it: ground";
+}
+
+TEST(Camera, PredictedCellsAreWhatItCapturesOfAKnownTop) {
+    // Above a wide 1.5 m block whose heights are known, the prediction is exactly what the
+    // camera captures: the top within 0.5 tan 30 deg = 0.29 m, not the 1.15 m of the ground.
+    World w = open_world();
+    const GridGeometry& g = w.geometry();
+    BeliefMap b(g);
+    for (int y = 80; y < 120; ++y)
+        for (int x = 80; x < 120; ++x) {
+            w.set_obstacle(g.index(x, y), 1.5);
+            b.set(g.index(x, y), CellState::Occupied, 1.5f);
+        }
+    std::vector<float> z;
+    expected_surface_heights(b, 1.0f, z);
+    DepthCamera camera;
+    for (const Vec2 p : {Vec2{10.0, 10.0}, Vec2{10.03, 9.91}}) {
+        std::vector<int> predicted, flat, captured;
+        camera.predicted_cells(g, p, z, predicted);
+        camera.footprint_cells(g, p, flat);
+        for (const auto& o : camera.capture(w, p)) captured.push_back(o.index);
+        std::sort(captured.begin(), captured.end());
+        std::sort(predicted.begin(), predicted.end());
+        EXPECT_EQ(predicted, captured);
+        EXPECT_LT(predicted.size() * 10, flat.size()) << "a top 0.5 m below is seen in a strip a quarter as wide";
+    }
 }
 
 TEST(Camera, SeesObstacleTopsWithHeightsAndNotWhatTheyHide) {

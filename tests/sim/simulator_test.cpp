@@ -91,6 +91,8 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.uav.weight_frontier_a, d.uav.weight_frontier_a);
     EXPECT_EQ(c.uav.weight_frontier_b, d.uav.weight_frontier_b);
     EXPECT_EQ(c.uav.weight_unknown, d.uav.weight_unknown);
+    EXPECT_EQ(c.uav.height_aware_prediction, d.uav.height_aware_prediction);
+    EXPECT_EQ(c.uav.unseen_obstacle_height_m, d.uav.unseen_obstacle_height_m);
     EXPECT_NEAR(d.for_world("outdoor").uav.fov_x_deg, 53.13, 0.01);  // 2 m x 2 m footprint at 2 m
 }
 
@@ -112,6 +114,7 @@ TEST(SimConfig, BadValuesNameTheKeyAndLine) {
     expect_error("ugv:\n  radius_m: fast\n", "expected a number");
     expect_error("ugv:\n  allocation_fraction: 1.5\n", "key 'ugv.allocation_fraction': must be > 0");
     expect_error("team:\n  ground_frontiers_to_ugv: maybe\n", "c.yaml:2: key 'team.ground_frontiers_to_ugv': expected true or false");
+    expect_error("uav:\n  height_aware_prediction: true\n  unseen_obstacle_height_m: -0.5\n", "c.yaml:3: key 'uav.unseen_obstacle_height_m'");
     SimConfig bad;
     bad.uav.max_accel_mps2 = 0;
     EXPECT_THROW(validate(bad, "test"), InputError);

@@ -51,6 +51,26 @@ void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int
         for (int x = x0; x <= x1; ++x) out.push_back(g.index(x, y));
 }
 
+void DepthCamera::predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>& surface_m, std::vector<int>& out) const {
+    out.clear();
+    int x0, x1, y0, y1;
+    footprint_range(g, p, x0, x1, y0, y1);
+    const double h = params_.altitude_m;
+    for (int y = y0; y <= y1; ++y) {
+        const double dy = std::abs(g.origin_y_m + (y + 0.5) * g.resolution_m - p.y);
+        for (int x = x0; x <= x1; ++x) {
+            const int i = g.index(x, y);
+            const double z = surface_m[i];
+            if (z > 0.0) {
+                // As capture(): inside the frustum at the height of the surface.
+                const double dx = std::abs(g.origin_x_m + (x + 0.5) * g.resolution_m - p.x);
+                if (z >= h || dx > (h - z) * tan_half_x_ || dy > (h - z) * tan_half_y_) continue;
+            }
+            out.push_back(i);
+        }
+    }
+}
+
 Observation DepthCamera::capture(const World& world, Vec2 p) const {
     const GridGeometry& g = world.geometry();
     const double h = params_.altitude_m;

@@ -33,6 +33,9 @@ public:
     void footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const;
     /// The same footprint as an inclusive cell range (empty when x0 > x1 or y0 > y1).
     void footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1) const;
+    /// The footprint cells whose surface, at the expected height surface_m[i]
+    /// (expected_surface_heights), lies inside the frustum at that height (no occlusion).
+    void predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>& surface_m, std::vector<int>& out) const;
 
 private:
     CameraParams params_;

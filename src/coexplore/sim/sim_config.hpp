@@ -44,6 +44,12 @@ struct SimConfig {
         /// A global target replaces the best primitive when it gains this many times more per
         /// second (UavPlannerParams::global_rate_factor; 0: the paper's fallback-only rule).
         double global_rate_factor = 3.0;
+        /// Predict what a pose sees with the cells' expected surface heights (an obstacle top
+        /// close below the camera is seen in a narrow strip only; UavPlannerParams::
+        /// unseen_obstacle_height_m), also for giving up on cells as hopeless. false: the flat
+        /// ground footprint.
+        bool height_aware_prediction = false;
+        double unseen_obstacle_height_m = 1.0;  ///< expected height of an obstacle only the laser has seen
     } uav;
     struct Team {
         bool ground_frontiers_to_ugv = true;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it

@@ -9,6 +9,7 @@
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/sensing/surface_heights.hpp"
 #include "coexplore/sim/nearest_frontier.hpp"
 #include "coexplore/traj/bernstein_trajectory.hpp"
 #include "coexplore/traj/minimum_jerk.hpp"
@@ -207,6 +208,7 @@ private:
         p.ugv_claim_radius_m = c_.uav.ugv_claim_radius_m;
         p.claim_unknown = true;
         p.global_rate_factor = c_.uav.global_rate_factor;
+        p.unseen_obstacle_height_m = c_.uav.height_aware_prediction ? c_.uav.unseen_obstacle_height_m : -1.0;
         return p;
     }
 
@@ -229,7 +231,12 @@ private:
         if (result_.uav.active) {
             integrate(camera_.capture(world_, uav_.p), Observer::Uav);
             // Unknown cells that stayed unknown under the camera's flat footprint were occluded.
-            camera_.footprint_cells(belief_.geometry(), uav_.p, footprint_);
+            if (c_.uav.height_aware_prediction) {
+                expected_surface_heights(belief_, static_cast<float>(c_.uav.unseen_obstacle_height_m), surface_m_);
+                camera_.predicted_cells(belief_.geometry(), uav_.p, surface_m_, footprint_);
+            } else {
+                camera_.footprint_cells(belief_.geometry(), uav_.p, footprint_);
+            }
             for (int i : footprint_)
                 if (belief_.state(i) == CellState::Unknown && ++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
         }
@@ -515,6 +522,7 @@ private:
     std::vector<int> footprint_;
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
+    std::vector<float> surface_m_;  ///< expected surface heights for the camera's misses
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<std::uint8_t> ugv_claimed_;  ///< ugv_ignored_ plus the UAV's claim, per plan
     std::vector<std::uint8_t> uav_left_to_ugv_;  ///< frontier-A cells the UGV can drive to, per UAV plan

@@ -32,6 +32,10 @@ struct UavPlannerParams {
     /// only when no primitive scores above zero).
     double global_rate_factor = 0.0;
     bool claim_unknown = false;  ///< the claim also covers unknown cells (the UGV's laser will see them)
+    /// >= 0: predict what a pose sees with the cells' expected surface heights
+    /// (expected_surface_heights, obstacles only the laser saw taken this tall): an obstacle top
+    /// close below the camera is seen in a narrow strip only. < 0: the flat ground footprint.
+    double unseen_obstacle_height_m = -1.0;
     CameraParams camera;
 };
 
@@ -91,6 +95,7 @@ private:
     std::vector<int> footprint_;
     std::vector<double> gain_;
     std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector
+    std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
 };
 
 }  // namespace coex
