@@ -51,24 +51,16 @@ void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int
         for (int x = x0; x <= x1; ++x) out.push_back(g.index(x, y));
 }
 
-void DepthCamera::predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>& surface_m, std::vector<int>& out) const {
-    out.clear();
-    int x0, x1, y0, y1;
-    footprint_range(g, p, x0, x1, y0, y1);
+void DepthCamera::predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>* surface_m, std::vector<int>& out) const {
+    footprint_cells(g, p, out);
+    if (!surface_m) return;
+    // Ground cells of the footprint are in view by construction; raised surfaces only nearer p.
+    std::erase_if(out, [&](int i) { return (*surface_m)[i] > 0.0f && !surface_in_view(p, g.center(i), (*surface_m)[i]); });
+}
+
+bool DepthCamera::surface_in_view(Vec2 p, Vec2 c, double z) const {
     const double h = params_.altitude_m;
-    for (int y = y0; y <= y1; ++y) {
-        const double dy = std::abs(g.origin_y_m + (y + 0.5) * g.resolution_m - p.y);
-        for (int x = x0; x <= x1; ++x) {
-            const int i = g.index(x, y);
-            const double z = surface_m[i];
-            if (z > 0.0) {
-                // As capture(): inside the frustum at the height of the surface.
-                const double dx = std::abs(g.origin_x_m + (x + 0.5) * g.resolution_m - p.x);
-                if (z >= h || dx > (h - z) * tan_half_x_ || dy > (h - z) * tan_half_y_) continue;
-            }
-            out.push_back(i);
-        }
-    }
+    return z < h && std::abs(c.x - p.x) <= (h - z) * tan_half_x_ && std::abs(c.y - p.y) <= (h - z) * tan_half_y_;
 }
 
 Observation DepthCamera::capture(const World& world, Vec2 p) const {
@@ -82,10 +74,8 @@ Observation DepthCamera::capture(const World& world, Vec2 p) const {
         if (!world.explorable(i)) continue;
         const bool obstacle = world.is_obstacle(i);
         const double z = obstacle ? world.height_m(i) : 0.0;
-        if (z >= h) continue;  // at or above the camera: not in view
         const Vec2 c = g.center(i);
-        // Inside the frustum at the height of the surface.
-        if (std::abs(c.x - p.x) > (h - z) * tan_half_x_ || std::abs(c.y - p.y) > (h - z) * tan_half_y_) continue;
+        if (!surface_in_view(p, c, z)) continue;  // at or above the camera, or outside the frustum at z
         // Line of sight from (p, h) to (c, z): blocked by any other cell whose top is above it.
         bool visible = true;
         traverse_segment(g, p, c, [&](Cell q, double t) {

@@ -33,9 +33,13 @@ public:
     void footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const;
     /// The same footprint as an inclusive cell range (empty when x0 > x1 or y0 > y1).
     void footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1) const;
-    /// The footprint cells whose surface, at the expected height surface_m[i]
-    /// (expected_surface_heights), lies inside the frustum at that height (no occlusion).
-    void predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>& surface_m, std::vector<int>& out) const;
+    /// What a pose is predicted to see (no occlusion): with surface_m (expected heights,
+    /// expected_surface_heights) the footprint cells whose surface lies in view at its height;
+    /// without, the flat footprint (footprint_cells).
+    void predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>* surface_m, std::vector<int>& out) const;
+    /// Whether a surface at height z [m] centred at c is inside the frustum from p: below the
+    /// camera and within (altitude - z) tan(fov / 2) of p on both axes.
+    bool surface_in_view(Vec2 p, Vec2 c, double z) const;
 
 private:
     CameraParams params_;

@@ -4,25 +4,24 @@
 
 namespace coex {
 
-void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, std::vector<float>& out) {
+float expected_surface_height(const BeliefMap& belief, int i, float unseen_obstacle_m) {
+    auto occupied_height = [&](int j) { return belief.height_m(j) >= 0 ? belief.height_m(j) : unseen_obstacle_m; };
+    const CellState s = belief.state(i);
+    if (s == CellState::Occupied) return occupied_height(i);
+    if (s != CellState::Unknown) return 0.0f;
     const GridGeometry& g = belief.geometry();
-    out.assign(static_cast<std::size_t>(g.size()), 0.0f);
-    auto occupied_height = [&](int i) { return belief.height_m(i) >= 0 ? belief.height_m(i) : unseen_obstacle_m; };
-    for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x < g.width; ++x) {
-            const int i = g.index(x, y);
-            const CellState s = belief.state(i);
-            if (s == CellState::Occupied) {
-                out[i] = occupied_height(i);
-            } else if (s == CellState::Unknown) {
-                float z = 0.0f;
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx)
-                        if (g.contains(x + dx, y + dy) && belief.state(g.index(x + dx, y + dy)) == CellState::Occupied)
-                            z = std::max(z, occupied_height(g.index(x + dx, y + dy)));
-                out[i] = z;
-            }
-        }
+    const Cell c = g.cell_of_index(i);
+    float z = 0.0f;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+            if (g.contains(c.x + dx, c.y + dy) && belief.state(g.index(c.x + dx, c.y + dy)) == CellState::Occupied)
+                z = std::max(z, occupied_height(g.index(c.x + dx, c.y + dy)));
+    return z;
+}
+
+void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, std::vector<float>& out) {
+    out.resize(static_cast<std::size_t>(belief.geometry().size()));
+    for (int i = 0; i < belief.geometry().size(); ++i) out[i] = expected_surface_height(belief, i, unseen_obstacle_m);
 }
 
 }  // namespace coex

@@ -9,9 +9,11 @@
 
 namespace coex {
 
-/// Per cell: free 0; occupied its seen height, or unseen_obstacle_m when only the laser saw it;
+/// Cell i: free 0; occupied its seen height, or unseen_obstacle_m when only the laser saw it;
 /// unknown the tallest expected height of its occupied 8-neighbours (an obstacle's unseen top
 /// continues its sides), else 0.
+float expected_surface_height(const BeliefMap& belief, int i, float unseen_obstacle_m);
+/// The same for every cell.
 void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, std::vector<float>& out);
 
 }  // namespace coex

@@ -230,15 +230,19 @@ private:
         if (result_.ugv.active) integrate(laser_.scan(world_, ugv_.p), Observer::Ugv);
         if (result_.uav.active) {
             integrate(camera_.capture(world_, uav_.p), Observer::Uav);
-            // Unknown cells that stayed unknown under the camera's flat footprint were occluded.
-            if (c_.uav.height_aware_prediction) {
-                expected_surface_heights(belief_, static_cast<float>(c_.uav.unseen_obstacle_height_m), surface_m_);
-                camera_.predicted_cells(belief_.geometry(), uav_.p, surface_m_, footprint_);
-            } else {
-                camera_.footprint_cells(belief_.geometry(), uav_.p, footprint_);
+            // Unknown cells that stayed unknown under the camera's footprint were occluded (with
+            // height_aware_prediction: only where their expected surface was in view).
+            const GridGeometry& g = belief_.geometry();
+            const auto unseen = static_cast<float>(c_.uav.unseen_obstacle_height_m);
+            camera_.footprint_cells(g, uav_.p, footprint_);
+            for (int i : footprint_) {
+                if (belief_.state(i) != CellState::Unknown) continue;
+                if (c_.uav.height_aware_prediction) {
+                    const float z = expected_surface_height(belief_, i, unseen);
+                    if (z > 0.0f && !camera_.surface_in_view(uav_.p, g.center(i), z)) continue;
+                }
+                if (++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
             }
-            for (int i : footprint_)
-                if (belief_.state(i) == CellState::Unknown && ++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
         }
         frontiers_.update(belief_, changed_);
         if (result_.ugv.active) ugv_planner_.update_configuration_space(belief_);
@@ -418,7 +422,8 @@ private:
         // centre would be needlessly slow); the primitive path is kept as it is. Where the
         // smooth curve through the thinned route cuts a corner into no-fly cells (a narrow
         // passage between unknown cells of a map file), denser waypoints are tried below.
-        const std::vector<Vec2> route = waypoints;
+        const bool thin_route = waypoints.size() > 12;
+        const std::vector<Vec2> route = thin_route ? waypoints : std::vector<Vec2>{};
         auto thinned = [&](double step_m) {
             std::vector<Vec2> thin{route.front()};
             double run = 0;
@@ -432,7 +437,6 @@ private:
             thin.push_back(route.back());
             return thin;
         };
-        const bool thin_route = waypoints.size() > 12;
         if (thin_route) {
             waypoints = thinned(1.0);
             durations.clear();
@@ -522,7 +526,6 @@ private:
     std::vector<int> footprint_;
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
-    std::vector<float> surface_m_;  ///< expected surface heights for the camera's misses
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<std::uint8_t> ugv_claimed_;  ///< ugv_ignored_ plus the UAV's claim, per plan
     std::vector<std::uint8_t> uav_left_to_ugv_;  ///< frontier-A cells the UGV can drive to, per UAV plan

@@ -179,8 +179,11 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     if (left_to_ugv)
         for (int i : frontiers.cells())
             if ((*left_to_ugv)[i]) gain_[i] = 0.0;
-    const bool height_aware = params_.unseen_obstacle_height_m >= 0;
-    if (height_aware) expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), surface_m_);
+    const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
+    if (params_.unseen_obstacle_height_m >= 0) {
+        expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), surface_m_);
+        surface = &surface_m_;
+    }
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
     std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {
         Primitive& p = out.tree[id];
@@ -188,8 +191,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         counted.clear();
         for (int k = 1; k <= params_.camera_samples; ++k) {
             const UavState q = propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples);
-            if (height_aware) camera_.predicted_cells(g, q.p, surface_m_, footprint_);
-            else camera_.footprint_cells(g, q.p, footprint_);
+            camera_.predicted_cells(g, q.p, surface, footprint_);
             for (int c : footprint_) {
                 if (seen_count_[c]++ == 0) gain += gain_[c];
                 counted.push_back(c);
@@ -205,8 +207,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     };
     // The cells under the UAV now are seen already: they count for no primitive.
     std::vector<int> here;
-    if (height_aware) camera_.predicted_cells(g, uav.p, surface_m_, here);
-    else camera_.footprint_cells(g, uav.p, here);
+    camera_.predicted_cells(g, uav.p, surface, here);
     for (int c : here) ++seen_count_[c];
     for (int child : children[0])
         if (out.tree[child].trimmed == TrimReason::None) accumulate(child, 0.0, 0.0);
