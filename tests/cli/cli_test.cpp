@@ -127,6 +127,11 @@ TEST(Cli, FieldAndUavPlanWriteTheirJson) {
     EXPECT_EQ(bad_solver.code, 3) << bad_solver.output;
     EXPECT_NE(bad_solver.output.find("--solver"), std::string::npos) << bad_solver.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("h.json")));
+    // --radius: the simulator's inflation by default; a negative one is refused.
+    const Result bad_radius = run_cli("field --env maze --ugv 1,1 --radius -0.1 --json " + dir.file("r.json"));
+    EXPECT_EQ(bad_radius.code, 3) << bad_radius.output;
+    EXPECT_NE(bad_radius.output.find("--radius"), std::string::npos) << bad_radius.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("r.json")));
     // --belief: a partly explored ROS map is a belief map.
     const Result b = run_cli("field --belief " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --ugv -2,-0.5 --json " + dir.file("b.json"));
     EXPECT_EQ(b.code, 0) << b.output;
