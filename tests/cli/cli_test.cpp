@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "../test_support.hpp"
+#include "coexplore/map/world_generators.hpp"
 #include "coexplore/util/atomic_file.hpp"
 
 namespace coex {
@@ -89,9 +90,14 @@ TEST(Cli, BadInputGivesOneLineExitCodeAndNoOutputFile) {
 
 TEST(Cli, ObstaclePoseIsRejected) {
     test::TempDir dir;
-    // In the maze the first internal wall runs along x = 2.0..2.2 m near the lower edge.
-    const Result r = run_cli("observe --env maze --seed 1 --ugv 2.1,0.5 --json " + dir.file("o.json"));
+    // The centre of the first obstacle cell of the maze (seed 1) is no pose for the UGV.
+    const World w = generate_world("maze", 1);
+    int wall = 0;
+    while (!w.is_obstacle(wall)) ++wall;
+    const Vec2 p = w.geometry().center(wall);
+    const Result r = run_cli("observe --env maze --seed 1 --ugv " + std::to_string(p.x) + "," + std::to_string(p.y) + " --json " + dir.file("o.json"));
     EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("o.json")));
 }
 
 }  // namespace coex

@@ -52,6 +52,25 @@ TEST_P(Generators, SameSeedSameBytesDifferentSeedDifferentWorld) {
     EXPECT_NE(read_file(dir.file("a.pgm")), read_file(dir.file("c.pgm")));
 }
 
+// Seeds 1-12 are twelve different worlds, not near copies: two worlds share few obstacle cells
+// of the same height (each box or wall segment draws its own height). Before the generator was
+// seeded with a hash, the random world of seed s + 5 was that of seed s without its first box.
+TEST_P(Generators, SeedsOneToTwelveAreUnrelatedWorlds) {
+    const std::string env = GetParam();
+    std::vector<World> worlds;
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) worlds.push_back(generate_world(env, seed));
+    for (std::size_t a = 0; a < worlds.size(); ++a)
+        for (std::size_t b = a + 1; b < worlds.size(); ++b) {
+            int same = 0, either = 0;
+            for (int i = 0; i < worlds[a].geometry().size(); ++i) {
+                const bool oa = worlds[a].is_obstacle(i), ob = worlds[b].is_obstacle(i);
+                if (oa || ob) ++either;
+                if (oa && ob && worlds[a].height_m(i) == worlds[b].height_m(i)) ++same;
+            }
+            EXPECT_LT(same, 0.2 * either) << env << " seeds " << a + 1 << " and " << b + 1;
+        }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllEnvironments, Generators, ::testing::Values("maze", "fence", "random", "outdoor"));
 
 TEST(Generators, UnknownNameIsAnInputError) { EXPECT_THROW((void)generate_world("moon", 1), InputError); }
