@@ -35,9 +35,10 @@ TEST_P(Generators, MeetTheEnvironmentContract) {
             }
         EXPECT_LT(w.hidden_obstacle_count(), 0.04 * g.size()) << env << " seed " << seed;
         EXPECT_GT(w.obstacle_count(), 0.01 * g.size()) << env;
-        // Every free cell is swept by the body of a UGV (r = 0.3 m) reachable from the start.
+        // Every free cell is swept by the body of a UGV reachable from the start that keeps the
+        // simulator's planning clearance (radius 0.3 m + safety margin 0.15 m).
         World copy = w;
-        EXPECT_EQ(fill_unreachable_free_space(copy, 0.3), 0) << env << " seed " << seed;
+        EXPECT_EQ(fill_unreachable_free_space(copy, 0.45), 0) << env << " seed " << seed;
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The paper's simulation environments (Sec. 6.2): 20 m x 20 m at 0.1 m (outdoor: 17 m x 8 m),
 // seeded and deterministic. Start region in the lower-left corner free, every free cell
-// reachable by a UGV of radius 0.3 m, obstacle heights 0.3 to 1.8 m, airspace at 2 m free.
+// reachable by a UGV that keeps 0.45 m from obstacles (the simulator's radius 0.3 m plus its
+// safety margin 0.15 m), obstacle heights 0.3 to 1.8 m, airspace at 2 m free.
 #include <cstdint>
 #include <string>
 #include <vector>
