@@ -11,6 +11,7 @@
 #include "coexplore/map/world_generators.hpp"
 #include "coexplore/report/map_render.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/sim/sim_config.hpp"
 #include "coexplore/ugv/field_bench.hpp"
 #include "coexplore/ugv/ugv_planner.hpp"
 #include "coexplore/util/error.hpp"
@@ -103,7 +104,7 @@ void register_field(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
         std::string ugv, order = "spreading", solver = "multigrid", json, png;
-        double radius_m = 0.45;  // the simulator's: UGV radius 0.3 m + safety margin 0.15 m
+        double radius_m = SimConfig{}.ugv.planning_radius_m();  // the simulator's default
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("field", "harmonic field, descent path and corridor of the UGV planner");

@@ -25,6 +25,8 @@ struct SimConfig {
         double allocation_fraction = 0.8;  ///< trajectory time allocation: trapezoid at this fraction of the limits
         double max_piece_duration_s = 1.0;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
         bool multigrid = true;             ///< field solves start with the multigrid correction (HarmonicField::solve_multigrid)
+        /// The obstacle inflation the UGV plans with: its radius plus the safety margin.
+        double planning_radius_m() const { return radius_m + safety_margin_m; }
     } ugv;
     struct Uav {
         double altitude_m = 2.0;

@@ -188,7 +188,7 @@ public:
 private:
     UgvPlannerParams ugv_params() const {
         UgvPlannerParams p;
-        p.radius_m = c_.ugv.radius_m + c_.ugv.safety_margin_m;
+        p.radius_m = c_.ugv.planning_radius_m();
         p.multigrid = c_.ugv.multigrid;
         return p;
     }

@@ -233,8 +233,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 gain_sum_[(y + 1) * W + x + 1] = gain_sum_[y * W + x + 1] + row;
             }
         }
+        // The footprint's range is clipped to the map already (DepthCamera::footprint_range).
         auto box_sum = [&](int x0, int x1, int y0, int y1) {
-            x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, g.width - 1), y1 = std::min(y1, g.height - 1);
             if (x0 > x1 || y0 > y1) return 0.0;
             return gain_sum_[(y1 + 1) * W + x1 + 1] - gain_sum_[y0 * W + x1 + 1] - gain_sum_[(y1 + 1) * W + x0] + gain_sum_[y0 * W + x0];
         };
