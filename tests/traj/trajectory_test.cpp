@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "coexplore/traj/bernstein_trajectory.hpp"
 #include "coexplore/traj/minimum_jerk.hpp"
@@ -165,6 +166,42 @@ TEST(Bernstein, StretchesTimeWhenInfeasibleAndReportsFailure) {
     EXPECT_FALSE(bad.failure.empty());
     EXPECT_FALSE(plan_bernstein_trajectory(boxes, {9, 9}, {0, 0}, {0, 0}, {3.5, 3.5}).ok);
     EXPECT_FALSE(plan_bernstein_trajectory({{0, 0, 1, 1}, {2, 2, 3, 3}}, {0.5, 0.5}, {0, 0}, {0, 0}, {2.5, 2.5}).ok);
+}
+
+// A UAV flying at full speed away from a 6 m straight route: only the pieces near the start
+// need more time. Scaling every piece by the worst factor (as before) slowed the whole flight;
+// the far pieces keep their allocation, and the flight stays within the limits.
+TEST(MinimumJerk, StartVelocityAgainstTheRouteSlowsOnlyThePiecesNearTheStart) {
+    std::vector<Vec2> wp;
+    for (int k = 0; k <= 6; ++k) wp.push_back({1.0 * k, 0.0});
+    MinimumJerkParams p;
+    const std::vector<double> allocated = trapezoidal_durations(wp, p.allocation_fraction * p.max_speed_mps, p.allocation_fraction * p.max_accel_mps2);
+    const MinimumJerkResult r = plan_minimum_jerk(wp, {-1.4, 0.0}, {0, 0}, p);
+    ASSERT_TRUE(r.ok) << r.failure;
+    ASSERT_GT(r.scalings, 0);
+    const auto& pieces = r.trajectory.piece_list();
+    ASSERT_EQ(pieces.size(), allocated.size());
+    EXPECT_GT(pieces.front().duration_s, allocated.front());
+    EXPECT_DOUBLE_EQ(pieces.back().duration_s, allocated.back());
+    for (double s = 0; s <= r.trajectory.duration(); s += 0.005) {
+        const Vec2 v = r.trajectory.evaluate(s, 1), a = r.trajectory.evaluate(s, 2);
+        EXPECT_LE(std::hypot(v.x, v.y), p.max_speed_mps * 1.01);
+        EXPECT_LE(std::hypot(a.x, a.y), p.max_accel_mps2 * 1.01);
+    }
+}
+
+// A UAV already flying along the route at the allocation's cruise speed is not allocated a ramp
+// from rest: the first piece is shorter than from rest.
+TEST(MinimumJerk, StartSpeedAlongTheRouteShortensTheFirstPiece) {
+    std::vector<Vec2> wp;
+    for (int k = 0; k <= 6; ++k) wp.push_back({1.0 * k, 0.0});
+    MinimumJerkParams p;
+    const double cruise = p.allocation_fraction * p.max_speed_mps;
+    const std::vector<double> from_rest = trapezoidal_durations(wp, cruise, p.allocation_fraction * p.max_accel_mps2);
+    const MinimumJerkResult r = plan_minimum_jerk(wp, {cruise, 0.0}, {0, 0}, p);
+    ASSERT_TRUE(r.ok) << r.failure;
+    EXPECT_LT(r.trajectory.piece_list().front().duration_s, 0.9 * from_rest.front());
+    EXPECT_LT(r.trajectory.duration(), std::accumulate(from_rest.begin(), from_rest.end(), 0.0));
 }
 
 TEST(MinimumJerk, TenWaypointsThroughEveryOneWithinLimitsAndC4) {

@@ -93,30 +93,43 @@ MinimumJerkResult plan_minimum_jerk(const std::vector<Vec2>& waypoints, Vec2 v0,
         out.failure = "need at least two distinct waypoints";
         return out;
     }
+    // The profile starts at the current speed along the first segment (0 when flying away from
+    // it): a vehicle that replans on the move is not allocated a ramp from rest.
+    const Vec2 d0{wp[1].x - wp[0].x, wp[1].y - wp[0].y};
+    const double along = std::max(0.0, (v0.x * d0.x + v0.y * d0.y) / std::hypot(d0.x, d0.y));
     std::vector<double> T = durations.empty() ? trapezoidal_durations(wp, prm.allocation_fraction * prm.max_speed_mps,
-                                                                      prm.allocation_fraction * prm.max_accel_mps2)
+                                                                      prm.allocation_fraction * prm.max_accel_mps2, 0.1, along)
                                               : given;
     const double v_start = std::hypot(v0.x, v0.y), a_start = std::hypot(a0.x, a0.y);
+    // The start state is given: limits it already exceeds cannot be enforced.
+    const double v_lim = std::max(prm.max_speed_mps, v_start), a_lim = std::max(prm.max_accel_mps2, a_start);
+    std::vector<double> alpha(T.size());
     for (int s = 0; s <= prm.max_scalings; ++s) {
         out.trajectory = minimum_jerk_for_durations(wp, T, v0, a0);
         out.max_speed_mps = out.max_accel_mps2 = 0.0;
-        for (int k = 0; k < out.trajectory.pieces(); ++k)
+        for (int k = 0; k < out.trajectory.pieces(); ++k) {
+            double vk = 0, ak = 0;
             for (int i = 0; i <= prm.samples_per_piece; ++i) {
                 const double t = T[k] * i / prm.samples_per_piece;
                 const Vec2 v = out.trajectory.evaluate_piece(k, t, 1), a = out.trajectory.evaluate_piece(k, t, 2);
-                out.max_speed_mps = std::max(out.max_speed_mps, std::hypot(v.x, v.y));
-                out.max_accel_mps2 = std::max(out.max_accel_mps2, std::hypot(a.x, a.y));
+                vk = std::max(vk, std::hypot(v.x, v.y));
+                ak = std::max(ak, std::hypot(a.x, a.y));
             }
-        // The start state is given: limits it already exceeds cannot be enforced.
-        const double v_lim = std::max(prm.max_speed_mps, v_start), a_lim = std::max(prm.max_accel_mps2, a_start);
+            out.max_speed_mps = std::max(out.max_speed_mps, vk);
+            out.max_accel_mps2 = std::max(out.max_accel_mps2, ak);
+            alpha[k] = std::max({1.0, vk / v_lim, std::sqrt(ak / a_lim)});
+        }
         out.scalings = s;
         if (out.max_speed_mps <= v_lim * (1 + 1e-9) && out.max_accel_mps2 <= a_lim * (1 + 1e-9)) {
             out.ok = true;
             return out;
         }
-        // Time scaling by alpha divides speeds by alpha and accelerations by alpha^2.
-        const double alpha = 1.02 * std::max({1.0, out.max_speed_mps / v_lim, std::sqrt(out.max_accel_mps2 / a_lim)});
-        for (double& t : T) t *= alpha;
+        // Time scaling by alpha divides speeds by alpha and accelerations by alpha^2. Only the
+        // pieces over a limit are scaled, each by its own factor: a start velocity against the
+        // route needs a slow first piece, not a slow flight (scaling every piece by the worst
+        // factor made global flights take a median 1.7 times their distance at full speed).
+        for (std::size_t k = 0; k < T.size(); ++k)
+            if (alpha[k] > 1.0) T[k] *= 1.02 * alpha[k];
     }
     out.failure = "speed or acceleration limits still exceeded after " + std::to_string(prm.max_scalings) + " time scalings";
     return out;

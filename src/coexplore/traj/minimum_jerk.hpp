@@ -4,8 +4,9 @@
 // the UAV's position, velocity and acceleration, end at rest. The optimum is continuous up to
 // the 4th derivative at interior waypoints, so its coefficients solve one square linear system
 // per axis (the closed form of the unconstrained problem). Durations come from a trapezoidal
-// profile at a fraction of the limits and are scaled up until the sampled speed and
-// acceleration respect the limits.
+// profile at a fraction of the limits from the current speed along the first segment; the
+// pieces whose sampled speed or acceleration exceeds a limit are scaled up, each by its own
+// factor, until all respect the limits.
 #include <string>
 #include <vector>
 
@@ -30,7 +31,8 @@ struct MinimumJerkResult {
 };
 
 /// durations: optional initial allocation (one per segment, e.g. the timing of a motion
-/// primitive); by default a trapezoidal profile. Either is then scaled until feasible.
+/// primitive); by default a trapezoidal profile. The pieces over a limit are then scaled until
+/// feasible.
 MinimumJerkResult plan_minimum_jerk(const std::vector<Vec2>& waypoints, Vec2 start_vel, Vec2 start_acc,
                                     const MinimumJerkParams& params = {}, const std::vector<double>& durations = {});
 
