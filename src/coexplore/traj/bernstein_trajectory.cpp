@@ -195,9 +195,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
     // The profile starts at the current speed along the first segment: a vehicle that replans on
     // the move keeps its speed instead of being allocated a ramp from rest. Where no stretch of
     // that allocation is feasible, the allocation from rest is tried as well.
-    const double first_len = std::hypot(points[1].x - points[0].x, points[1].y - points[0].y);
-    const double start_speed =
-        first_len > 1e-9 ? std::max(0.0, (start_vel.x * (points[1].x - points[0].x) + start_vel.y * (points[1].y - points[0].y)) / first_len) : 0.0;
+    const double start_speed = speed_along_first_segment(points, start_vel);
     const Eigen::MatrixXd q_unit = bernstein_jerk_hessian(prm.degree);
     QpStatus last = QpStatus::NumericalError;
     std::vector<double> start_speeds{start_speed};

@@ -95,10 +95,9 @@ MinimumJerkResult plan_minimum_jerk(const std::vector<Vec2>& waypoints, Vec2 v0,
     }
     // The profile starts at the current speed along the first segment (0 when flying away from
     // it): a vehicle that replans on the move is not allocated a ramp from rest.
-    const Vec2 d0{wp[1].x - wp[0].x, wp[1].y - wp[0].y};
-    const double along = std::max(0.0, (v0.x * d0.x + v0.y * d0.y) / std::hypot(d0.x, d0.y));
     std::vector<double> T = durations.empty() ? trapezoidal_durations(wp, prm.allocation_fraction * prm.max_speed_mps,
-                                                                      prm.allocation_fraction * prm.max_accel_mps2, 0.1, along)
+                                                                      prm.allocation_fraction * prm.max_accel_mps2, 0.1,
+                                                                      speed_along_first_segment(wp, v0))
                                               : given;
     const double v_start = std::hypot(v0.x, v0.y), a_start = std::hypot(a0.x, a0.y);
     // The start state is given: limits it already exceeds cannot be enforced.

@@ -29,6 +29,12 @@ double time_at(double s, double total, double v0, double v, double a) {
 }
 }  // namespace
 
+double speed_along_first_segment(const std::vector<Vec2>& points, Vec2 v) {
+    if (points.size() < 2) return 0.0;
+    const double dx = points[1].x - points[0].x, dy = points[1].y - points[0].y, len = std::hypot(dx, dy);
+    return len > 1e-9 ? std::max(0.0, (v.x * dx + v.y * dy) / len) : 0.0;
+}
+
 std::vector<double> trapezoidal_durations(const std::vector<Vec2>& points, double v, double a, double min_duration_s,
                                           double start_speed_mps) {
     require(v > 0.0 && a > 0.0, "trapezoidal_durations: limits must be positive");
