@@ -51,6 +51,35 @@ TEST(Bernstein, SingleRestToRestPieceIsTheAnalyticMinimumJerkProfile) {
     }
 }
 
+// The allocation polyline lies in the overlaps and is pulled taut: along a straight chain of
+// boxes it is the straight line; in a staircase it is shorter than the polyline through the
+// overlap centres, never shorter than the straight start-goal distance.
+TEST(Bernstein, AllocationPointsArePulledTautInsideTheOverlaps) {
+    const std::vector<Box> line{{0, 0, 2, 2}, {1.5, 0, 4, 2}, {3.5, 0, 6, 2}};
+    const std::vector<Vec2> straight = bernstein_allocation_points(line, {0.5, 0.5}, {5.5, 1.5});
+    ASSERT_EQ(straight.size(), 4u);
+    for (const Vec2& p : straight) EXPECT_NEAR(p.y, 0.5 + (p.x - 0.5) / 5.0, 1e-3);
+    const std::vector<Box> stairs{{0, 0, 2, 1}, {1, 0, 2, 3}, {1, 2, 4, 3}, {3, 2, 4, 5}};
+    const Vec2 start{0.5, 0.5}, goal{3.5, 4.5};
+    const std::vector<Vec2> taut = bernstein_allocation_points(stairs, start, goal);
+    ASSERT_EQ(taut.size(), stairs.size() + 1);
+    auto length = [](const std::vector<Vec2>& p) {
+        double l = 0;
+        for (std::size_t k = 1; k < p.size(); ++k) l += std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+        return l;
+    };
+    std::vector<Vec2> centres{start};
+    for (std::size_t k = 1; k < stairs.size(); ++k) {
+        const Box& a = stairs[k - 1];
+        const Box& b = stairs[k];
+        EXPECT_TRUE(a.contains(taut[k]) && b.contains(taut[k])) << "point " << k;
+        centres.push_back({(std::max(a.xmin, b.xmin) + std::min(a.xmax, b.xmax)) / 2, (std::max(a.ymin, b.ymin) + std::min(a.ymax, b.ymax)) / 2});
+    }
+    centres.push_back(goal);
+    EXPECT_LT(length(taut), 0.9 * length(centres));
+    EXPECT_GE(length(taut), std::hypot(goal.x - start.x, goal.y - start.y) - 1e-9);
+}
+
 TEST(MinimumJerk, SingleRestToRestSegmentIsTheAnalyticProfile) {
     const PiecewisePolynomial t = minimum_jerk_for_durations({{0, 0}, {3, -1}}, {2.0}, {0, 0}, {0, 0});
     for (int i = 0; i <= 50; ++i) {

@@ -53,6 +53,8 @@ Eigen::VectorXd bernstein_to_monomial(const Eigen::VectorXd& c, double T) {
 
 namespace {
 
+constexpr int kTautSweeps = 8;  // bernstein_allocation_points: sweeps of the taut-string pull
+
 // The QP of one axis for the given durations; returns the control points or an empty vector.
 // share[k]: this axis's share of the speed limit on piece k (schedule_pieces).
 Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<double>& T, const std::vector<double>& share, int axis,
@@ -165,6 +167,32 @@ PieceSchedule schedule_pieces(const std::vector<Box>& boxes, const std::vector<V
 
 }  // namespace
 
+// From the overlap centres, each point is moved to the point of its overlap nearest the segment
+// between its neighbours (its projection on that segment, clamped to the overlap), a few sweeps
+// over the points, which pulls the polyline taut. The overlap centres alone zig-zag: over
+// explorations the polyline through them was a median 1.3 times the length of the UGV's path
+// (p90 1.8), and the allocation that long.
+std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec2 start, Vec2 goal) {
+    std::vector<Box> overlaps;
+    std::vector<Vec2> points{start};
+    for (std::size_t k = 1; k < boxes.size(); ++k) {
+        const Box& a = boxes[k - 1];
+        const Box& b = boxes[k];
+        overlaps.push_back({std::max(a.xmin, b.xmin), std::max(a.ymin, b.ymin), std::min(a.xmax, b.xmax), std::min(a.ymax, b.ymax)});
+        points.push_back({(overlaps.back().xmin + overlaps.back().xmax) / 2, (overlaps.back().ymin + overlaps.back().ymax) / 2});
+    }
+    points.push_back(goal);
+    for (int sweep = 0; sweep < kTautSweeps; ++sweep)
+        for (std::size_t k = 1; k + 1 < points.size(); ++k) {
+            const Vec2 a = points[k - 1], b = points[k + 1], p = points[k];
+            const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+            const double t = len2 > 1e-18 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+            const Box& o = overlaps[k - 1];
+            points[k] = {std::clamp(a.x + t * dx, o.xmin, o.xmax), std::clamp(a.y + t * dy, o.ymin, o.ymax)};
+        }
+    return points;
+}
+
 BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc, Vec2 goal,
                                           const BernsteinParams& prm) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -184,14 +212,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             out.failure = "boxes " + std::to_string(k - 1) + " and " + std::to_string(k) + " neither overlap nor share a face";
             return out;
         }
-    // Time allocation over start -> centres of the overlaps -> goal.
-    std::vector<Vec2> points{start};
-    for (std::size_t k = 1; k < boxes.size(); ++k) {
-        const Box& a = boxes[k - 1];
-        const Box& b = boxes[k];
-        points.push_back({(std::max(a.xmin, b.xmin) + std::min(a.xmax, b.xmax)) / 2, (std::max(a.ymin, b.ymin) + std::min(a.ymax, b.ymax)) / 2});
-    }
-    points.push_back(goal);
+    const std::vector<Vec2> points = bernstein_allocation_points(boxes, start, goal);
     // The profile starts at the current speed along the first segment: a vehicle that replans on
     // the move keeps its speed instead of being allocated a ramp from rest. Where no stretch of
     // that allocation is feasible, the allocation from rest is tried as well.

@@ -48,6 +48,10 @@ struct BernsteinResult {
     double solve_ms = 0.0;
 };
 
+/// The polyline the time allocation follows: start, one point in each overlap of consecutive
+/// boxes (where the joints of the trajectory lie), goal, pulled taut as the vehicle will drive it.
+std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec2 start, Vec2 goal);
+
 /// The boxes must form a chain in which consecutive boxes overlap or share a face, start in the
 /// first box, goal in the last.
 BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc,
