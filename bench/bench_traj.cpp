@@ -28,7 +28,7 @@ std::vector<Box> staircase() {
 void BM_BernsteinTenBoxCorridor(benchmark::State& state) {
     const std::vector<Box> boxes = staircase();
     const Box& last = boxes.back();
-    const Vec2 goal{(last.xmin + last.xmax) / 2, (last.ymin + last.ymax) / 2};
+    const Vec2 goal = last.center();
     BernsteinResult r;
     for (auto _ : state) {
         r = plan_bernstein_trajectory(boxes, {0.4, 0.4}, {0.2, 0.0}, {0, 0}, goal);
@@ -43,7 +43,7 @@ BENCHMARK(BM_BernsteinTenBoxCorridor)->Unit(benchmark::kMillisecond);
 void BM_BernsteinTenBoxCorridorSplitPieces(benchmark::State& state) {
     const std::vector<Box> boxes = staircase();
     const Box& last = boxes.back();
-    const Vec2 goal{(last.xmin + last.xmax) / 2, (last.ymin + last.ymax) / 2};
+    const Vec2 goal = last.center();
     BernsteinParams p;
     p.max_piece_duration_s = 1.0;
     BernsteinResult r;

@@ -30,7 +30,7 @@ std::vector<Box> random_corridor(Rng& rng, int count, Vec2& goal) {
         else x = b.xmin;
     }
     const Box& last = boxes.back();
-    goal = {(last.xmin + last.xmax) / 2, (last.ymin + last.ymax) / 2};
+    goal = last.center();
     return boxes;
 }
 
@@ -73,7 +73,7 @@ TEST(Bernstein, AllocationPointsArePulledTautInsideTheOverlaps) {
         const Box& a = stairs[k - 1];
         const Box& b = stairs[k];
         EXPECT_TRUE(a.contains(taut[k]) && b.contains(taut[k])) << "point " << k;
-        centres.push_back({(std::max(a.xmin, b.xmin) + std::min(a.xmax, b.xmax)) / 2, (std::max(a.ymin, b.ymin) + std::min(a.ymax, b.ymax)) / 2});
+        centres.push_back(a.intersection(b).center());
     }
     centres.push_back(goal);
     EXPECT_LT(length(taut), 0.9 * length(centres));

@@ -176,10 +176,8 @@ std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec
     std::vector<Box> overlaps;
     std::vector<Vec2> points{start};
     for (std::size_t k = 1; k < boxes.size(); ++k) {
-        const Box& a = boxes[k - 1];
-        const Box& b = boxes[k];
-        overlaps.push_back({std::max(a.xmin, b.xmin), std::max(a.ymin, b.ymin), std::min(a.xmax, b.xmax), std::min(a.ymax, b.ymax)});
-        points.push_back({(overlaps.back().xmin + overlaps.back().xmax) / 2, (overlaps.back().ymin + overlaps.back().ymax) / 2});
+        overlaps.push_back(boxes[k - 1].intersection(boxes[k]));
+        points.push_back(overlaps.back().center());
     }
     points.push_back(goal);
     for (int sweep = 0; sweep < kTautSweeps; ++sweep)

@@ -19,9 +19,15 @@ struct Box {
     /// The closed boxes share at least a segment of positive length (an overlap or a common
     /// face): a path can pass from one to the other.
     bool connects(const Box& o) const {
-        const double wx = std::min(xmax, o.xmax) - std::max(xmin, o.xmin), wy = std::min(ymax, o.ymax) - std::max(ymin, o.ymin);
+        const Box i = intersection(o);
+        const double wx = i.xmax - i.xmin, wy = i.ymax - i.ymin;
         return wx >= 0 && wy >= 0 && (wx > 0 || wy > 0);
     }
+    /// The common part of two boxes (xmin > xmax or ymin > ymax when they are apart).
+    Box intersection(const Box& o) const {
+        return {std::max(xmin, o.xmin), std::max(ymin, o.ymin), std::min(xmax, o.xmax), std::min(ymax, o.ymax)};
+    }
+    Vec2 center() const { return {(xmin + xmax) / 2, (ymin + ymax) / 2}; }
 };
 
 /// The metric box covered by the cells lo .. hi (inclusive, lo <= hi on both axes).
