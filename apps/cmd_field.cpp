@@ -143,6 +143,7 @@ void register_field_bench(CLI::App& app) {
         std::string env, json;
         std::uint64_t seed = 1;
         FieldParams field;
+        double radius_m = SimConfig{}.ugv.planning_radius_m();  // the simulator's default
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("field-bench", "Table 2: SOR iterations with row-by-row and spreading order along a UGV exploration");
@@ -151,12 +152,16 @@ void register_field_bench(CLI::App& app) {
     cmd->add_option("--json", o->json, "output JSON");
     cmd->add_option("--omega", o->field.omega, "SOR relaxation parameter")->capture_default_str();
     cmd->add_option("--tolerance", o->field.relative_tolerance, "relative stopping tolerance")->capture_default_str();
+    cmd->add_option("--radius", o->radius_m, "obstacle inflation [m]: the UGV's radius plus its safety margin, as the simulator plans")
+        ->capture_default_str();
     cmd->callback([o] {
         const World world = generate_world(o->env, o->seed);
+        if (!(o->radius_m >= 0.0)) throw InputError("--radius", 0, "expected a non-negative radius in metres");
         if (!(o->field.omega > 0 && o->field.omega < 2)) throw InputError("--omega", 0, "must be in (0, 2)");
         if (!(o->field.relative_tolerance > 0)) throw InputError("--tolerance", 0, "must be positive");
         UgvPlannerParams params;
         params.field = o->field;
+        params.radius_m = o->radius_m;
         const FieldBenchResult r = run_field_bench(world, params);
         const nlohmann::json j = field_bench_json(r);
         std::cout << std::fixed << std::setprecision(2)

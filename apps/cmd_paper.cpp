@@ -168,11 +168,14 @@ void register_paper(CLI::App& app) {
         for (int t = 0; t < o->jobs; ++t) threads.emplace_back(worker);
         for (std::thread& t : threads) t.join();
 
-        // Field-bench (Table 2) for the environments of the paper's Table 2.
+        // Field-bench (Table 2) for the environments of the paper's Table 2, with the obstacle
+        // inflation the simulator's UGV plans with.
         std::map<std::string, std::vector<FieldBenchResult>> bench;
+        UgvPlannerParams bench_planner;
+        bench_planner.radius_m = SimConfig{}.ugv.planning_radius_m();
         for (const std::string& env : envs)
             if (kPaperTable2.count(env))
-                for (int s = 1; s <= o->seeds; ++s) bench[env].push_back(run_field_bench(generate_world(env, static_cast<std::uint64_t>(s)), UgvPlannerParams{}));
+                for (int s = 1; s <= o->seeds; ++s) bench[env].push_back(run_field_bench(generate_world(env, static_cast<std::uint64_t>(s)), bench_planner));
         const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
         nlohmann::json results = nlohmann::json::array();

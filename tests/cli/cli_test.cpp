@@ -138,6 +138,10 @@ TEST(Cli, FieldAndUavPlanWriteTheirJson) {
     EXPECT_EQ(bad_radius.code, 3) << bad_radius.output;
     EXPECT_NE(bad_radius.output.find("--radius"), std::string::npos) << bad_radius.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("r.json")));
+    const Result bench_radius = run_cli("field-bench --env maze --radius -1 --json " + dir.file("fb.json"));
+    EXPECT_EQ(bench_radius.code, 3) << bench_radius.output;
+    EXPECT_NE(bench_radius.output.find("--radius"), std::string::npos) << bench_radius.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("fb.json")));
     // --belief: a partly explored ROS map is a belief map.
     const Result b = run_cli("field --belief " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --ugv -2,-0.5 --json " + dir.file("b.json"));
     EXPECT_EQ(b.code, 0) << b.output;

@@ -38,7 +38,7 @@ TEST_P(Generators, MeetTheEnvironmentContract) {
         // Every free cell is swept by the body of a UGV reachable from the start that keeps the
         // simulator's planning clearance (radius 0.3 m + safety margin 0.15 m).
         World copy = w;
-        EXPECT_EQ(fill_unreachable_free_space(copy, 0.45), 0) << env << " seed " << seed;
+        EXPECT_EQ(fill_unreachable_free_space(copy, kGeneratedWorldClearance), 0) << env << " seed " << seed;
     }
 }
 

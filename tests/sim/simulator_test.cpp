@@ -68,6 +68,12 @@ TEST(Simulator, CollisionCheckSeesTheBody) {
     EXPECT_TRUE(ugv_body_collides(w, {0.2, 2.5}, 0.3));    // leaves the map
 }
 
+// The generated worlds are connected at the clearance the UGV plans with; a change of the
+// default radius or margin must change the generators too (else gaps close for the planner).
+TEST(SimConfig, GeneratedWorldsKeepTheDefaultPlanningClearance) {
+    EXPECT_DOUBLE_EQ(SimConfig{}.ugv.planning_radius_m(), kGeneratedWorldClearance);
+}
+
 TEST(SimConfig, TrueFalseKeysAreRead) {
     test::TempDir dir;
     write_file_atomically(dir.file("c.yaml"), "team:\n  ground_frontiers_to_ugv: false\n");

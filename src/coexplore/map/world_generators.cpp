@@ -12,11 +12,9 @@ namespace coex {
 namespace {
 
 constexpr double kResolution = 0.1;
-// Clearance of the free space the generators keep connected to the start: the simulator's UGV
-// plans with its radius 0.3 m plus its safety margin 0.15 m (configs/paper.yaml), so a gap
-// passable for the bare body but not for the planner cut off the rest of the world (random
-// seed 9: the UGV never left its start).
-constexpr double kUgvClearance = 0.45;
+// The free space stays connected at the planner's clearance (kGeneratedWorldClearance), not at
+// the bare body's radius: a gap passable for the body but not for the planner cut off the rest
+// of the world (random seed 9: the UGV never left its start).
 constexpr double kStartRegion = 2.0;  // [m] square in the lower-left corner kept free
 
 // Heights are whole centimetres so that map files store them exactly.
@@ -63,7 +61,7 @@ void put_box_checked(World& w, int x0, int y0, int x1, int y1, double height) {
             before.emplace_back(i, w.is_obstacle(i) ? w.height_m(i) : -1.0);
         }
     put_box(w, x0, y0, x1, y1, height);
-    if (w.hidden_obstacle_count() <= 0.03 * g.size() && unreachable_free_cells(w, kUgvClearance).size() <= 20) return;
+    if (w.hidden_obstacle_count() <= 0.03 * g.size() && unreachable_free_cells(w, kGeneratedWorldClearance).size() <= 20) return;
     for (const auto& [i, h] : before) {
         if (h < 0) w.set_free(i);
         else w.set_obstacle(i, h);
@@ -179,7 +177,7 @@ World generate_maze(std::uint64_t seed) {
                                 (wall_e[c] || wall_n[c] || wall_e[c + n] || wall_n[c + 1]);
             if (corner) put_box(w, x0 + pitch - wall, y0 + pitch - wall, x0 + pitch, y0 + pitch, random_height(rng));
         }
-    fill_unreachable_free_space(w, kUgvClearance);
+    fill_unreachable_free_space(w, kGeneratedWorldClearance);
     return w;
 }
 
@@ -209,7 +207,7 @@ World generate_fence(std::uint64_t seed) {
             put_box_checked(w, x0, y0, x0 + size, y0 + size, random_height(rng, 30, 150));
         }
     }
-    fill_unreachable_free_space(w, kUgvClearance);
+    fill_unreachable_free_space(w, kGeneratedWorldClearance);
     return w;
 }
 
@@ -223,7 +221,7 @@ World generate_random(std::uint64_t seed) {
         const int x0 = rng.uniform_int(0, 200 - sx), y0 = rng.uniform_int(0, 200 - sy);
         put_box_checked(w, x0, y0, x0 + sx, y0 + sy, random_height(rng));
     }
-    fill_unreachable_free_space(w, kUgvClearance);
+    fill_unreachable_free_space(w, kGeneratedWorldClearance);
     return w;
 }
 
@@ -250,7 +248,7 @@ World generate_outdoor(std::uint64_t seed) {
         const int y0 = static_cast<int>((cy + rng.uniform(-1.2, 1.2)) / kResolution);
         put_box_checked(w, x0, y0, x0 + 4, y0 + 4, random_height(rng, 30, 80));
     }
-    fill_unreachable_free_space(w, kUgvClearance);
+    fill_unreachable_free_space(w, kGeneratedWorldClearance);
     return w;
 }
 

@@ -11,6 +11,11 @@
 
 namespace coex {
 
+/// Clearance [m] at which the generators keep all free space connected to the start: the
+/// simulator's UGV radius plus its safety margin (SimConfig::Ugv::planning_radius_m; a test ties
+/// the two, since the map layer cannot depend on the simulator's configuration).
+inline constexpr double kGeneratedWorldClearance = 0.45;
+
 /// Names accepted by generate_world(): maze, fence, random, outdoor.
 const std::vector<std::string>& environment_names();
 
