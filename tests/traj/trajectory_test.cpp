@@ -197,6 +197,27 @@ TEST(Bernstein, StretchesTimeWhenInfeasibleAndReportsFailure) {
     EXPECT_FALSE(plan_bernstein_trajectory({{0, 0, 1, 1}, {2, 2, 3, 3}}, {0.5, 0.5}, {0, 0}, {0, 0}, {2.5, 2.5}).ok);
 }
 
+// The QP stall test ends the infeasible allocations early and changes nothing else: the same
+// attempts fail and the same trajectory comes out, in fewer interior-point iterations.
+TEST(Bernstein, StallTestGivesTheSameTrajectoryInFewerIterations) {
+    BernsteinParams p;
+    p.allocation_fraction = 3.0;  // the first allocations are infeasible
+    const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 4, 4}};
+    const BernsteinResult with = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0.3, 0}, {0, 0}, {3.5, 3.5}, p);
+    p.qp_stall_iterations = 0;
+    const BernsteinResult without = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0.3, 0}, {0, 0}, {3.5, 3.5}, p);
+    ASSERT_TRUE(with.ok && without.ok) << with.failure << without.failure;
+    ASSERT_GT(without.retries, 0);
+    EXPECT_EQ(with.retries, without.retries);
+    EXPECT_LT(with.qp_iterations, without.qp_iterations);
+    ASSERT_EQ(with.control_points.size(), without.control_points.size());
+    for (std::size_t k = 0; k < with.control_points.size(); ++k)
+        for (std::size_t i = 0; i < with.control_points[k].size(); ++i) {
+            EXPECT_DOUBLE_EQ(with.control_points[k][i].x, without.control_points[k][i].x);
+            EXPECT_DOUBLE_EQ(with.control_points[k][i].y, without.control_points[k][i].y);
+        }
+}
+
 // A UAV flying at full speed away from a 6 m straight route: only the pieces near the start
 // need more time. Scaling every piece by the worst factor (as before) slowed the whole flight;
 // the far pieces keep their allocation, and the flight stays within the limits.

@@ -59,7 +59,7 @@ constexpr int kTautSweeps = 8;  // bernstein_allocation_points: sweeps of the ta
 // share[k]: this axis's share of the speed limit on piece k (schedule_pieces).
 Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<double>& T, const std::vector<double>& share, int axis,
                            double p0, double v0, double a0, double p1, const BernsteinParams& prm, const Eigen::MatrixXd& q_unit,
-                           QpStatus& status) {
+                           QpStatus& status, int& iterations) {
     const int n = prm.degree, K = static_cast<int>(boxes.size()), nc = n + 1, nv = K * nc;
     std::vector<Eigen::Triplet<double>> pt, at;
     std::vector<double> lo, hi;
@@ -122,8 +122,11 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
     qp.A.setFromTriplets(at.begin(), at.end());
     qp.l = Eigen::Map<Eigen::VectorXd>(lo.data(), row);
     qp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), row);
-    const QpResult r = solve_qp(qp);
+    QpSettings settings;
+    settings.stall_iterations = prm.qp_stall_iterations;
+    const QpResult r = solve_qp(qp, settings);
     status = r.status;
+    iterations += r.iterations;
     return r.status == QpStatus::Solved ? r.x : Eigen::VectorXd();
 }
 
@@ -196,6 +199,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
     const auto t0 = std::chrono::steady_clock::now();
     BernsteinResult out;
     require(prm.degree >= 5, "plan_bernstein_trajectory: degree must be at least 5 (position, velocity, acceleration at both ends)");
+    require(prm.qp_stall_iterations >= 0, "plan_bernstein_trajectory: qp_stall_iterations must not be negative");
     require(prm.max_speed_mps > 0 && prm.max_accel_mps2 > 0, "plan_bernstein_trajectory: limits must be positive");
     if (boxes.empty()) {
         out.failure = "empty corridor";
@@ -232,9 +236,9 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
                 for (std::size_t k = 0; k < T.size(); ++k) T[k] = schedule.durations[k] * stretch * (k == 0 ? first : 1.0);
                 QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
                 const Eigen::VectorXd cx =
-                    solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx);
+                    solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx, out.qp_iterations);
                 const Eigen::VectorXd cy =
-                    cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy)
+                    cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy, out.qp_iterations)
                               : Eigen::VectorXd();
                 last = cx.size() ? sy : sx;
                 if (!(cx.size() && cy.size())) {

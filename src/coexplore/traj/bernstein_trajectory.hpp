@@ -36,6 +36,10 @@ struct BernsteinParams {
     /// > 0: longer pieces are split into pieces of at most this duration in the same box (a
     /// larger QP, but cruising between the ramps fits the hull limits); 0: one piece per box.
     double max_piece_duration_s = 0.0;
+    /// QpSettings::stall_iterations of the QPs: most allocations that fail are infeasible (an
+    /// end at rest or a turn out of reach in the time given) and the stall test ends them after
+    /// about 10 interior-point iterations instead of 30 to 80 (same trajectories; 0: off).
+    int qp_stall_iterations = 5;
 };
 
 struct BernsteinResult {
@@ -45,6 +49,7 @@ struct BernsteinResult {
     std::vector<std::vector<Vec2>> control_points;  ///< per piece
     std::vector<int> piece_box;  ///< per piece, the index of its corridor box
     int retries = 0;  ///< QP attempts that failed before the one that succeeded
+    int qp_iterations = 0;  ///< interior-point iterations over all QPs solved (both axes, every attempt)
     double solve_ms = 0.0;
 };
 

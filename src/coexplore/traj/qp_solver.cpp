@@ -17,6 +17,7 @@ const char* to_string(QpStatus s) {
         case QpStatus::DualInfeasible: return "dual infeasible (unbounded)";
         case QpStatus::IterationLimit: return "iteration limit";
         case QpStatus::NumericalError: return "numerical error";
+        case QpStatus::Stalled: return "stalled (the equality residual stopped falling: infeasible, most likely)";
     }
     return "unknown";
 }
@@ -181,6 +182,8 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
     const double scale_b = 1.0 + inf_norm(f.b), scale_h = 1.0 + inf_norm(f.h), scale_q = 1.0 + inf_norm(p.q);
     QpResult result;
     result.status = QpStatus::IterationLimit;
+    double best_equality = std::numeric_limits<double>::infinity();  // relative residual, for the stall test
+    int best_equality_at = 0;
     for (int it = 0; it < settings.max_iterations; ++it) {
         result.iterations = it;
         const Vec rd = p.P * x + p.q + f.E.transpose() * y + f.G.transpose() * z;
@@ -198,6 +201,17 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
             gap <= tol * std::max(1.0, std::abs(pobj))) {
             result.status = QpStatus::Solved;
             break;
+        }
+        if (settings.stall_iterations > 0) {
+            const double relative_equality = inf_norm(re) / std::max(scale_b, inf_norm(ex));
+            if (relative_equality < 0.9 * best_equality) {
+                best_equality = relative_equality;
+                best_equality_at = it;
+            }
+            if (relative_equality > 1e3 * tol && it - best_equality_at >= settings.stall_iterations) {
+                result.status = QpStatus::Stalled;
+                break;
+            }
         }
         // Farkas certificates, tested once the iterates grow large.
         const double yz_norm = std::max(inf_norm(y), inf_norm(z));

@@ -30,7 +30,7 @@ struct QpProblem {
     double r = 0.0;                 ///< constant added to the objective
 };
 
-enum class QpStatus { Solved, PrimalInfeasible, DualInfeasible, IterationLimit, NumericalError };
+enum class QpStatus { Solved, PrimalInfeasible, DualInfeasible, IterationLimit, NumericalError, Stalled };
 
 const char* to_string(QpStatus s);
 
@@ -38,6 +38,11 @@ struct QpSettings {
     double tolerance = 1e-9;   ///< relative residual and gap tolerance
     int max_iterations = 100;
     double regularisation = 1e-9;
+    /// > 0: give up (Stalled) once the equality residual, still above 1e3 x tolerance,
+    /// has not fallen by 10 % for this many iterations: an infeasible problem whose iterates
+    /// approach its nearest point (no Farkas certificate shows before the KKT matrix breaks down,
+    /// tens of iterations later). 0: off; some feasible problems plateau this long (Maros-Meszaros).
+    int stall_iterations = 0;
 };
 
 struct QpResult {
