@@ -55,7 +55,7 @@ void DepthCamera::predicted_cells(const GridGeometry& g, Vec2 p, const std::vect
     footprint_cells(g, p, out);
     if (!surface_m) return;
     // Ground cells of the footprint are in view by construction; raised surfaces only nearer p.
-    std::erase_if(out, [&](int i) { return (*surface_m)[i] > 0.0f && !surface_in_view(p, g.center(i), (*surface_m)[i]); });
+    std::erase_if(out, [&](int i) { return !predicted_in_view(p, g.center(i), (*surface_m)[i]); });
 }
 
 bool DepthCamera::surface_in_view(Vec2 p, Vec2 c, double z) const {

@@ -40,6 +40,9 @@ public:
     /// Whether a surface at height z [m] centred at c is inside the frustum from p: below the
     /// camera and within (altitude - z) tan(fov / 2) of p on both axes.
     bool surface_in_view(Vec2 p, Vec2 c, double z) const;
+    /// Whether a footprint cell centred at c with expected surface height surface_m is predicted
+    /// in view from p: ground (surface_m <= 0) always, a raised surface when surface_in_view.
+    bool predicted_in_view(Vec2 p, Vec2 c, float surface_m) const { return surface_m <= 0.0f || surface_in_view(p, c, surface_m); }
 
 private:
     CameraParams params_;

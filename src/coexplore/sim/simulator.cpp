@@ -237,10 +237,8 @@ private:
             camera_.footprint_cells(g, uav_.p, footprint_);
             for (int i : footprint_) {
                 if (belief_.state(i) != CellState::Unknown) continue;
-                if (c_.uav.height_aware_prediction) {
-                    const float z = expected_surface_height(belief_, i, unseen);
-                    if (z > 0.0f && !camera_.surface_in_view(uav_.p, g.center(i), z)) continue;
-                }
+                if (c_.uav.height_aware_prediction && !camera_.predicted_in_view(uav_.p, g.center(i), expected_surface_height(belief_, i, unseen)))
+                    continue;
                 if (++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
             }
         }
