@@ -15,7 +15,7 @@ ugv:
   laser_resolution_deg: 0.5
   replan_period_s: 2.0     # regular replanning; also on arrival, lost target, unsafe trajectory
   uav_claim_radius_m: 2.0  # frontier-A cells this close to the UAV's target are left to the UAV
-  allocation_fraction: 0.8 # trajectory time allocation: trapezoid at this fraction of speed and acceleration
+  allocation_fraction: 0.9 # trajectory time allocation: trapezoid at this fraction of speed and acceleration
   max_piece_duration_s: 1.0  # Bernstein pieces longer than this are split (0: one piece per corridor box)
   multigrid: true          # field solves start with a multigrid correction (false: SOR alone; same field)
 uav:

@@ -180,6 +180,53 @@ TEST(TimeAllocation, TrapezoidFromTheStartSpeed) {
     EXPECT_NEAR(total(trapezoidal_durations({{0, 0}, {1, 0}}, 2.0, 1.0, 0.0, 0.5)), (peak - 0.5) + peak, 1e-9);
 }
 
+// Two cases the earlier pull (each point to its projection on its neighbours' segment, clamped
+// to its overlap) got wrong. An L turn whose straight line misses the overlap: the shortest
+// polyline bends at the overlap's inner corner. And a corridor from an outdoor run whose
+// overlap centres coincide in pairs: the projection left both points of each pair where they
+// were (polyline 2.90 m), while the UGV's own path through the boxes is 1.97 m.
+TEST(Bernstein, AllocationPointsReachTheShortestPolylineAlsoFromCoincidentCentres) {
+    auto length = [](const std::vector<Vec2>& p) {
+        double l = 0;
+        for (std::size_t k = 1; k < p.size(); ++k) l += std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+        return l;
+    };
+    const std::vector<Vec2> turn = bernstein_allocation_points({{0, 0, 4, 1}, {3, 0, 4, 4}}, {0.5, 0.5}, {3.5, 3.5});
+    ASSERT_EQ(turn.size(), 3u);
+    EXPECT_NEAR(turn[1].x, 3.0, 1e-9);
+    EXPECT_NEAR(turn[1].y, 1.0, 1e-9);
+    EXPECT_NEAR(length(turn), 2 * std::hypot(2.5, 0.5), 1e-9);
+    const std::vector<Box> boxes{{3.3, 5.3, 5.7, 6.0}, {3.6, 5.4, 6.9, 6.0}, {5.9, 5.4, 6.9, 6.1},
+                                 {6.1, 5.4, 6.9, 7.3}, {6.0, 6.7, 7.2, 7.2}, {5.9, 6.8, 8.1, 7.0}};
+    const Vec2 start{5.31, 5.69}, goal{5.95, 6.95};
+    const std::vector<Vec2> path{start, {6.25, 6.15}, {6.05, 6.95}, goal};  // the UGV's path, inside the boxes
+    const std::vector<Vec2> taut = bernstein_allocation_points(boxes, start, goal);
+    ASSERT_EQ(taut.size(), boxes.size() + 1);
+    for (std::size_t k = 1; k < boxes.size(); ++k) EXPECT_TRUE(boxes[k - 1].contains(taut[k]) && boxes[k].contains(taut[k])) << "point " << k;
+    EXPECT_LE(length(taut), length(path));
+    EXPECT_GE(length(taut), std::hypot(goal.x - start.x, goal.y - start.y) - 1e-9);
+}
+
+// Where the first allocation is infeasible, bisection between the stretch levels finds a
+// shorter feasible trajectory than the 1.5 ladder alone, and never a longer one.
+TEST(Bernstein, StretchRefinementShortensAStretchedTrajectory) {
+    BernsteinParams p;
+    p.allocation_fraction = 3.0;  // the first allocations are infeasible
+    const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 4, 4}};
+    p.stretch_refinements = 0;
+    const BernsteinResult ladder = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p);
+    p.stretch_refinements = 2;
+    const BernsteinResult refined = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p);
+    ASSERT_TRUE(ladder.ok && refined.ok) << ladder.failure << refined.failure;
+    ASSERT_GT(ladder.retries, 0);
+    EXPECT_LT(refined.trajectory.duration(), ladder.trajectory.duration() - 1e-6);
+    EXPECT_GT(refined.trajectory.duration(), ladder.trajectory.duration() / p.time_stretch - 1e-6);
+    for (double t = 0; t <= refined.trajectory.duration(); t += 0.01) {
+        const Vec2 v = refined.trajectory.evaluate(t, 1);
+        EXPECT_LE(std::hypot(v.x, v.y), p.max_speed_mps + 1e-6) << "t " << t;
+    }
+}
+
 TEST(Bernstein, StretchesTimeWhenInfeasibleAndReportsFailure) {
     // Allocation three times faster than the limits allow: the first QP is infeasible.
     BernsteinParams p;

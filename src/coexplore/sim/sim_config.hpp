@@ -22,7 +22,7 @@ struct SimConfig {
         double laser_resolution_deg = 0.5;
         double replan_period_s = 2.0;
         double uav_claim_radius_m = 2.0;  ///< frontier-A cells this close to the UAV's target are left to the UAV
-        double allocation_fraction = 0.8;  ///< trajectory time allocation: trapezoid at this fraction of the limits
+        double allocation_fraction = 0.9;  ///< trajectory time allocation: trapezoid at this fraction of the limits
         double max_piece_duration_s = 1.0;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
         bool multigrid = true;             ///< field solves start with the multigrid correction (HarmonicField::solve_multigrid)
         /// The obstacle inflation the UGV plans with: its radius plus the safety margin.

@@ -1,6 +1,7 @@
 #include "coexplore/traj/bernstein_trajectory.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -53,7 +54,7 @@ Eigen::VectorXd bernstein_to_monomial(const Eigen::VectorXd& c, double T) {
 
 namespace {
 
-constexpr int kTautSweeps = 8;  // bernstein_allocation_points: sweeps of the taut-string pull
+constexpr int kTautSweeps = 50;  // bernstein_allocation_points: at most this many sweeps of the taut-string pull
 
 // The QP of one axis for the given durations; returns the control points or an empty vector.
 // share[k]: this axis's share of the speed limit on piece k (schedule_pieces).
@@ -170,11 +171,62 @@ PieceSchedule schedule_pieces(const std::vector<Box>& boxes, const std::vector<V
 
 }  // namespace
 
-// From the overlap centres, each point is moved to the point of its overlap nearest the segment
-// between its neighbours (its projection on that segment, clamped to the overlap), a few sweeps
-// over the points, which pulls the polyline taut. The overlap centres alone zig-zag: over
-// explorations the polyline through them was a median 1.3 times the length of the UGV's path
-// (p90 1.8), and the allocation that long.
+namespace {
+// The point p of box o that minimises |p - a| + |p - b|. Where the segment ab crosses o, every
+// point of the crossing is a minimiser; the middle one is taken, so that a point lying on its
+// neighbour (overlap centres often coincide) moves off it and the next sweep can straighten
+// the neighbour as well. Otherwise the minimiser is on o's boundary: on each edge's line the
+// sum is smallest where the segment from a to b (b mirrored when on a's side) crosses it,
+// and being convex along the line, the edge's own minimiser is that point clamped to the edge.
+Vec2 shortest_via_box(Vec2 a, Vec2 b, const Box& o) {
+    double t0 = 0.0, t1 = 1.0;  // Liang-Barsky clip of a + t (b - a) to o
+    bool crosses = true;
+    for (int axis = 0; axis < 2 && crosses; ++axis) {
+        const double p0 = axis == 0 ? a.x : a.y, d = axis == 0 ? b.x - a.x : b.y - a.y;
+        const double lo = axis == 0 ? o.xmin : o.ymin, hi = axis == 0 ? o.xmax : o.ymax;
+        if (std::abs(d) < 1e-12) {
+            crosses = p0 >= lo && p0 <= hi;
+            continue;
+        }
+        const double enter = std::min((lo - p0) / d, (hi - p0) / d), leave = std::max((lo - p0) / d, (hi - p0) / d);
+        t0 = std::max(t0, enter);
+        t1 = std::min(t1, leave);
+        crosses = t0 <= t1;
+    }
+    auto clamp_to = [&o](Vec2 p) { return Vec2{std::clamp(p.x, o.xmin, o.xmax), std::clamp(p.y, o.ymin, o.ymax)}; };
+    if (crosses) {
+        const double t = (t0 + t1) / 2;
+        return clamp_to({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+    }
+    auto cost = [&](Vec2 p) { return std::hypot(p.x - a.x, p.y - a.y) + std::hypot(p.x - b.x, p.y - b.y); };
+    Vec2 best = clamp_to(a);
+    double best_cost = cost(best);
+    for (int axis = 0; axis < 2; ++axis)
+        for (const double c : axis == 0 ? std::array{o.xmin, o.xmax} : std::array{o.ymin, o.ymax}) {
+            // u: the coordinate across the edge's line, w: along it.
+            const double ua = axis == 0 ? a.x : a.y, wa = axis == 0 ? a.y : a.x;
+            double ub = axis == 0 ? b.x : b.y;
+            const double wb = axis == 0 ? b.y : b.x;
+            if ((ua - c) * (ub - c) > 0) ub = 2 * c - ub;
+            const double w = std::abs(ub - ua) > 1e-12 ? wa + (c - ua) / (ub - ua) * (wb - wa) : (wa + wb) / 2;
+            const Vec2 p = clamp_to(axis == 0 ? Vec2{c, w} : Vec2{w, c});
+            const double pc = cost(p);
+            if (pc < best_cost) {
+                best = p;
+                best_cost = pc;
+            }
+        }
+    return best;
+}
+}  // namespace
+
+// The shortest polyline from start through the boxes' successive overlaps to goal, by exact
+// minimisation over one point at a time (shortest_via_box) until no point moves. The overlap
+// centres alone zig-zag: over explorations the polyline through them was a median 1.3 times the
+// length of the UGV's path (p90 1.8). A projection of each point on the segment between its
+// neighbours, clamped to its overlap, stalled wherever two points coincided, and left the
+// polyline a median 1.14 (outdoor) to 1.22 (maze) times the path (p90 1.45), the allocation that
+// long and the UGV that much slower than allocated.
 std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec2 start, Vec2 goal) {
     std::vector<Box> overlaps;
     std::vector<Vec2> points{start};
@@ -183,14 +235,15 @@ std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec
         points.push_back(overlaps.back().center());
     }
     points.push_back(goal);
-    for (int sweep = 0; sweep < kTautSweeps; ++sweep)
+    for (int sweep = 0; sweep < kTautSweeps; ++sweep) {
+        double moved = 0.0;
         for (std::size_t k = 1; k + 1 < points.size(); ++k) {
-            const Vec2 a = points[k - 1], b = points[k + 1], p = points[k];
-            const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-            const double t = len2 > 1e-18 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-            const Box& o = overlaps[k - 1];
-            points[k] = {std::clamp(a.x + t * dx, o.xmin, o.xmax), std::clamp(a.y + t * dy, o.ymin, o.ymax)};
+            const Vec2 p = shortest_via_box(points[k - 1], points[k + 1], overlaps[k - 1]);
+            moved = std::max(moved, std::hypot(p.x - points[k].x, p.y - points[k].y));
+            points[k] = p;
         }
+        if (moved < 1e-6) break;
+    }
     return points;
 }
 
@@ -229,34 +282,46 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         // Retries: at each stretch level (all durations x time_stretch^j) the first piece is also
         // tried at 1/2 and 1/4 of its duration: with the start velocity fixed, the first control
         // points move by v0 T_0 / n, so a start velocity towards a near wall needs a short first piece.
-        std::vector<double> T = schedule.durations;
+        // Once a level j > 0 is feasible, stretch_refinements bisection steps (geometric, with the
+        // first-piece factor that worked) look for a shorter feasible stretch between levels j - 1
+        // and j: a 1.5 ladder alone left trajectories up to 1.5 times slower than they could be.
+        auto attempt = [&](double stretch, double first) {
+            std::vector<double> T = schedule.durations;
+            for (std::size_t k = 0; k < T.size(); ++k) T[k] *= stretch * (k == 0 ? first : 1.0);
+            QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
+            const Eigen::VectorXd cx =
+                solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx, out.qp_iterations);
+            const Eigen::VectorXd cy =
+                cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy, out.qp_iterations)
+                          : Eigen::VectorXd();
+            last = cx.size() ? sy : sx;
+            if (!(cx.size() && cy.size())) {
+                ++out.retries;
+                return false;
+            }
+            const int nc = prm.degree + 1;
+            std::vector<PolynomialPiece> pieces;
+            out.control_points.clear();
+            for (std::size_t k = 0; k < schedule.boxes.size(); ++k) {
+                const Eigen::VectorXd px = cx.segment(static_cast<Eigen::Index>(k) * nc, nc), py = cy.segment(static_cast<Eigen::Index>(k) * nc, nc);
+                pieces.push_back({T[k], bernstein_to_monomial(px, T[k]), bernstein_to_monomial(py, T[k])});
+                std::vector<Vec2> cps;
+                for (int i = 0; i < nc; ++i) cps.push_back({px[i], py[i]});
+                out.control_points.push_back(cps);
+            }
+            out.trajectory = PiecewisePolynomial(std::move(pieces));
+            out.piece_box = schedule.piece_box;
+            out.ok = true;
+            return true;
+        };
         for (int level = 0; level <= prm.max_retries && !out.ok; ++level)
             for (double first : {1.0, 0.5, 0.25}) {
-                const double stretch = std::pow(prm.time_stretch, level);
-                for (std::size_t k = 0; k < T.size(); ++k) T[k] = schedule.durations[k] * stretch * (k == 0 ? first : 1.0);
-                QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
-                const Eigen::VectorXd cx =
-                    solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx, out.qp_iterations);
-                const Eigen::VectorXd cy =
-                    cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy, out.qp_iterations)
-                              : Eigen::VectorXd();
-                last = cx.size() ? sy : sx;
-                if (!(cx.size() && cy.size())) {
-                    ++out.retries;
-                    continue;
+                if (!attempt(std::pow(prm.time_stretch, level), first)) continue;
+                double infeasible = level - 1.0, feasible = level;  // in levels: stretch = time_stretch^level
+                for (int r = 0; r < prm.stretch_refinements && level > 0; ++r) {
+                    const double mid = (infeasible + feasible) / 2;
+                    (attempt(std::pow(prm.time_stretch, mid), first) ? feasible : infeasible) = mid;  // a failure leaves out as it was
                 }
-                const int nc = prm.degree + 1;
-                std::vector<PolynomialPiece> pieces;
-                for (std::size_t k = 0; k < schedule.boxes.size(); ++k) {
-                    const Eigen::VectorXd px = cx.segment(static_cast<Eigen::Index>(k) * nc, nc), py = cy.segment(static_cast<Eigen::Index>(k) * nc, nc);
-                    pieces.push_back({T[k], bernstein_to_monomial(px, T[k]), bernstein_to_monomial(py, T[k])});
-                    std::vector<Vec2> cps;
-                    for (int i = 0; i < nc; ++i) cps.push_back({px[i], py[i]});
-                    out.control_points.push_back(cps);
-                }
-                out.trajectory = PiecewisePolynomial(std::move(pieces));
-                out.piece_box = schedule.piece_box;
-                out.ok = true;
                 break;
             }
     }

@@ -29,6 +29,9 @@ struct BernsteinParams {
     double allocation_fraction = 0.6;  ///< trapezoidal profile at this fraction of the limits
     double time_stretch = 1.5;    ///< factor applied to all durations when the QP is infeasible
     int max_retries = 6;          ///< stretch levels; each also tries the first piece at 1/2 and 1/4
+    /// Bisection steps between the last infeasible and the first feasible stretch level (in
+    /// levels, geometric): 2 lands within time_stretch^(1/4) of the shortest feasible stretch.
+    int stretch_refinements = 2;
     double min_piece_duration_s = 0.3;  ///< floor of the allocated durations
     /// Per-axis limits follow each piece's direction, at least this angle from an axis
     /// (plan_bernstein_trajectory); 45 gives the fixed v / sqrt 2 on both axes.
@@ -48,7 +51,7 @@ struct BernsteinResult {
     PiecewisePolynomial trajectory;
     std::vector<std::vector<Vec2>> control_points;  ///< per piece
     std::vector<int> piece_box;  ///< per piece, the index of its corridor box
-    int retries = 0;  ///< QP attempts that failed before the one that succeeded
+    int retries = 0;  ///< QP attempts that failed (before the one that succeeded, and in its refinement)
     int qp_iterations = 0;  ///< interior-point iterations over all QPs solved (both axes, every attempt)
     double solve_ms = 0.0;
 };
