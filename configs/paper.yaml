@@ -45,6 +45,9 @@ team:
   ground_frontiers_to_ugv: true  # the paper's split: every frontier-A cell the UGV can drive to gives
                            # the UAV no gain (false: only those within uav.ugv_claim_radius_m of the
                            # UGV's target). Both claim radii apply either way.
+  region_rate_targets: true  # the UAV's global target: the unknown region it would clear fastest
+                           # (gain / (flight + sweep of its area)), not the best single footprint per
+                           # metre; the UGV's laser clears small pockets on its way (README)
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5
   camera_footprint_m: 2.0

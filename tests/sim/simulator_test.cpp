@@ -79,6 +79,9 @@ TEST(SimConfig, TrueFalseKeysAreRead) {
     write_file_atomically(dir.file("c.yaml"), "team:\n  ground_frontiers_to_ugv: false\n");
     EXPECT_FALSE(load_sim_config(dir.file("c.yaml")).team.ground_frontiers_to_ugv);
     EXPECT_TRUE(SimConfig{}.team.ground_frontiers_to_ugv);
+    write_file_atomically(dir.file("c.yaml"), "team:\n  region_rate_targets: false\n");
+    EXPECT_FALSE(load_sim_config(dir.file("c.yaml")).team.region_rate_targets);
+    EXPECT_TRUE(SimConfig{}.team.region_rate_targets);
 }
 
 TEST(SimConfig, ShippedFileHoldsTheDefaults) {
@@ -93,6 +96,7 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.uav.allocation_fraction, d.uav.allocation_fraction);
     EXPECT_EQ(c.ugv.uav_claim_radius_m, d.ugv.uav_claim_radius_m);
     EXPECT_EQ(c.team.ground_frontiers_to_ugv, d.team.ground_frontiers_to_ugv);
+    EXPECT_EQ(c.team.region_rate_targets, d.team.region_rate_targets);
     EXPECT_EQ(c.ugv.multigrid, d.ugv.multigrid);
     EXPECT_EQ(c.uav.weight_frontier_a, d.uav.weight_frontier_a);
     EXPECT_EQ(c.uav.weight_frontier_b, d.uav.weight_frontier_b);

@@ -216,6 +216,38 @@ TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
     EXPECT_THROW(UavPlanner{p}, std::exception);
 }
 
+// A 1 m x 1 m unknown pocket 4 m away and an 8 m x 8 m unknown square 17 m away, neither in
+// reach of a primitive. Per metre the pocket's footprint gains most, so the paper's selector
+// flies there. region_rate_targets counts the time to clear each region as well, and the
+// square gains far more per second of flight and sweep: the target is on the square's edge.
+TEST(UavPlanner, RegionRateTargetsPreferALargeRegionToANearPocket) {
+    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+    for (int y = 45; y < 55; ++y)
+        for (int x = 45; x < 55; ++x) m.set(g.index(x, y), CellState::Unknown);
+    for (int y = 120; y < 200; ++y)
+        for (int x = 120; x < 200; ++x) m.set(g.index(x, y), CellState::Unknown);
+    FrontierMap f;
+    f.recompute(m);
+    const UavState uav{{2, 2}, {0, 0}};
+    UavPlannerParams p;
+    p.w_u = 0.15;
+    const UavPlan paper = UavPlanner(p).plan(m, f, uav);
+    ASSERT_TRUE(paper.ok) << paper.failure;
+    EXPECT_EQ(paper.selector, "global");
+    EXPECT_LT(paper.target.x, 6.0);
+    EXPECT_LT(paper.target.y, 6.0);
+    p.region_rate_targets = true;
+    const UavPlan region = UavPlanner(p).plan(m, f, uav);
+    ASSERT_TRUE(region.ok) << region.failure;
+    EXPECT_EQ(region.selector, "global");
+    EXPECT_GT(region.target.x, 11.5);
+    EXPECT_GT(region.target.y, 11.5);
+    EXPECT_NEAR(region.score, region.info_gain / region.cost, 1e-12);
+    EXPECT_LT(region.score, paper.score);
+}
+
 TEST(UavPlanner, NoPrimitiveOrRouteEntersANoFlyCell) {
     // A tall wall (2.5 m, above the flight altitude) with one gap; airspace not declared free.
     BeliefMap m(GridGeometry{120, 120, 0.1, 0, 0});

@@ -55,6 +55,9 @@ struct SimConfig {
     } uav;
     struct Team {
         bool ground_frontiers_to_ugv = true;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it
+        /// The UAV's global targets by the rate of clearing a whole unknown region
+        /// (UavPlannerParams::region_rate_targets), in the team only.
+        bool region_rate_targets = true;
     } team;
     struct Outdoor {
         double ugv_max_speed_mps = 0.5;

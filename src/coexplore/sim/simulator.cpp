@@ -208,6 +208,7 @@ private:
         p.ugv_claim_radius_m = c_.uav.ugv_claim_radius_m;
         p.claim_unknown = true;
         p.global_rate_factor = c_.uav.global_rate_factor;
+        p.region_rate_targets = c_.team.region_rate_targets && o_.mode == TeamMode::Collab;
         p.unseen_obstacle_height_m = c_.uav.height_aware_prediction ? c_.uav.unseen_obstacle_height_m : -1.0;
         return p;
     }

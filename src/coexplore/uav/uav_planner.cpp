@@ -222,6 +222,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     double best_score = 0;
     int best_cell = -1;
     double best_gain = 0, best_cost = 0;
+    double leave_score = 0;  // the best footprint gain per metre: whether a global target replaces the primitive
     if (out.best < 0 || params_.global_rate_factor > 0) {
         // Summed-area table of the cell gains: each hover footprint is a box sum in O(1).
         const int W = g.width + 1;
@@ -238,6 +239,21 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             if (x0 > x1 || y0 > y1) return 0.0;
             return gain_sum_[(y1 + 1) * W + x1 + 1] - gain_sum_[y0 * W + x1 + 1] - gain_sum_[(y1 + 1) * W + x0] + gain_sum_[y0 * W + x0];
         };
+        // With region_rate_targets: each region's gain (its unknown cells and the frontier cells
+        // next to it) and its best frontier cell by footprint gain per metre.
+        struct RegionTarget {
+            double gain = 0, cell_gain = 0, dist = 0, ratio = 0;
+            int cell = -1;
+        };
+        std::vector<RegionTarget> by_region;
+        if (params_.region_rate_targets) {
+            regions_.label(belief, hopeless);
+            by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
+            for (int i = 0; i < g.size(); ++i)
+                if (regions_.region_of(i) >= 0) by_region[regions_.region_of(i)].gain += gain_[i];
+            for (int c : frontiers.cells())
+                if (const int r = regions_.region_next_to(g, c); r >= 0) by_region[r].gain += gain_[c];
+        }
         for (int c : frontiers.cells()) {
             if (!flyable(belief, c)) continue;
             const Vec2 q = g.center(c);
@@ -253,6 +269,32 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 best_gain = gain;
                 best_cost = dist;
             }
+            if (params_.region_rate_targets)
+                if (const int r = regions_.region_next_to(g, c); r >= 0 && gain / dist > by_region[r].ratio)
+                    by_region[r] = {by_region[r].gain, gain, dist, gain / dist, c};
+        }
+        leave_score = best_score;
+        if (params_.region_rate_targets) {
+            // Rate of clearing region r from its best cell: gain / (flight + sweep), the sweep
+            // being its area at the footprint's width and full speed; a pocket smaller than one
+            // footprint gains at least its footprint. Whether to leave the primitives at all is
+            // still decided by the best footprint per metre (leave_score).
+            int x0, x1, y0, y1;
+            camera_.footprint_range(g, uav.p, x0, x1, y0, y1);
+            const double v = params_.max_speed_mps, width = (x1 - x0 + 1) * g.resolution_m, cell_area = g.resolution_m * g.resolution_m;
+            double best_rate = 0;
+            for (int r = 0; r < regions_.count(); ++r) {
+                const RegionTarget& t = by_region[r];
+                if (t.cell < 0) continue;
+                const double rate = std::max(t.cell_gain, t.gain) / (t.dist / v + regions_.cell_count(r) * cell_area / (width * v));
+                if (rate > best_rate) {
+                    best_rate = rate;
+                    best_cell = t.cell;
+                    best_gain = t.cell_gain;
+                    best_cost = t.dist;
+                    best_score = t.ratio;
+                }
+            }
         }
     }
     // Beyond the paper, which flies to a global target only when no primitive gains anything:
@@ -261,7 +303,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     // second with rho = 1), so that the UAV leaves a few leftover cells for a large unknown area.
     // The primitive stays the answer when the global target turns out unreachable.
     const bool prefer_global = out.best < 0 || (best_cell >= 0 && params_.global_rate_factor > 0 &&
-                                                best_score * params_.max_speed_mps > params_.global_rate_factor * out.tree[out.best].score);
+                                                leave_score * params_.max_speed_mps > params_.global_rate_factor * out.tree[out.best].score);
     if (prefer_global && best_cell >= 0) {
         const Vec2 target = g.center(best_cell);
         const bool straight = params_.airspace_free && segment_clear(g, uav.p, target, [&](int k) { return flyable(belief, k); });

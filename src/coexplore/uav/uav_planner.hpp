@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coexplore/frontier/frontier_map.hpp"
+#include "coexplore/frontier/unknown_regions.hpp"
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/uav/double_integrator.hpp"
@@ -32,6 +33,13 @@ struct UavPlannerParams {
     /// only when no primitive scores above zero).
     double global_rate_factor = 0.0;
     bool claim_unknown = false;  ///< the claim also covers unknown cells (the UGV's laser will see them)
+    /// Where the global target goes, once global_rate_factor says to leave the primitives: true,
+    /// to the unknown region (UnknownRegions) the UAV would clear at the highest rate, its gain
+    /// over the flight to its best frontier cell plus the sweep of its area at the footprint's
+    /// width and full speed, to that cell; false, to the frontier cell with the most footprint
+    /// gain per metre (the paper). For the team: the UGV's laser clears small pockets on its
+    /// way, and a large region far from it waits for the UGV otherwise.
+    bool region_rate_targets = false;
     /// >= 0: predict what a pose sees with the cells' expected surface heights
     /// (expected_surface_heights, obstacles only the laser saw taken this tall): an obstacle top
     /// close below the camera is seen in a narrow strip only. < 0: the flat ground footprint.
@@ -95,6 +103,7 @@ private:
     std::vector<int> footprint_;
     std::vector<double> gain_;
     std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector
+    UnknownRegions regions_;        ///< with region_rate_targets
     std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
 };
 

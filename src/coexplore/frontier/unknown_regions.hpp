@@ -1,0 +1,31 @@
+#pragma once
+// Connected regions of unknown cells (4-neighbours), for the UAV's global target selection in
+// the team (UavPlannerParams::region_rate_targets): which unknown area a frontier cell opens
+// onto, and how large that area is.
+#include <cstdint>
+#include <vector>
+
+#include "coexplore/map/belief_map.hpp"
+
+namespace coex {
+
+class UnknownRegions {
+public:
+    /// Labels every unknown cell not marked in `excluded` (nullptr: none; the cells given up on
+    /// as hopeless, say). Reuses its buffers between calls.
+    void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded);
+    /// The region of cell i, or -1 when i is not a labelled unknown cell.
+    int region_of(int i) const { return label_[static_cast<std::size_t>(i)]; }
+    /// The region that cell i borders through a 4-neighbour (the one with the most cells when
+    /// several), or -1 when none.
+    int region_next_to(const GridGeometry& g, int i) const;
+    int count() const { return static_cast<int>(cell_count_.size()); }
+    int cell_count(int region) const { return cell_count_[static_cast<std::size_t>(region)]; }
+
+private:
+    std::vector<int> label_;
+    std::vector<int> cell_count_;
+    std::vector<int> stack_;
+};
+
+}  // namespace coex
