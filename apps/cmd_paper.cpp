@@ -180,7 +180,7 @@ void register_paper(CLI::App& app) {
 
         nlohmann::json results = nlohmann::json::array();
         for (const Job& j : jobs) results.push_back(run_summary_json(j.result, j.mode, j.planner, j.seed));
-        std::ostringstream md, csv;
+        std::ostringstream md, csv, eta_by_seed;
         md << "# Table 1: time to 95 % explored (s), collaborative efficiency, planning times (ms)\n\n"
            << "Means over " << o->seeds << " seeds ± half the range. In brackets: the paper's figures.\n\n"
            << "| environment | T95 UGV | T95 UAV | T95 team | eta_col | UAV plan | UGV plan | T95 team, nearest frontier | team vs nearest | collisions |\n"
@@ -213,11 +213,14 @@ void register_paper(CLI::App& app) {
                     if (r->ugv.active && !r->ugv.planning.ms.empty()) ms_ugv.push_back(mean(r->ugv.planning.ms));
                 }
             }
+            eta_by_seed << "- " << env << ":";
+            for (std::size_t k = 0; k < eta.size(); ++k) eta_by_seed << (k ? " /" : "") << " " << num(eta[k], 3);
+            eta_by_seed << (static_cast<int>(eta.size()) < o->seeds ? " (a run never reached 95 %)\n" : "\n");
             const PaperRow& p = kPaperTable1.at(env);
             const Stat team = stat(tt), nearest = stat(tn);
             const std::string vs = team.valid && nearest.valid ? num(100.0 * (1.0 - team.mean / nearest.mean), 1) + " % faster" : "n/a";
             md << "| " << env << " | " << fmt(stat(tu)) << " (" << p.t_ugv << ") | " << fmt(stat(ta)) << " (" << p.t_uav << ") | "
-               << fmt(team) << " (" << p.t_team << ") | " << fmt(stat(eta), 2) << " (" << p.eta << ") | " << fmt(stat(ms_uav), 2)
+               << fmt(team) << " (" << p.t_team << ") | " << fmt(stat(eta), 3) << " (" << p.eta << ") | " << fmt(stat(ms_uav), 2)
                << " (" << p.uav_ms << ") | " << fmt(stat(ms_ugv), 2) << " (" << p.ugv_ms << ") | " << fmt(nearest) << " | " << vs
                << " | " << collisions << " |\n";
             csv << env << "," << stat(tu).mean << "," << stat(tu).spread << "," << stat(ta).mean << "," << stat(ta).spread << ","
@@ -268,6 +271,7 @@ void register_paper(CLI::App& app) {
             csv2 << env << "," << stat(upd).mean << "," << stat(row).mean << "," << stat(spread).mean << "," << stat(red).mean << "," << p[0]
                  << "," << p[1] << "," << p[2] << "," << stat(cg).mean << "," << stat(mg_sweeps).mean << "\n";
         }
+        md << "\neta_col per seed (seeds 1, 2, ...):\n" << eta_by_seed.str();
         md << "\nWall-clock time of the whole experiment: " << num(wall_s, 1) << " s with " << o->jobs << " parallel runs.\n";
         write_file_atomically(o->out + "/table1.md", md.str());
         write_file_atomically(o->out + "/table1.csv", csv.str());

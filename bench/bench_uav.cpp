@@ -32,7 +32,8 @@ BeliefMap fence_belief(const World& world, bool wide) {
 
 // global_rate_factor: 0 is the library default (the paper: the global selector runs only when
 // no primitive gains); 3 is the simulator's, where the global selector runs on every plan.
-void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wide) {
+// region_rate_targets: the team's global targets, which label the unknown regions on every plan.
+void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wide, bool region_rate_targets = false) {
     const World world = generate_world("fence", 1);
     const BeliefMap belief = fence_belief(world, wide);
     FrontierMap frontiers;
@@ -40,6 +41,7 @@ void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wid
     UavPlannerParams params;
     params.airspace_free = world.airspace_free();
     params.global_rate_factor = global_rate_factor;
+    params.region_rate_targets = region_rate_targets;
     UavPlanner planner(params);
     const UavState uav{{9.0, 3.0}, {0.4, 0.2}};
     UavPlan plan;
@@ -61,5 +63,11 @@ BENCHMARK(BM_UavWholePlanGlobalRateFactor3)->Unit(benchmark::kMillisecond);
 
 void BM_UavWholePlanGlobalRateFactor3WideMap(benchmark::State& state) { uav_whole_plan(state, 3.0, true); }
 BENCHMARK(BM_UavWholePlanGlobalRateFactor3WideMap)->Unit(benchmark::kMillisecond);
+
+void BM_UavWholePlanTeamRegionTargets(benchmark::State& state) { uav_whole_plan(state, 3.0, false, true); }
+BENCHMARK(BM_UavWholePlanTeamRegionTargets)->Unit(benchmark::kMillisecond);
+
+void BM_UavWholePlanTeamRegionTargetsWideMap(benchmark::State& state) { uav_whole_plan(state, 3.0, true, true); }
+BENCHMARK(BM_UavWholePlanTeamRegionTargetsWideMap)->Unit(benchmark::kMillisecond);
 
 }  // namespace

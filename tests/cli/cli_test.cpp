@@ -213,6 +213,28 @@ TEST(Cli, RunWritesSummaryProgressAndPictures) {
 
 namespace coex {
 
+// `paper` on one environment and seed: every mode and planner runs, and Table 1's eta_col is
+// (1 / T_team) / (1 / T_UGV + 1 / T_UAV) of the runs in results.json, printed to 3 decimals
+// (at 2, 0.8975 showed as 0.90 against a criterion of at least 0.9).
+TEST(Cli, PaperTableOneEtaComesFromTheRunsItRecords) {
+    test::TempDir dir;
+    const Result r = run_cli("paper --seeds 1 --envs outdoor --out " + dir.file("p"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto runs = nlohmann::json::parse(read_file(dir.file("p/results.json")));
+    ASSERT_EQ(runs.size(), 4u);  // team, UGV, UAV with the paper's planner; team with nearest frontier
+    double team = 0, ugv = 0, uav = 0;
+    for (const auto& j : runs)
+        if (j["planner"] == "paper") (j["mode"] == "collab" ? team : j["mode"] == "ugv" ? ugv : uav) = j["t95_s"].get<double>();
+    ASSERT_GT(team * ugv * uav, 0.0);
+    char expect[32];
+    std::snprintf(expect, sizeof expect, "%.3f", (1 / team) / (1 / ugv + 1 / uav));
+    const std::string table = read_file(dir.file("p/table1.md"));
+    EXPECT_NE(table.find(std::string("| ") + expect + " ± 0.000 (1.07) |"), std::string::npos) << table;
+    EXPECT_NE(table.find(std::string("- outdoor: ") + expect + "\n"), std::string::npos) << table;
+    for (const char* f : {"table1.csv", "table2.md", "progress_outdoor.png", "traj_outdoor.png"})
+        EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("p/") + f))) << f;
+}
+
 TEST(Cli, RunOnARosMapStartsWithRoomForTheUgv) {
     test::TempDir dir;
     const Result r = run_cli("run --map " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --mode collab --time-limit 15 --out " +
