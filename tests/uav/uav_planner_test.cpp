@@ -1,5 +1,8 @@
 #include "coexplore/uav/uav_planner.hpp"
 
+#include <array>
+#include <initializer_list>
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <gtest/gtest.h>
@@ -141,15 +144,24 @@ TEST(UavPlanner, NoDoubleCountingAlongAPath) {
     }
 }
 
-TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
-    // Known free everywhere near the UAV; a single unknown pocket far away: no primitive sees it.
+namespace {
+// A 20 m x 20 m map known free everywhere except the given unknown squares
+// {x0, y0, x1, y1} (cells, x1 and y1 exclusive).
+BeliefMap free_map_with_unknown(std::initializer_list<std::array<int, 4>> squares) {
     BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
     const GridGeometry& g = m.geometry();
     for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
-    for (int y = 180; y < 184; ++y)
-        for (int x = 180; x < 184; ++x) m.set(g.index(x, y), CellState::Unknown);
-    for (int y = 20; y < 24; ++y)
-        for (int x = 150; x < 154; ++x) m.set(g.index(x, y), CellState::Unknown);
+    for (const auto& q : squares)
+        for (int y = q[1]; y < q[3]; ++y)
+            for (int x = q[0]; x < q[2]; ++x) m.set(g.index(x, y), CellState::Unknown);
+    return m;
+}
+}  // namespace
+
+TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
+    // Known free everywhere near the UAV; a single unknown pocket far away: no primitive sees it.
+    BeliefMap m = free_map_with_unknown({{180, 180, 184, 184}, {150, 20, 154, 24}});
+    const GridGeometry& g = m.geometry();
     FrontierMap f;
     f.recompute(m);
     UavPlanner planner;
@@ -184,12 +196,7 @@ TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
     // One unknown cell beside the UAV and a large unknown square far away: the paper's rule
     // takes the leftover cell; with global_rate_factor the far square wins when its gain per
     // second of flight is more than that many times the primitive's score, and not otherwise.
-    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
-    const GridGeometry& g = m.geometry();
-    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
-    m.set(g.index(35, 35), CellState::Unknown);
-    for (int y = 120; y < 200; ++y)
-        for (int x = 120; x < 200; ++x) m.set(g.index(x, y), CellState::Unknown);
+    const BeliefMap m = free_map_with_unknown({{35, 35, 36, 36}, {120, 120, 200, 200}});
     FrontierMap f;
     f.recompute(m);
     const UavState uav{{2, 2}, {0, 0}};
@@ -221,13 +228,7 @@ TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
 // flies there. region_rate_targets counts the time to clear each region as well, and the
 // square gains far more per second of flight and sweep: the target is on the square's edge.
 TEST(UavPlanner, RegionRateTargetsPreferALargeRegionToANearPocket) {
-    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
-    const GridGeometry& g = m.geometry();
-    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
-    for (int y = 45; y < 55; ++y)
-        for (int x = 45; x < 55; ++x) m.set(g.index(x, y), CellState::Unknown);
-    for (int y = 120; y < 200; ++y)
-        for (int x = 120; x < 200; ++x) m.set(g.index(x, y), CellState::Unknown);
+    const BeliefMap m = free_map_with_unknown({{45, 45, 55, 55}, {120, 120, 200, 200}});
     FrontierMap f;
     f.recompute(m);
     const UavState uav{{2, 2}, {0, 0}};
