@@ -246,15 +246,21 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             int cell = -1;
         };
         std::vector<RegionTarget> by_region;
+        std::vector<int> region_next_to_frontier;  // per entry of frontiers.cells()
+        const std::vector<int>& frontier_cells = frontiers.cells();
         if (params_.region_rate_targets) {
             regions_.label(belief, hopeless);
             by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
             for (int i = 0; i < g.size(); ++i)
                 if (regions_.region_of(i) >= 0) by_region[regions_.region_of(i)].gain += gain_[i];
-            for (int c : frontiers.cells())
-                if (const int r = regions_.region_next_to(g, c); r >= 0) by_region[r].gain += gain_[c];
+            region_next_to_frontier.resize(frontier_cells.size());
+            for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
+                const int r = region_next_to_frontier[k] = regions_.region_next_to(g, frontier_cells[k]);
+                if (r >= 0) by_region[r].gain += gain_[frontier_cells[k]];
+            }
         }
-        for (int c : frontiers.cells()) {
+        for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
+            const int c = frontier_cells[k];
             if (!flyable(belief, c)) continue;
             const Vec2 q = g.center(c);
             const double dist = std::hypot(q.x - uav.p.x, q.y - uav.p.y);
@@ -270,7 +276,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 best_cost = dist;
             }
             if (params_.region_rate_targets)
-                if (const int r = regions_.region_next_to(g, c); r >= 0 && gain / dist > by_region[r].ratio)
+                if (const int r = region_next_to_frontier[k]; r >= 0 && gain / dist > by_region[r].ratio)
                     by_region[r] = {by_region[r].gain, gain, dist, gain / dist, c};
         }
         leave_score = best_score;
