@@ -48,6 +48,10 @@ team:
   region_rate_targets: true  # the UAV's global target: the unknown region it would clear fastest
                            # (gain / (flight + sweep of its area)), not the best single footprint per
                            # metre; the UGV's laser clears small pockets on its way (README)
+  laser_preview_m: 3.0     # the UAV leaves to the UGV the cells its laser is expected to see from its
+                           # trajectory over the next 3 m (0: off); the UAV would see them only a
+                           # little earlier (README)
+  laser_preview_unknown_m: 3.0  # ... the preview's rays stop after this much unknown space
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5
   camera_footprint_m: 2.0

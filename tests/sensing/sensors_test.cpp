@@ -6,6 +6,7 @@
 
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/sensing/laser_preview.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
 
@@ -55,6 +56,36 @@ TEST(Laser, DoesNotSeeThroughWalls) {
         }
     }
     EXPECT_GT(wall_seen, 50);
+}
+
+TEST(LaserPreview, RaysStopAtKnownObstaclesAndAfterTheirShareOfUnknownSpace) {
+    // Known free for x < 12 m, a wall at x = 12.0..12.1 m for y < 8 m, unknown beyond x = 12 m.
+    BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 120; ++x) m.set(g.index(x, y), CellState::Free);
+    for (int y = 0; y < 80; ++y) m.set(g.index(120, y), CellState::Occupied);
+    std::vector<std::uint8_t> seen(g.size(), 0);
+    seen[g.index(0, 0)] = 1;  // flags already set stay set
+    preview_laser_view(m, {{10.0, 10.0}}, LaserPreviewParams{6.0, 720, 1.0}, seen);
+    EXPECT_TRUE(seen[g.index(0, 0)]);
+    EXPECT_TRUE(seen[g.index(100, 150)]);   // free, 5 m away
+    EXPECT_FALSE(seen[g.index(100, 165)]);  // 6.5 m away: beyond the range
+    EXPECT_FALSE(seen[g.index(120, 70)]);   // the wall itself (the laser has seen it already)
+    for (int y = 0; y < 70; ++y)
+        for (int x = 121; x < 200; ++x) ASSERT_FALSE(seen[g.index(x, y)]) << "behind the wall: " << x << ", " << y;
+    // Above the wall the rays go on into unknown space, for 1 m of it (10 cells along the ray).
+    EXPECT_TRUE(seen[g.index(125, 100)]);   // 0.5 m into the unknown, straight ahead
+    EXPECT_FALSE(seen[g.index(135, 100)]);  // 1.5 m into it
+    // A second pose extends the view; flags are only ever set.
+    preview_laser_view(m, {{10.0, 10.0}, {13.0, 10.0}}, LaserPreviewParams{6.0, 720, 1.0}, seen);
+    EXPECT_TRUE(seen[g.index(135, 100)]);
+    // The range is to the cell centre, as the laser's: the ray that ends on the edge of cell
+    // (110, 100) does not mark it.
+    std::vector<std::uint8_t> ring(g.size(), 0);
+    preview_laser_view(m, {{5.0, 10.0}}, LaserPreviewParams{6.0, 720, 1.0}, ring);
+    EXPECT_TRUE(ring[g.index(109, 100)]);   // centre 5.95 m away
+    EXPECT_FALSE(ring[g.index(110, 100)]);  // centre 6.05 m away
 }
 
 TEST(Laser, NeverSeesObstacleInteriors) {

@@ -97,6 +97,8 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.ugv.uav_claim_radius_m, d.ugv.uav_claim_radius_m);
     EXPECT_EQ(c.team.ground_frontiers_to_ugv, d.team.ground_frontiers_to_ugv);
     EXPECT_EQ(c.team.region_rate_targets, d.team.region_rate_targets);
+    EXPECT_EQ(c.team.laser_preview_m, d.team.laser_preview_m);
+    EXPECT_EQ(c.team.laser_preview_unknown_m, d.team.laser_preview_unknown_m);
     EXPECT_EQ(c.ugv.multigrid, d.ugv.multigrid);
     EXPECT_EQ(c.uav.weight_frontier_a, d.uav.weight_frontier_a);
     EXPECT_EQ(c.uav.weight_frontier_b, d.uav.weight_frontier_b);
@@ -125,6 +127,8 @@ TEST(SimConfig, BadValuesNameTheKeyAndLine) {
     expect_error("ugv:\n  allocation_fraction: 1.5\n", "key 'ugv.allocation_fraction': must be > 0");
     expect_error("team:\n  ground_frontiers_to_ugv: maybe\n", "c.yaml:2: key 'team.ground_frontiers_to_ugv': expected true or false");
     expect_error("uav:\n  height_aware_prediction: true\n  unseen_obstacle_height_m: -0.5\n", "c.yaml:3: key 'uav.unseen_obstacle_height_m'");
+    expect_error("team:\n  laser_preview_m: -3\n", "c.yaml:2: key 'team.laser_preview_m': must be >= 0");
+    expect_error("team:\n  laser_preview_unknown_m: many\n", "c.yaml:2: key 'team.laser_preview_unknown_m': expected a number");
     SimConfig bad;
     bad.uav.max_accel_mps2 = 0;
     EXPECT_THROW(validate(bad, "test"), InputError);

@@ -113,6 +113,10 @@ TEST(UavPlanner, CellsLeftToTheUgvAndFrontiersNextToHopelessCellsGiveNoGain) {
     const UavPlan rest = planner.plan(m, f, uav, nullptr, nullptr, &left_to_ugv);
     ASSERT_TRUE(rest.ok);
     EXPECT_LE(rest.info_gain, 9 * 0.01 + 1e-12);
+    // Unknown cells left to the UGV as well (its laser will see them): nothing is left.
+    for (int y = 50; y < 53; ++y)
+        for (int x = 50; x < 53; ++x) left_to_ugv[g.index(x, y)] = 1;
+    EXPECT_FALSE(planner.plan(m, f, uav, nullptr, nullptr, &left_to_ugv).ok);
 }
 
 TEST(UavPlanner, NoDoubleCountingAlongAPath) {

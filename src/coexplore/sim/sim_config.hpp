@@ -58,6 +58,11 @@ struct SimConfig {
         /// The UAV's global targets by the rate of clearing a whole unknown region
         /// (UavPlannerParams::region_rate_targets), in the team only.
         bool region_rate_targets = true;
+        /// > 0: the UAV leaves to the UGV every cell its laser is expected to see
+        /// (preview_laser_view) from the poses of its trajectory, each second, over the next
+        /// laser_preview_m / ugv.max_speed_mps seconds. 0: off.
+        double laser_preview_m = 3.0;
+        double laser_preview_unknown_m = 3.0;  ///< the preview's rays stop after this much unknown space
     } team;
     struct Outdoor {
         double ugv_max_speed_mps = 0.5;

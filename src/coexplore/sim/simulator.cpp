@@ -8,6 +8,7 @@
 #include "coexplore/map/inflation.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/sensing/laser_preview.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
 #include "coexplore/sim/nearest_frontier.hpp"
@@ -363,6 +364,19 @@ private:
     }
 
     // --- UAV ---------------------------------------------------------------------------------
+    /// Where the UGV will be each second along its trajectory over the next
+    /// team.laser_preview_m at its top speed (held at the trajectory's end); none when it stands
+    /// (what its laser sees from where it is, it has seen: a UGV stuck in a strip must not keep
+    /// cells from the UAV).
+    std::vector<Vec2> ugv_preview_poses(double now) const {
+        std::vector<Vec2> poses;
+        if (!ugv_.moving) return poses;
+        const double horizon_s = c_.team.laser_preview_m / c_.ugv.max_speed_mps;
+        for (double s = 1.0; s <= horizon_s + 1e-9; s += 1.0)
+            poses.push_back(ugv_.trajectory.evaluate(std::min(now - ugv_.trajectory_start_s + s, ugv_.trajectory.duration())));
+        return poses;
+    }
+
     void plan_uav_if_needed(double now) {
         const bool periodic = now - uav_.last_plan_s >= c_.uav.replan_period_s;
         // Periodic replanning also during a flight to a global target: the UGV's laser may
@@ -380,16 +394,25 @@ private:
             // frontiers the UGV can drive to are the UGV's; the UAV takes obstacle tops, unknown
             // space and the frontiers beyond its reach.
             const std::vector<std::uint8_t>* left_to_ugv = nullptr;
-            if (result_.ugv.active && c_.team.ground_frontiers_to_ugv) {
-                const Cell uc = g.cell_at(ugv_.p);
-                std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
-                for (int i = 0; i < g.size(); ++i) drivable[i] = ugv_planner_.traversable(i) ? 1 : 0;
-                if (g.contains(uc)) drivable[g.index(uc)] = 1;
-                uav_left_to_ugv_ = g.contains(uc) ? flood_fill(g, drivable, g.index(uc)) : std::vector<std::uint8_t>(drivable.size(), 0);
-                // Cells the UGV has given up on (it arrived and its laser could not resolve them)
-                // go back to the UAV, else no one would take them.
-                for (int i = 0; i < g.size(); ++i)
-                    if (frontiers_.type(i) != FrontierType::A || ugv_ignored_[i]) uav_left_to_ugv_[i] = 0;
+            const bool preview = result_.ugv.active && c_.team.laser_preview_m > 0;
+            if (result_.ugv.active && (c_.team.ground_frontiers_to_ugv || preview)) {
+                uav_left_to_ugv_.assign(static_cast<std::size_t>(g.size()), 0);
+                if (c_.team.ground_frontiers_to_ugv) {
+                    const Cell uc = g.cell_at(ugv_.p);
+                    std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
+                    for (int i = 0; i < g.size(); ++i) drivable[i] = ugv_planner_.traversable(i) ? 1 : 0;
+                    if (g.contains(uc)) {
+                        drivable[g.index(uc)] = 1;
+                        uav_left_to_ugv_ = flood_fill(g, drivable, g.index(uc));
+                    }
+                    // Cells the UGV has given up on (it arrived and its laser could not resolve
+                    // them) go back to the UAV, else no one would take them.
+                    for (int i = 0; i < g.size(); ++i)
+                        if (frontiers_.type(i) != FrontierType::A || ugv_ignored_[i]) uav_left_to_ugv_[i] = 0;
+                }
+                if (preview)
+                    preview_laser_view(belief_, ugv_preview_poses(now),
+                                       LaserPreviewParams{c_.ugv.laser_range_m, kPreviewRays, c_.team.laser_preview_unknown_m}, uav_left_to_ugv_);
                 left_to_ugv = &uav_left_to_ugv_;
             }
             const UavPlan plan = uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_, left_to_ugv);
@@ -520,6 +543,7 @@ private:
     std::vector<std::uint8_t> counted_;
     std::vector<int> changed_;
     static constexpr int kHopelessAfter = 5;           // camera frames over an unknown cell before giving up on it
+    static constexpr int kPreviewRays = 240;  // of the laser preview: 1.5 degrees apart
     static constexpr double kMinReplanInterval = 0.5;  // [s] between UGV replans unless unsafe
     static constexpr double kRetryAfterFailure = 2.0;  // [s] before a vehicle at rest tries again
     std::vector<int> footprint_;
@@ -527,7 +551,7 @@ private:
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<std::uint8_t> ugv_claimed_;  ///< ugv_ignored_ plus the UAV's claim, per plan
-    std::vector<std::uint8_t> uav_left_to_ugv_;  ///< frontier-A cells the UGV can drive to, per UAV plan
+    std::vector<std::uint8_t> uav_left_to_ugv_;  ///< frontier-A cells the UGV can drive to and its laser preview, per UAV plan
     double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
     double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;
     double stalled_since_ = -1;

@@ -177,7 +177,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         }
     }
     if (left_to_ugv)
-        for (int i : frontiers.cells())
+        for (int i = 0; i < g.size(); ++i)
             if ((*left_to_ugv)[i]) gain_[i] = 0.0;
     const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {

@@ -83,8 +83,8 @@ public:
     /// hopeless: optional per-cell flags of unknown cells the camera has failed to observe
     /// though they lay in its footprint several times (occluded by tall obstacles): they give no
     /// gain, and neither does a frontier cell (A or B) whose unknown neighbours are all hopeless.
-    /// left_to_ugv: optional per-cell flags of cells the team leaves to the UGV: they count
-    /// nothing for the UAV.
+    /// left_to_ugv: optional per-cell flags of cells the team leaves to the UGV (frontier cells
+    /// it can drive to, cells its laser is expected to see soon): they count nothing for the UAV.
     UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target = nullptr,
                  const std::vector<std::uint8_t>* hopeless = nullptr, const std::vector<std::uint8_t>* left_to_ugv = nullptr);
     /// Whether the UAV may fly over cell i.
