@@ -47,6 +47,20 @@ TEST(Simulator, SameSeedSameSummaryApartFromTimings) {
     }
 }
 
+TEST(Simulator, LaserPreviewChangesTheTeamOnly) {
+    // team.laser_preview_m is read by the team's UAV, and by nothing else.
+    auto summary = [](TeamMode mode, double preview_m) {
+        RunOptions o;
+        o.mode = mode;
+        o.config = SimConfig{}.for_world("outdoor");
+        o.config.sim.time_limit_s = 20;
+        o.config.team.laser_preview_m = preview_m;
+        return untimed(run_summary_json(run_exploration(generate_world("outdoor", 1), o), mode, PlannerKind::Paper, 1)).dump();
+    };
+    EXPECT_NE(summary(TeamMode::Collab, 3.0), summary(TeamMode::Collab, 0.0));
+    EXPECT_EQ(summary(TeamMode::UavOnly, 3.0), summary(TeamMode::UavOnly, 0.0));
+}
+
 TEST(Simulator, ModesUseOnlyTheirVehicles) {
     const RunResult ugv = run("random", TeamMode::UgvOnly, 20);
     EXPECT_TRUE(ugv.ugv.active);
