@@ -2,8 +2,11 @@
 // with the defaults), gain / cost scoring, best primitive or global target.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "coexplore/map/world_generators.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/sensing/laser_preview.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
 #include "coexplore/uav/uav_planner.hpp"
 
@@ -69,5 +72,21 @@ BENCHMARK(BM_UavWholePlanTeamRegionTargets)->Unit(benchmark::kMillisecond);
 
 void BM_UavWholePlanTeamRegionTargetsWideMap(benchmark::State& state) { uav_whole_plan(state, 3.0, true, true); }
 BENCHMARK(BM_UavWholePlanTeamRegionTargetsWideMap)->Unit(benchmark::kMillisecond);
+
+// The team's laser preview before each UAV plan: 6 poses (outdoors, 3 m at 0.5 m/s), 240 rays
+// of 6 m each, on the same map.
+void BM_LaserPreviewSixPoses(benchmark::State& state) {
+    const World world = generate_world("fence", 1);
+    const BeliefMap belief = fence_belief(world, false);
+    const std::vector<Vec2> poses{{9.0, 1.5}, {9.5, 1.6}, {10.0, 1.7}, {10.5, 1.8}, {11.0, 1.9}, {11.5, 2.0}};
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(belief.geometry().size()), 0);
+    for (auto _ : state) {
+        std::fill(seen.begin(), seen.end(), 0);
+        preview_laser_view(belief, poses, LaserPreviewParams{}, seen);
+        benchmark::DoNotOptimize(seen.data());
+    }
+    state.counters["cells"] = static_cast<double>(std::count(seen.begin(), seen.end(), 1));
+}
+BENCHMARK(BM_LaserPreviewSixPoses)->Unit(benchmark::kMillisecond);
 
 }  // namespace

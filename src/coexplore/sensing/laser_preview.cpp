@@ -13,6 +13,7 @@ void preview_laser_view(const BeliefMap& belief, const std::vector<Vec2>& poses,
     const GridGeometry& g = belief.geometry();
     require(params.range_m > 0 && params.rays >= 1 && params.max_unknown_m >= 0, "preview_laser_view: bad parameters");
     require(seen.size() == static_cast<std::size_t>(g.size()), "preview_laser_view: one flag per cell expected");
+    const double range2 = (params.range_m + 1e-9) * (params.range_m + 1e-9);
     for (const Vec2 p : poses)
         for (int k = 0; k < params.rays; ++k) {
             const double angle = 2.0 * std::numbers::pi * k / params.rays;
@@ -22,7 +23,8 @@ void preview_laser_view(const BeliefMap& belief, const std::vector<Vec2>& poses,
                 if (!g.contains(c)) return false;
                 // The range to the cell centre, as LaserScanner measures it.
                 const Vec2 centre = g.center(c);
-                if (std::hypot(centre.x - p.x, centre.y - p.y) > params.range_m + 1e-9) return false;
+                const double dx = centre.x - p.x, dy = centre.y - p.y;
+                if (dx * dx + dy * dy > range2) return false;
                 const int i = g.index(c);
                 const CellState s = belief.state(i);
                 if (s == CellState::Occupied || s == CellState::Outside) return false;
