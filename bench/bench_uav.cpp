@@ -8,6 +8,7 @@
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/laser_preview.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/sim/far_from_ugv.hpp"
 #include "coexplore/uav/uav_planner.hpp"
 
 namespace {
@@ -88,5 +89,23 @@ void BM_LaserPreviewSixPoses(benchmark::State& state) {
     state.counters["cells"] = static_cast<double>(std::count(seen.begin(), seen.end(), 1));
 }
 BENCHMARK(BM_LaserPreviewSixPoses)->Unit(benchmark::kMillisecond);
+
+// The team's far-from-UGV weights before each UAV plan: the UGV's driving distances over free
+// and unknown cells, up to 8 m, on the same map (UGV at the bottom, 9 m from the left).
+void BM_FarFromUgvWeights(benchmark::State& state) {
+    const World world = generate_world("fence", 1);
+    const BeliefMap belief = fence_belief(world, false);
+    const GridGeometry& g = belief.geometry();
+    FrontierMap frontiers;
+    frontiers.recompute(belief);
+    std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
+    for (int i = 0; i < g.size(); ++i) drivable[i] = belief.state(i) == CellState::Free || belief.state(i) == CellState::Unknown;
+    std::vector<float> weights;
+    for (auto _ : state) {
+        far_from_ugv_weights(g, g.index(g.cell_at({9.0, 1.5})), drivable, frontiers, FarFromUgvParams{}, weights);
+        benchmark::DoNotOptimize(weights.data());
+    }
+}
+BENCHMARK(BM_FarFromUgvWeights)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -52,6 +52,9 @@ team:
                            # trajectory over the next 3 m (0: off); the UAV would see them only a
                            # little earlier (README)
   laser_preview_unknown_m: 3.0  # ... the preview's rays stop after this much unknown space
+  far_from_ugv_gain: 1.0   # the UAV's gains weigh 1 + this x min(d / far_from_ugv_distance_m, 1), d the
+                           # UGV's driving distance to the cell; obstacle tops weigh 1 (0: off; README)
+  far_from_ugv_distance_m: 8.0  # ... the distance at which the weight saturates
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5
   camera_footprint_m: 2.0

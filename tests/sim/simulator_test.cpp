@@ -47,18 +47,21 @@ TEST(Simulator, SameSeedSameSummaryApartFromTimings) {
     }
 }
 
-TEST(Simulator, LaserPreviewChangesTheTeamOnly) {
-    // team.laser_preview_m is read by the team's UAV, and by nothing else.
-    auto summary = [](TeamMode mode, double preview_m) {
+TEST(Simulator, LaserPreviewAndFarFromUgvWeightsChangeTheTeamOnly) {
+    // team.laser_preview_m and team.far_from_ugv_gain are read by the team's UAV, and by nothing else.
+    auto summary = [](TeamMode mode, double preview_m, double far_gain) {
         RunOptions o;
         o.mode = mode;
         o.config = SimConfig{}.for_world("outdoor");
         o.config.sim.time_limit_s = 20;
         o.config.team.laser_preview_m = preview_m;
+        o.config.team.far_from_ugv_gain = far_gain;
         return untimed(run_summary_json(run_exploration(generate_world("outdoor", 1), o), mode, PlannerKind::Paper, 1)).dump();
     };
-    EXPECT_NE(summary(TeamMode::Collab, 3.0), summary(TeamMode::Collab, 0.0));
-    EXPECT_EQ(summary(TeamMode::UavOnly, 3.0), summary(TeamMode::UavOnly, 0.0));
+    const std::string team = summary(TeamMode::Collab, 3.0, 1.0);
+    EXPECT_NE(team, summary(TeamMode::Collab, 0.0, 1.0));
+    EXPECT_NE(team, summary(TeamMode::Collab, 3.0, 0.0));
+    EXPECT_EQ(summary(TeamMode::UavOnly, 3.0, 1.0), summary(TeamMode::UavOnly, 0.0, 0.0));
 }
 
 TEST(Simulator, ModesUseOnlyTheirVehicles) {
@@ -113,6 +116,8 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.team.region_rate_targets, d.team.region_rate_targets);
     EXPECT_EQ(c.team.laser_preview_m, d.team.laser_preview_m);
     EXPECT_EQ(c.team.laser_preview_unknown_m, d.team.laser_preview_unknown_m);
+    EXPECT_EQ(c.team.far_from_ugv_gain, d.team.far_from_ugv_gain);
+    EXPECT_EQ(c.team.far_from_ugv_distance_m, d.team.far_from_ugv_distance_m);
     EXPECT_EQ(c.ugv.multigrid, d.ugv.multigrid);
     EXPECT_EQ(c.uav.weight_frontier_a, d.uav.weight_frontier_a);
     EXPECT_EQ(c.uav.weight_frontier_b, d.uav.weight_frontier_b);
@@ -143,6 +148,7 @@ TEST(SimConfig, BadValuesNameTheKeyAndLine) {
     expect_error("uav:\n  height_aware_prediction: true\n  unseen_obstacle_height_m: -0.5\n", "c.yaml:3: key 'uav.unseen_obstacle_height_m'");
     expect_error("team:\n  laser_preview_m: -3\n", "c.yaml:2: key 'team.laser_preview_m': must be >= 0");
     expect_error("team:\n  laser_preview_unknown_m: many\n", "c.yaml:2: key 'team.laser_preview_unknown_m': expected a number");
+    expect_error("team:\n  far_from_ugv_distance_m: 0\n", "c.yaml:2: key 'team.far_from_ugv_distance_m': must be > 0");
     SimConfig bad;
     bad.uav.max_accel_mps2 = 0;
     EXPECT_THROW(validate(bad, "test"), InputError);

@@ -63,6 +63,10 @@ struct SimConfig {
         /// laser_preview_m / ugv.max_speed_mps seconds. 0: off.
         double laser_preview_m = 3.0;
         double laser_preview_unknown_m = 3.0;  ///< the preview's rays stop after this much unknown space
+        /// > 0: the UAV's gains weigh 1 + far_from_ugv_gain x min(d / far_from_ugv_distance_m, 1),
+        /// d the UGV's driving distance to the cell (far_from_ugv_weights); obstacle tops weigh 1.
+        double far_from_ugv_gain = 1.0;
+        double far_from_ugv_distance_m = 8.0;
     } team;
     struct Outdoor {
         double ugv_max_speed_mps = 0.5;

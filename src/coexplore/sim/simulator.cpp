@@ -11,6 +11,7 @@
 #include "coexplore/sensing/laser_preview.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
+#include "coexplore/sim/far_from_ugv.hpp"
 #include "coexplore/sim/nearest_frontier.hpp"
 #include "coexplore/traj/bernstein_trajectory.hpp"
 #include "coexplore/traj/minimum_jerk.hpp"
@@ -415,7 +416,19 @@ private:
                                        LaserPreviewParams{c_.ugv.laser_range_m, kPreviewRays, c_.team.laser_preview_unknown_m}, uav_left_to_ugv_);
                 left_to_ugv = &uav_left_to_ugv_;
             }
-            const UavPlan plan = uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_, left_to_ugv);
+            const std::vector<float>* gain_weights = nullptr;
+            if (result_.ugv.active && c_.team.far_from_ugv_gain > 0 && g.contains(g.cell_at(ugv_.p))) {
+                uav_drivable_.assign(static_cast<std::size_t>(g.size()), 0);
+                for (int i = 0; i < g.size(); ++i) {
+                    const CellState st = belief_.state(i);
+                    uav_drivable_[i] = st == CellState::Unknown || (st == CellState::Free && ugv_planner_.traversable(i));
+                }
+                far_from_ugv_weights(g, g.index(g.cell_at(ugv_.p)), uav_drivable_, frontiers_,
+                                     FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m}, far_weights_);
+                gain_weights = &far_weights_;
+            }
+            const UavPlan plan =
+                uav_planner_.plan(belief_, frontiers_, UavState{uav_.p, uav_.v}, claim, &hopeless_, left_to_ugv, gain_weights);
             for (const TimedWaypoint& w : plan.path) waypoints.push_back(w.p);
             global = plan.selector == "global";
             if (!global && plan.best >= 0) {
@@ -551,6 +564,8 @@ private:
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<std::uint8_t> ugv_claimed_;  ///< ugv_ignored_ plus the UAV's claim, per plan
+    std::vector<std::uint8_t> uav_drivable_;  ///< where the UGV may drive, unknown cells included, per UAV plan
+    std::vector<float> far_weights_;          ///< far_from_ugv_weights, per UAV plan
     std::vector<std::uint8_t> uav_left_to_ugv_;  ///< frontier-A cells the UGV can drive to and its laser preview, per UAV plan
     double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
     double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;

@@ -97,7 +97,8 @@ std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec
 }
 
 UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target,
-                         const std::vector<std::uint8_t>* hopeless, const std::vector<std::uint8_t>* left_to_ugv) {
+                         const std::vector<std::uint8_t>* hopeless, const std::vector<std::uint8_t>* left_to_ugv,
+                         const std::vector<float>* gain_weights) {
     const auto t0 = std::chrono::steady_clock::now();
     const GridGeometry& g = belief.geometry();
     if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
@@ -179,6 +180,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     if (left_to_ugv)
         for (int i = 0; i < g.size(); ++i)
             if ((*left_to_ugv)[i]) gain_[i] = 0.0;
+    if (gain_weights)
+        for (int i = 0; i < g.size(); ++i) gain_[i] *= (*gain_weights)[i];
     const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {
         expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), surface_m_);

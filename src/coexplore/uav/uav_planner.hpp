@@ -85,8 +85,11 @@ public:
     /// gain, and neither does a frontier cell (A or B) whose unknown neighbours are all hopeless.
     /// left_to_ugv: optional per-cell flags of cells the team leaves to the UGV (frontier cells
     /// it can drive to, cells its laser is expected to see soon): they count nothing for the UAV.
+    /// gain_weights: optional per-cell factors on the Eq. UAV_info_gain weights (the team's
+    /// far_from_ugv_weights).
     UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target = nullptr,
-                 const std::vector<std::uint8_t>* hopeless = nullptr, const std::vector<std::uint8_t>* left_to_ugv = nullptr);
+                 const std::vector<std::uint8_t>* hopeless = nullptr, const std::vector<std::uint8_t>* left_to_ugv = nullptr,
+                 const std::vector<float>* gain_weights = nullptr);
     /// Whether the UAV may fly over cell i.
     bool flyable(const BeliefMap& belief, int i) const;
     /// Weight of one cell in Eq. UAV_info_gain.

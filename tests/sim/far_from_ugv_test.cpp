@@ -1,0 +1,41 @@
+#include "coexplore/sim/far_from_ugv.hpp"
+
+#include <gtest/gtest.h>
+
+namespace coex {
+
+TEST(FarFromUgv, WeightsGrowWithTheDrivingDistanceAndSpareObstacleTops) {
+    // 10 m x 4 m, UGV at (0.5, 0.5); a wall at x = 2.0..2.1 m from y = 0 to 3 m, so that a cell
+    // just behind it is 0.7 m away in a straight line but about 5.6 m by road (round its end).
+    const GridGeometry g{100, 40, 0.1, 0, 0};
+    std::vector<std::uint8_t> drivable(g.size(), 1);
+    BeliefMap belief(g);
+    for (int i = 0; i < g.size(); ++i) belief.set(i, CellState::Free);
+    for (int y = 0; y < 30; ++y) {
+        drivable[g.index(20, y)] = 0;
+        belief.set(g.index(20, y), CellState::Occupied);
+    }
+    // An unknown cell next to the wall's top makes that wall cell an obstacle top (frontier B).
+    belief.set(g.index(21, 29), CellState::Unknown);
+    FrontierMap frontiers;
+    frontiers.recompute(belief);
+    ASSERT_EQ(frontiers.type(g.index(20, 29)), FrontierType::B);
+    std::vector<float> w;
+    const FarFromUgvParams p{2.0, 8.0};
+    far_from_ugv_weights(g, g.index(5, 5), drivable, frontiers, p, w);
+    ASSERT_EQ(w.size(), static_cast<std::size_t>(g.size()));
+    EXPECT_FLOAT_EQ(w[g.index(5, 5)], 1.0f);                      // under the UGV
+    EXPECT_NEAR(w[g.index(15, 5)], 1.0 + 2.0 * 1.0 / 8.0, 1e-6);  // 1 m straight ahead
+    // Behind the wall: weighed by the road round it, not by the straight line.
+    const float behind = w[g.index(25, 5)];
+    EXPECT_GT(behind, 1.0f + 2.0f * 5.0f / 8.0f);
+    EXPECT_LT(behind, 1.0f + 2.0f * 6.5f / 8.0f);
+    EXPECT_FLOAT_EQ(w[g.index(95, 35)], 3.0f);   // beyond 8 m: saturated
+    EXPECT_FLOAT_EQ(w[g.index(20, 29)], 1.0f);   // the obstacle top
+    EXPECT_FLOAT_EQ(w[g.index(20, 10)], 3.0f);   // a wall cell the UGV cannot reach
+    // Gain 0: every weight is 1.
+    far_from_ugv_weights(g, g.index(5, 5), drivable, frontiers, FarFromUgvParams{0.0, 8.0}, w);
+    for (float x : w) ASSERT_FLOAT_EQ(x, 1.0f);
+}
+
+}  // namespace coex
