@@ -119,31 +119,6 @@ TEST(UavPlanner, CellsLeftToTheUgvAndFrontiersNextToHopelessCellsGiveNoGain) {
     EXPECT_FALSE(planner.plan(m, f, uav, nullptr, nullptr, &left_to_ugv).ok);
 }
 
-TEST(UavPlanner, GainWeightsScaleTheGainOfEveryCell) {
-    // Weights of 2 everywhere double every primitive's gain: the same primitive wins, with twice
-    // the gain; a weight of 0 on the unknown block leaves nothing.
-    BeliefMap m(GridGeometry{100, 100, 0.1, 0, 0});
-    const GridGeometry& g = m.geometry();
-    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
-    for (int y = 50; y < 60; ++y)
-        for (int x = 50; x < 60; ++x) m.set(g.index(x, y), CellState::Unknown);
-    FrontierMap f;
-    f.recompute(m);
-    UavPlannerParams p;
-    p.airspace_free = true;
-    UavPlanner planner(p);
-    const UavState uav{{4.1, 5.1}, {0, 0}};
-    const UavPlan plain = planner.plan(m, f, uav);
-    ASSERT_TRUE(plain.ok);
-    ASSERT_EQ(plain.selector, "primitive");
-    std::vector<float> twice(g.size(), 2.0f), none(g.size(), 0.0f);
-    const UavPlan doubled = planner.plan(m, f, uav, nullptr, nullptr, nullptr, &twice);
-    ASSERT_TRUE(doubled.ok);
-    EXPECT_EQ(doubled.best, plain.best);
-    EXPECT_NEAR(doubled.info_gain, 2.0 * plain.info_gain, 1e-9);
-    EXPECT_FALSE(planner.plan(m, f, uav, nullptr, nullptr, nullptr, &none).ok);
-}
-
 TEST(UavPlanner, NoDoubleCountingAlongAPath) {
     // Everything unknown: a primitive's gain is w_U x (distinct cells seen along its path),
     // which is less than the sum over its camera poses when footprints overlap.
@@ -186,6 +161,28 @@ BeliefMap free_map_with_unknown(std::initializer_list<std::array<int, 4>> square
     return m;
 }
 }  // namespace
+
+TEST(UavPlanner, GainWeightsScaleTheGainOfEveryCell) {
+    // Weights of 2 everywhere double every primitive's gain: the same primitive wins, with twice
+    // the gain; a weight of 0 on the unknown block leaves nothing.
+    const BeliefMap m = free_map_with_unknown({{50, 50, 60, 60}});
+    const GridGeometry& g = m.geometry();
+    FrontierMap f;
+    f.recompute(m);
+    UavPlannerParams p;
+    p.airspace_free = true;
+    UavPlanner planner(p);
+    const UavState uav{{4.1, 5.1}, {0, 0}};
+    const UavPlan plain = planner.plan(m, f, uav);
+    ASSERT_TRUE(plain.ok);
+    ASSERT_EQ(plain.selector, "primitive");
+    std::vector<float> twice(g.size(), 2.0f), none(g.size(), 0.0f);
+    const UavPlan doubled = planner.plan(m, f, uav, nullptr, nullptr, nullptr, &twice);
+    ASSERT_TRUE(doubled.ok);
+    EXPECT_EQ(doubled.best, plain.best);
+    EXPECT_NEAR(doubled.info_gain, 2.0 * plain.info_gain, 1e-9);
+    EXPECT_FALSE(planner.plan(m, f, uav, nullptr, nullptr, nullptr, &none).ok);
+}
 
 TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
     // Known free everywhere near the UAV; a single unknown pocket far away: no primitive sees it.
