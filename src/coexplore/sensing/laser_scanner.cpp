@@ -23,15 +23,8 @@ Observation LaserScanner::scan(const World& world, Vec2 p) {
     }
     Observation out;
     const int rays = static_cast<int>(std::lround(360.0 / params_.angular_resolution_deg));
-    for (int k = 0; k < rays; ++k) {
-        const double angle = 2.0 * std::numbers::pi * k / rays;
-        const Vec2 end{p.x + params_.range_m * std::cos(angle), p.y + params_.range_m * std::sin(angle)};
-        traverse_segment(g, p, end, [&](Cell c, double) {
-            if (!g.contains(c)) return false;
-            // The range is measured to the cell centre so coverage is the disk of the range.
-            const Vec2 centre = g.center(c);
-            if (std::hypot(centre.x - p.x, centre.y - p.y) > params_.range_m + 1e-9) return false;
-            const int i = g.index(c);
+    for (int k = 0; k < rays; ++k)
+        walk_laser_ray(g, p, 2.0 * std::numbers::pi * k / rays, params_.range_m, [&](int i) {
             if (!world.explorable(i)) return false;
             const bool obstacle = world.is_obstacle(i);
             if (stamp_[i] != generation_) {
@@ -40,7 +33,6 @@ Observation LaserScanner::scan(const World& world, Vec2 p) {
             }
             return !obstacle;
         });
-    }
     return out;
 }
 

@@ -1,8 +1,5 @@
 #include "coexplore/sim/far_from_ugv.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/util/error.hpp"
 
