@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -20,7 +21,7 @@ SimConfig load_config_option(const std::string& path) {
 void register_run(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string mode = "collab", planner = "paper", config, out;
+        std::string mode = "collab", planner = "paper", config, out, record_ugv_calls;
         double time_limit = 0;
     };
     auto o = std::make_shared<Opts>();
@@ -31,6 +32,8 @@ void register_run(CLI::App& app) {
     cmd->add_option("--config", o->config, "YAML parameters (default: the paper's, see configs/paper.yaml)");
     cmd->add_option("--time-limit", o->time_limit, "simulated seconds at most (overrides sim.time_limit_s)");
     cmd->add_option("--out", o->out, "output folder")->required();
+    cmd->add_option("--record-ugv-calls", o->record_ugv_calls,
+                    "write every UGV planning call (belief, state, left-out cells) to this file, for bench_ugv_calls");
     cmd->callback([o] {
         const TeamMode mode = parse_team_mode(o->mode);
         const PlannerKind planner = parse_planner_kind(o->planner);
@@ -53,7 +56,15 @@ void register_run(CLI::App& app) {
                              100 * progress, t);
             };
         }
+        std::optional<UgvCallWriter> recorder;
+        if (!o->record_ugv_calls.empty()) {
+            const SimConfig::Ugv& u = options.config.ugv;
+            recorder.emplace(world.geometry(), UgvCallParams{u.planning_radius_m(), u.max_speed_mps, u.max_accel_mps2, u.allocation_fraction,
+                                                             u.max_piece_duration_s});
+            options.record_ugv_calls = &*recorder;
+        }
         const RunResult r = run_exploration(world, options);
+        if (recorder) recorder->save(o->record_ugv_calls);
         if (options.on_progress) std::fprintf(stderr, "\n");
         write_run_outputs(o->out, world, r, mode, planner, o->scene.env.empty() ? 0 : o->scene.seed);
         std::cout << run_summary_json(r, mode, planner, o->scene.seed).dump() << "\n";

@@ -301,6 +301,8 @@ private:
                 }
                 ignored = &ugv_claimed_;
             }
+            if (o_.record_ugv_calls)
+                o_.record_ugv_calls->add(now, ugv_.p, ugv_.v, ugv_.a, belief_, ugv_ignored_, ignored != &ugv_ignored_ ? ignored : nullptr);
             auto solve = [&](const std::vector<std::uint8_t>* leave_out) {
                 plan = ugv_planner_.plan(belief_, frontiers_, ugv_.p, leave_out);
                 field_iterations_ += plan.stats.field.iterations;

@@ -12,6 +12,7 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/world.hpp"
 #include "coexplore/sim/sim_config.hpp"
+#include "coexplore/ugv/ugv_call_log.hpp"
 
 namespace coex {
 
@@ -29,6 +30,9 @@ struct RunOptions {
     SimConfig config;  ///< already adapted to the world (SimConfig::for_world)
     /// Called at every sensor frame with the simulated time and the progress (for a progress bar).
     std::function<void(double, double)> on_progress;
+    /// When set, every UGV planning call of the paper's planner is recorded here (its belief,
+    /// state and left-out cells), for the benchmark of real calls (ugv/ugv_call_log.hpp).
+    UgvCallWriter* record_ugv_calls = nullptr;
 };
 
 struct ProgressSample {
