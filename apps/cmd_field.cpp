@@ -1,5 +1,5 @@
 // coexplore field (--env NAME [--seed N] | --map FILE | --belief FILE) --ugv X,Y
-//                 [--order rowwise|spreading] [--solver multigrid|sor] --json FILE [--png FILE]
+//                 [--order rowwise|spreading] [--solver auto|direct|multigrid|sor] --json FILE [--png FILE]
 // coexplore field-bench --env NAME [--seed N] [--json FILE]
 #include <algorithm>
 #include <cmath>
@@ -34,17 +34,17 @@ nlohmann::json points_json(const std::vector<Vec2>& pts) {
 
 void draw_field(const UgvPlanner& planner, const BeliefMap& belief, const FrontierMap& frontiers, const UgvPlan& plan,
                 const std::string& path) {
-    const HarmonicField& f = planner.field();
-    const GridGeometry& g = f.geometry();
+    const GridGeometry g = belief.geometry();
     Canvas canvas(g, default_pixels_per_cell(g));
     // Darkness = potential on a log scale (the field spans many orders of magnitude).
+    auto solved = [&](int i) { return planner.field_kind(i) == FieldCellKind::Solved; };
+    auto lnpsi = [&](int i) { return planner.field_log_psi(i); };
     double lo = 0.0, hi = -1e300;
     bool any = false;
     for (int i = 0; i < g.size(); ++i)
-        if (f.kind(i) == FieldCellKind::Solved && f.psi(i) > 0) {
-            const double v = std::log10(f.psi(i));
-            lo = any ? std::min(lo, v) : v;
-            hi = std::max(hi, v);
+        if (solved(i) && std::isfinite(lnpsi(i))) {
+            lo = any ? std::min(lo, lnpsi(i)) : lnpsi(i);
+            hi = std::max(hi, lnpsi(i));
             any = true;
         }
     for (int i = 0; i < g.size(); ++i) {
@@ -52,20 +52,23 @@ void draw_field(const UgvPlanner& planner, const BeliefMap& belief, const Fronti
         if (s == CellState::Unknown || s == CellState::Outside) canvas.cell(i, {0.85, 0.85, 0.88});
         else if (s == CellState::Occupied) canvas.cell(i, {0.1, 0.1, 0.15});
         else if (!planner.traversable(i)) canvas.cell(i, {0.55, 0.55, 0.6});
-        else if (f.kind(i) == FieldCellKind::Solved) {
-            const double t = (any && f.psi(i) > 0 && hi > lo) ? (std::log10(f.psi(i)) - lo) / (hi - lo) : 0.0;
+        else if (solved(i)) {
+            const double t = (any && std::isfinite(lnpsi(i)) && hi > lo) ? (lnpsi(i) - lo) / (hi - lo) : 0.0;
             const double v = 1.0 - 0.8 * t;
             canvas.cell(i, {v, v, v});
         }
     }
     paint_frontiers(canvas, frontiers);
-    // Gradient of phi (descent direction) every 6 cells.
+    // Gradient of phi (descent direction) every 6 cells, from ln psi (a 0 neighbour counts as
+    // 690 below the cell, about ln 1e-300).
+    auto clamped = [&](int j, double at) { return std::max(lnpsi(j), at - 690.0); };
     for (int y = 3; y < g.height - 1; y += 6)
         for (int x = 3; x < g.width - 1; x += 6) {
             const int i = g.index(x, y);
-            if (f.kind(i) != FieldCellKind::Solved || f.psi(i) <= 0) continue;
-            const double gx = std::log(std::max(f.psi(i + 1), 1e-300)) - std::log(std::max(f.psi(i - 1), 1e-300));
-            const double gy = std::log(std::max(f.psi(i + g.width), 1e-300)) - std::log(std::max(f.psi(i - g.width), 1e-300));
+            if (!solved(i) || !std::isfinite(lnpsi(i))) continue;
+            const double v = lnpsi(i);
+            const double gx = clamped(i + 1, v) - clamped(i - 1, v);
+            const double gy = clamped(i + g.width, v) - clamped(i - g.width, v);
             const double n = std::hypot(gx, gy);
             if (!(n > 0) || !std::isfinite(n)) continue;
             const Vec2 c = g.center(i);
@@ -85,6 +88,7 @@ nlohmann::json ugv_plan_json(const UgvPlan& plan) {
     nlohmann::json boxes = nlohmann::json::array();
     for (const Box& b : plan.corridor) boxes.push_back({b.xmin, b.ymin, b.xmax, b.ymax});
     nlohmann::json j{{"iterations", plan.stats.field.iterations},
+                     {"factor_nonzeros", plan.stats.direct.factor_nonzeros},
                      {"multigrid_iterations", plan.stats.field.multigrid_iterations},
                      {"cell_updates", plan.stats.field.cell_updates},
                      {"converged", plan.stats.field.converged},
@@ -103,7 +107,7 @@ nlohmann::json ugv_plan_json(const UgvPlan& plan) {
 void register_field(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string ugv, order = "spreading", solver = "multigrid", json, png;
+        std::string ugv, order = "spreading", solver = "auto", json, png;
         double radius_m = SimConfig{}.ugv.planning_radius_m();  // the simulator's default
     };
     auto o = std::make_shared<Opts>();
@@ -113,7 +117,7 @@ void register_field(CLI::App& app) {
     cmd->add_option("--radius", o->radius_m, "obstacle inflation [m]: the UGV's radius plus its safety margin, as the simulator plans")
         ->capture_default_str();
     cmd->add_option("--order", o->order, "SOR update order: rowwise or spreading")->capture_default_str();
-    cmd->add_option("--solver", o->solver, "multigrid (a multigrid correction, then SOR) or sor (SOR alone)")->capture_default_str();
+    cmd->add_option("--solver", o->solver, "auto (multigrid where it resolves the field, else direct), direct (sparse LDL'), multigrid (a multigrid correction, then SOR) or sor (SOR alone)")->capture_default_str();
     cmd->add_option("--json", o->json, "output JSON")->required();
     cmd->add_option("--png", o->png, "picture of the field, path and corridor");
     cmd->callback([o] {
@@ -124,8 +128,11 @@ void register_field(CLI::App& app) {
         if (!(o->radius_m >= 0.0)) throw InputError("--radius", 0, "expected a non-negative radius in metres");
         params.radius_m = o->radius_m;
         params.order = parse_order(o->order);
-        if (o->solver != "multigrid" && o->solver != "sor") throw InputError("--solver", 0, "expected multigrid or sor, got '" + o->solver + "'");
-        params.multigrid = o->solver == "multigrid";
+        try {
+            params.solver = parse_field_solver(o->solver);
+        } catch (const InputError& e) {
+            throw InputError("--solver", 0, e.what());
+        }
         if (scene.world) scene.belief.integrate(LaserScanner().scan(*scene.world, ugv), Observer::Ugv);
         if (scene.belief.state(scene.geometry().index(scene.geometry().cell_at(ugv))) != CellState::Free)
             throw InputError("--ugv", 0, "the UGV must stand on a free cell of the belief map");

@@ -118,7 +118,7 @@ TEST(SimConfig, ShippedFileHoldsTheDefaults) {
     EXPECT_EQ(c.team.laser_preview_unknown_m, d.team.laser_preview_unknown_m);
     EXPECT_EQ(c.team.far_from_ugv_gain, d.team.far_from_ugv_gain);
     EXPECT_EQ(c.team.far_from_ugv_distance_m, d.team.far_from_ugv_distance_m);
-    EXPECT_EQ(c.ugv.multigrid, d.ugv.multigrid);
+    EXPECT_EQ(c.ugv.field_solver, d.ugv.field_solver);
     EXPECT_EQ(c.uav.weight_frontier_a, d.uav.weight_frontier_a);
     EXPECT_EQ(c.uav.weight_frontier_b, d.uav.weight_frontier_b);
     EXPECT_EQ(c.uav.weight_unknown, d.uav.weight_unknown);

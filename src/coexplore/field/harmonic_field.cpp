@@ -128,8 +128,7 @@ void HarmonicField::mark_all_changed() {
         if (kind_[i] == FieldCellKind::Solved) seeds_.push_back(i);
 }
 
-FieldSolveStats HarmonicField::solve_multigrid(UpdateOrder order) {
-    if (seeds_.empty()) return solve(order);
+bool HarmonicField::multigrid_resolves() const {
     // Multigrid resolves values down to about its residual tolerance times the largest one.
     // Where much of the domain lies far below (long corridors, the maze), SOR under the relative
     // rule has to do that part alone anyway: then skip multigrid. A value of exactly 0 says
@@ -142,7 +141,19 @@ FieldSolveStats HarmonicField::solve_multigrid(UpdateOrder order) {
             ++domain;
             if (psi_[i] > 0.0 && psi_[i] < kMultigridReach * warm_scale) ++unresolved;
         }
-    if (unresolved > params_.multigrid_skip_fraction * domain) return solve(order);
+    return unresolved <= params_.multigrid_skip_fraction * domain;
+}
+
+void HarmonicField::assign_solution(const std::vector<double>& psi) {
+    require(psi.size() == psi_.size(), "HarmonicField::assign_solution: size differs from the grid");
+    for (std::size_t i = 0; i < psi_.size(); ++i)
+        if (kind_[i] == FieldCellKind::Solved) psi_[i] = psi[i] < params_.zero_floor ? 0.0 : psi[i];
+    seeds_.clear();
+}
+
+FieldSolveStats HarmonicField::solve_multigrid(UpdateOrder order) {
+    if (seeds_.empty()) return solve(order);
+    if (!multigrid_resolves()) return solve(order);
     solved_mask_.resize(kind_.size());
     for (std::size_t i = 0; i < kind_.size(); ++i) solved_mask_[i] = kind_[i] == FieldCellKind::Solved ? 1 : 0;
     warm_ = psi_;

@@ -72,6 +72,16 @@ public:
     /// is positive but below kMultigridReach of the largest value, multigrid cannot help and SOR
     /// runs alone.
     FieldSolveStats solve_multigrid(UpdateOrder order);
+    /// Whether multigrid can resolve the field from the current warm start: at most
+    /// params().multigrid_skip_fraction of the domain positive but below kMultigridReach of the
+    /// largest value (solve_multigrid runs SOR alone otherwise).
+    bool multigrid_resolves() const;
+    /// Takes psi (solved elsewhere, e.g. by DirectField) as the field of the domain cells, the
+    /// warm start of the next solve; values below zero_floor become 0.
+    void assign_solution(const std::vector<double>& psi);
+    /// Whether domain cell i is connected through the domain to a positive boundary value (as
+    /// of the last set_boundary): where it is, the exact field is positive.
+    bool connected_to_positive(int i) const { return !reached_.empty() && reached_[i] != 0; }
     static constexpr double kMultigridFloor = 1e-13;
     static constexpr double kMultigridReach = 1e-12;
     /// Marks every domain cell as changed, so that the next solve revisits them all (to refine

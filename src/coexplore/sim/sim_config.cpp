@@ -4,7 +4,9 @@
 
 #include "coexplore/util/yaml_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <map>
 
 #include "coexplore/sensing/depth_camera.hpp"
@@ -20,6 +22,8 @@ struct Field {
     bool strict;         // min is exclusive
     double max;          // inclusive upper bound
     bool* flag = nullptr;  // a true / false key instead of a number
+    std::string* text = nullptr;  // a word key instead of a number, one of choices
+    std::vector<std::string> choices = {};
 };
 
 std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
@@ -41,7 +45,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"uav_claim_radius_m", {&c.ugv.uav_claim_radius_m, 0, false, 1000}},
           {"allocation_fraction", {&c.ugv.allocation_fraction, 0, true, 1}},
           {"max_piece_duration_s", {&c.ugv.max_piece_duration_s, 0, false, 1e6}},
-          {"multigrid", {nullptr, 0, false, 0, &c.ugv.multigrid}}}},
+          {"field_solver", {nullptr, 0, false, 0, nullptr, &c.ugv.field_solver, {"auto", "direct", "multigrid", "sor"}}}}},
         {"uav",
          {{"altitude_m", {&c.uav.altitude_m, 0, true, 1000}},
           {"max_speed_mps", {&c.uav.max_speed_mps, 0, true, 100}},
@@ -80,6 +84,12 @@ std::string bound_text(const Field& f) {
     return s;
 }
 
+std::string choices_text(const Field& f) {
+    std::string s;
+    for (const std::string& c : f.choices) s += (s.empty() ? "" : ", ") + c;
+    return s;
+}
+
 bool in_range(const Field& f, double v) { return std::isfinite(v) && (f.strict ? v > f.min : v >= f.min) && v <= f.max; }
 
 }  // namespace
@@ -88,7 +98,10 @@ void validate(const SimConfig& config, const std::string& source) {
     SimConfig copy = config;
     for (const auto& [section, keys] : fields(copy))
         for (const auto& [key, f] : keys)
-            if (!f.flag && !in_range(f, *f.value)) throw InputError(source, 0, "key '" + section + "." + key + "': " + bound_text(f));
+            if (f.text) {
+                if (std::find(f.choices.begin(), f.choices.end(), *f.text) == f.choices.end())
+                    throw InputError(source, 0, "key '" + section + "." + key + "': '" + *f.text + "' is not one of " + choices_text(f));
+            } else if (!f.flag && !in_range(f, *f.value)) throw InputError(source, 0, "key '" + section + "." + key + "': " + bound_text(f));
 }
 
 SimConfig load_sim_config(const std::string& path) {
@@ -113,6 +126,19 @@ SimConfig load_sim_config(const std::string& path) {
                 } catch (const YAML::Exception&) {
                     throw InputError(path, line, "key '" + name + "." + key + "': expected true or false");
                 }
+                continue;
+            }
+            if (f->second.text) {
+                std::string word;
+                try {
+                    word = entry.second.as<std::string>();
+                } catch (const YAML::Exception&) {
+                    throw InputError(path, line, "key '" + name + "." + key + "': expected one of " + choices_text(f->second));
+                }
+                const auto& ch = f->second.choices;
+                if (std::find(ch.begin(), ch.end(), word) == ch.end())
+                    throw InputError(path, line, "key '" + name + "." + key + "': '" + word + "' is not one of " + choices_text(f->second));
+                *f->second.text = word;
                 continue;
             }
             double v = 0;

@@ -24,7 +24,9 @@ struct SimConfig {
         double uav_claim_radius_m = 2.0;  ///< frontier-A cells this close to the UAV's target are left to the UAV
         double allocation_fraction = 0.9;  ///< trajectory time allocation: trapezoid at this fraction of the limits
         double max_piece_duration_s = 1.0;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
-        bool multigrid = true;             ///< field solves start with the multigrid correction (HarmonicField::solve_multigrid)
+        /// How the field is solved (UgvPlannerParams::solver): auto (multigrid where it resolves the field, the direct solve elsewhere), direct (sparse LDL' in double or long
+        /// double, DirectField), multigrid (multigrid-corrected SOR) or sor (SOR alone).
+        std::string field_solver = "auto";
         /// The obstacle inflation the UGV plans with: its radius plus the safety margin.
         double planning_radius_m() const { return radius_m + safety_margin_m; }
     } ugv;

@@ -191,7 +191,7 @@ private:
     UgvPlannerParams ugv_params() const {
         UgvPlannerParams p;
         p.radius_m = c_.ugv.planning_radius_m();
-        p.multigrid = c_.ugv.multigrid;
+        p.solver = parse_field_solver(c_.ugv.field_solver);
         return p;
     }
     UavPlannerParams uav_params() const {

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
+#include <limits>
 
 #include "coexplore/map/inflation.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
@@ -13,6 +15,22 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 }  // namespace
+
+const char* to_string(FieldSolver s) {
+    switch (s) {
+        case FieldSolver::Auto: return "auto";
+        case FieldSolver::Direct: return "direct";
+        case FieldSolver::Multigrid: return "multigrid";
+        case FieldSolver::Sor: return "sor";
+    }
+    return "unknown";
+}
+
+FieldSolver parse_field_solver(const std::string& s) {
+    for (FieldSolver f : {FieldSolver::Auto, FieldSolver::Direct, FieldSolver::Multigrid, FieldSolver::Sor})
+        if (s == to_string(f)) return f;
+    throw InputError("field solver '" + s + "': expected auto, direct, multigrid or sor");
+}
 
 UgvPlanner::UgvPlanner(UgvPlannerParams params) : params_(params) {
     require(params.radius_m >= 0.0, "UgvPlanner: radius must be non-negative");
@@ -31,7 +49,12 @@ bool UgvPlanner::traversable_at(int x, int y, int i) const {
 void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
     if (!(g_ == belief.geometry()) || known_.empty()) {
         g_ = belief.geometry();
-        field_ = HarmonicField(g_, params_.field);
+        FieldParams fp = params_.field;
+        // Auto: SOR that has not converged after kAutoMaxSweeps goes to the direct solve instead
+        // (a cold start along a 200 m corridor otherwise sweeps 20000 times first).
+        if (params_.solver == FieldSolver::Auto) fp.max_iterations = std::min(fp.max_iterations, kAutoMaxSweeps);
+        field_ = HarmonicField(g_, fp);
+        direct_ = DirectField(g_, params_.direct);
         known_.assign(static_cast<std::size_t>(g_.size()), CellState::Unknown);
         occ_near_.assign(static_cast<std::size_t>(g_.size()), 0);
         disk_ = disk_offsets(params_.radius_m, g_.resolution_m);
@@ -58,6 +81,11 @@ void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
 
 void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
     update_configuration_space(belief);
+    set_boundary_values(frontiers, ugv, ignored);
+    field_.set_boundary(kind_, fixed_);
+}
+
+void UgvPlanner::set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
     // Boundary conditions of the paper: occupied (and inflated) cells and the UGV 0, frontier-A
     // cells minus the length of their line (psi = +length), unknown cells outside the domain.
     // One pass over the grid by rows: traversable_at needs no index division.
@@ -85,19 +113,56 @@ void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, 
         kind_[g_.index(uc)] = FieldCellKind::Fixed;
         fixed_[g_.index(uc)] = 0.0;
     }
-    field_.set_boundary(kind_, fixed_);
+}
+
+double UgvPlanner::field_log_psi(int i) const {
+    if (used_ == FieldSolver::Direct) return direct_.log_psi(i);
+    const double v = field_.psi(i);
+    return v > 0.0 ? std::log(v) : -std::numeric_limits<double>::infinity();
+}
+
+FieldCellKind UgvPlanner::field_kind(int i) const { return used_ == FieldSolver::Direct ? direct_.kind(i) : field_.kind(i); }
+
+DirectFieldStats UgvPlanner::solve_direct() {
+    const DirectFieldStats ds = direct_.solve(kind_, fixed_);
+    used_ = FieldSolver::Direct;
+    return ds;
 }
 
 UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (params_.solver == FieldSolver::Direct) {
+        update_configuration_space(belief);
+        set_boundary_values(frontiers, ugv, ignored);
+        const double ms_setup = ms_since(t0);
+        const auto t1 = std::chrono::steady_clock::now();
+        const DirectFieldStats ds = solve_direct();
+        const double ms_field = ms_since(t1);
+        UgvPlan plan = extract_plan(frontiers, ugv);
+        plan.stats.direct = ds;
+        plan.stats.solver = used_;
+        plan.stats.ms_setup = ms_setup;
+        plan.stats.ms_field = ms_field;
+        plan.stats.ms_total = ms_since(t0);
+        return plan;
+    }
     prepare(belief, frontiers, ugv, ignored);
     const double ms_setup = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
-    const FieldSolveStats fs = params_.multigrid ? field_.solve_multigrid(params_.order) : field_.solve(params_.order);
+    // Auto: where multigrid cannot resolve the field (much of it tiny, SOR would need hundreds
+    // of sweeps under the relative rule), solve it directly and keep it as the next warm start.
+    const bool direct_first = params_.solver == FieldSolver::Auto && !field_.multigrid_resolves();
+    FieldSolveStats all;
+    DirectFieldStats ds;
+    if (direct_first) {
+        ds = solve_direct();
+    } else {
+        all = params_.solver == FieldSolver::Sor ? field_.solve(params_.order) : field_.solve_multigrid(params_.order);
+        used_ = params_.solver == FieldSolver::Sor ? FieldSolver::Sor : FieldSolver::Multigrid;
+    }
     double ms_field = ms_since(t1);
     UgvPlan plan = extract_plan(frontiers, ugv);
-    FieldSolveStats all = fs;
-    if (plan.stalled) {
+    if (plan.stalled && used_ != FieldSolver::Direct) {
         // The tolerance rule bounds the update, not the error: where the field is still off by
         // more than its local slope, the ascent can meet a false maximum. Refine everywhere.
         const auto t2 = std::chrono::steady_clock::now();
@@ -109,7 +174,34 @@ UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         all.converged = refine.converged;
         plan = extract_plan(frontiers, ugv);
     }
+    // Whether the field is zero around the UGV only because it underflowed double.
+    auto underflowed = [&] {
+        const Cell c = g_.cell_at(ugv);
+        if (!g_.contains(c)) return false;
+        for (int k = 0; k < 8; ++k) {
+            const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
+            if (g_.contains(nx, ny) && field_.connected_to_positive(g_.index(nx, ny))) return true;
+        }
+        return false;
+    };
+    if (used_ != FieldSolver::Direct && params_.solver == FieldSolver::Auto &&
+        (!all.converged || (!plan.reached_frontier && (plan.stalled || underflowed())))) {
+        // SOR did not converge, or left no plan (a stall it could not refine away, or a field
+        // that underflowed double along a long corridor): the exact solve decides.
+        const auto t2 = std::chrono::steady_clock::now();
+        ds = solve_direct();
+        ms_field += ms_since(t2);
+        plan = extract_plan(frontiers, ugv);
+    }
+    if (used_ == FieldSolver::Direct && params_.solver == FieldSolver::Auto) {
+        std::vector<double>& warm = warm_;
+        warm.resize(static_cast<std::size_t>(g_.size()));
+        for (int i = 0; i < g_.size(); ++i) warm[i] = direct_.psi(i);
+        field_.assign_solution(warm);
+    }
     plan.stats.field = all;
+    plan.stats.direct = ds;
+    plan.stats.solver = used_;
     plan.stats.ms_setup = ms_setup;
     plan.stats.ms_field = ms_field;
     plan.stats.ms_total = ms_since(t0);
@@ -126,11 +218,15 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
     }
     // Steepest ascent of psi (descent of phi) over 8-neighbours; psi must strictly increase,
     // so the walk never revisits a cell and always terminates.
-    auto is_target = [&](int i) { return field_.kind(i) == FieldCellKind::Fixed && field_.psi(i) > 0.0; };
-    auto walkable = [&](int i) { return field_.kind(i) == FieldCellKind::Solved || is_target(i); };
+    // The ascent compares ln psi (the direct field's values lie below the range of double far
+    // along corridors; ln is monotone, so the same steps are taken).
+    constexpr double kZero = -std::numeric_limits<double>::infinity();
+    auto value_of = [&](int i) { return field_log_psi(i); };
+    auto is_target = [&](int i) { return field_kind(i) == FieldCellKind::Fixed && value_of(i) > kZero; };
+    auto walkable = [&](int i) { return field_kind(i) == FieldCellKind::Solved || is_target(i); };
     int current = g_.index(start);
     std::vector<int> cells{current};
-    double value = field_.psi(current);
+    double value = value_of(current);
     for (int step = 0; step < g_.size(); ++step) {
         if (is_target(current)) break;
         const Cell c = g_.cell_of_index(current);
@@ -142,8 +238,9 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
             const int j = g_.index(nx, ny);
             if (!walkable(j)) continue;
             if (k >= 4 && !(walkable(g_.index(nx, c.y)) && walkable(g_.index(c.x, ny)))) continue;  // no corner cutting
-            if (field_.psi(j) > best_value) {
-                best_value = field_.psi(j);
+            const double vj = value_of(j);
+            if (vj > best_value) {
+                best_value = vj;
                 best = j;
             }
         }
@@ -155,8 +252,10 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
     if (!is_target(current)) {
         for (int i : cells) plan.descent_path.push_back(g_.center(i));
         plan.descent_path.front() = ugv;
-        plan.stalled = value > params_.field.zero_floor;
-        plan.failure = plan.stalled ? "gradient descent stalled before a frontier" : "no reachable frontier (field is zero around the UGV)";
+        plan.stalled = used_ == FieldSolver::Direct ? value > kZero : std::exp(value) > params_.field.zero_floor;
+        plan.failure = plan.stalled                                         ? "gradient descent stalled before a frontier"
+                       : used_ == FieldSolver::Direct && direct_.underflow() ? "the field underflows before it reaches the UGV (frontier too far along narrow corridors)"
+                                                                                      : "no reachable frontier (field is zero around the UGV)";
         plan.stats.ms_path = ms_since(t0);
         return plan;
     }

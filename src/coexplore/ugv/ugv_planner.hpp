@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "coexplore/field/direct_field.hpp"
 #include "coexplore/field/harmonic_field.hpp"
 #include "coexplore/frontier/frontier_map.hpp"
 #include "coexplore/map/belief_map.hpp"
@@ -11,17 +12,32 @@
 
 namespace coex {
 
+/// How the planner solves the harmonic field.
+enum class FieldSolver {
+    /// Multigrid where it resolves the field (HarmonicField::multigrid_resolves), the direct
+    /// solve where it does not (long corridors: the maze) and wherever SOR leaves no plan.
+    Auto,
+    Direct,     ///< sparse LDL' in double, long double near the range of double (DirectField): exact down to 1e-4931
+    Multigrid,  ///< multigrid-corrected warm start, then SOR (HarmonicField::solve_multigrid)
+    Sor,        ///< SOR alone from the warm start (HarmonicField::solve), the paper's solver
+};
+const char* to_string(FieldSolver s);
+/// auto | direct | multigrid | sor; InputError otherwise.
+FieldSolver parse_field_solver(const std::string& s);
+
 struct UgvPlannerParams {
     double radius_m = 0.3;  ///< UGV radius: obstacles are inflated by it
-    FieldParams field;
-    UpdateOrder order = UpdateOrder::Spreading;
-    /// Correct the warm start by multigrid before the SOR sweeps (HarmonicField::solve_multigrid).
-    bool multigrid = true;
+    FieldParams field;      ///< of the SOR solvers
+    UpdateOrder order = UpdateOrder::Spreading;  ///< of the SOR solvers
+    FieldSolver solver = FieldSolver::Auto;
+    DirectFieldParams direct;
     CorridorParams corridor;
 };
 
 struct UgvPlanStats {
-    FieldSolveStats field;
+    FieldSolveStats field;    ///< the SOR solvers
+    DirectFieldStats direct;  ///< the direct solver
+    FieldSolver solver = FieldSolver::Auto;  ///< the solver that made the field of the plan (Direct, Multigrid or Sor)
     double ms_setup = 0, ms_field = 0, ms_path = 0, ms_corridor = 0, ms_total = 0;
 };
 
@@ -40,6 +56,8 @@ struct UgvPlan {
 
 class UgvPlanner {
 public:
+    /// FieldSolver::Auto: SOR sweeps at most this many times before the direct solve takes over.
+    static constexpr int kAutoMaxSweeps = 1000;
     explicit UgvPlanner(UgvPlannerParams params = {});
 
     /// Plans from the UGV position over the belief map (frontiers computed by the caller from
@@ -48,11 +66,16 @@ public:
     /// them and they stayed frontiers): they are ordinary domain cells, not boundary values.
     UgvPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored = nullptr);
 
-    /// Updates configuration space and boundary conditions without solving (field-bench uses
-    /// it to solve the same update with both orders).
+    /// Updates configuration space and the SOR field's boundary conditions without solving
+    /// (field-bench uses it to solve the same update with both orders).
     void prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored = nullptr);
+    /// The SOR solvers' field (the Multigrid and Sor solvers, field-bench).
     HarmonicField& field() { return field_; }
     const HarmonicField& field() const { return field_; }
+    /// The field of the last plan, whichever solver made it: ln psi (-infinity where psi = 0)
+    /// and the cell kind.
+    double field_log_psi(int i) const;
+    FieldCellKind field_kind(int i) const;
     /// Whether a vehicle centre may be in cell i (free, known, not within the radius of an
     /// obstacle or of the map border).
     bool traversable(int i) const;
@@ -68,10 +91,15 @@ public:
 
 private:
     bool traversable_at(int x, int y, int i) const;  // traversable(i), with i's cell (x, y) given
+    DirectFieldStats solve_direct();  // direct_ from kind_, fixed_; used_ = Direct
+    void set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored);  // fills kind_, fixed_
 
     UgvPlannerParams params_;
     GridGeometry g_;
     HarmonicField field_;
+    DirectField direct_;
+    FieldSolver used_ = FieldSolver::Sor;  // the solver of the current field
+    std::vector<double> warm_;             // the direct field as the SOR field's warm start
     std::vector<CellState> known_;       // belief states at the last update
     std::vector<int> occ_near_;      // occupied cells within the radius, per cell
     std::vector<Cell> disk_;

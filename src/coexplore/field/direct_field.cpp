@@ -1,0 +1,157 @@
+#include "coexplore/field/direct_field.hpp"
+
+#include <Eigen/OrderingMethods>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+DirectField::DirectField(const GridGeometry& g, DirectFieldParams params)
+    : g_(g),
+      params_(params),
+      kind_(static_cast<std::size_t>(g.size()), FieldCellKind::Outside),
+      log_psi_(static_cast<std::size_t>(g.size()), -std::numeric_limits<double>::infinity()),
+      position_(static_cast<std::size_t>(g.size()), -1) {
+    require(params.reorder_fraction > 0.0, "DirectField: reorder_fraction must be positive");
+}
+
+double DirectField::psi(int i) const { return std::exp(log_psi_[i]); }
+
+namespace {
+
+// Nested dissection of the rectangle [x0, x1) x [y0, y1) of the grid (George 1973): the two
+// halves beside a one-cell line across the longer side first, that line last, recursively;
+// rectangles of at most kLeaf cells row by row.
+void dissect(const GridGeometry& g, int x0, int x1, int y0, int y1, std::vector<int>& out) {
+    constexpr int kLeaf = 16;
+    const int w = x1 - x0, h = y1 - y0;
+    if (w <= 0 || h <= 0) return;
+    if (w * h <= kLeaf || (w < 3 && h < 3)) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) out.push_back(g.index(x, y));
+        return;
+    }
+    if (w >= h) {
+        const int xm = x0 + w / 2;
+        dissect(g, x0, xm, y0, y1, out);
+        dissect(g, xm + 1, x1, y0, y1, out);
+        for (int y = y0; y < y1; ++y) out.push_back(g.index(xm, y));
+    } else {
+        const int ym = y0 + h / 2;
+        dissect(g, x0, x1, y0, ym, out);
+        dissect(g, x0, x1, ym + 1, y1, out);
+        for (int x = x0; x < x1; ++x) out.push_back(g.index(x, ym));
+    }
+}
+
+}  // namespace
+
+bool DirectField::update_order(const std::vector<FieldCellKind>& kind) {
+    // The grid's nested-dissection order restricted to the domain: its separators restricted to
+    // any domain are separators of that domain, so one order computed once serves every solve.
+    const bool first = grid_order_.empty();
+    if (first) {
+        grid_order_.reserve(static_cast<std::size_t>(g_.size()));
+        dissect(g_, 0, g_.width, 0, g_.height, grid_order_);
+    }
+    order_.clear();
+    for (const int c : grid_order_)
+        if (kind[c] == FieldCellKind::Solved) {
+            position_[c] = static_cast<int>(order_.size());
+            order_.push_back(c);
+        } else {
+            position_[c] = -1;
+        }
+    return first;
+}
+
+template <class Scalar>
+bool DirectField::solve_in(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
+    using Matrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
+    using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+    const int w = g_.width, n = static_cast<int>(order_.size());
+    // Lower triangle of P A P' by columns, and the right-hand side: the fixed neighbours' values.
+    Matrix a(n, n);
+    a.reserve(Eigen::VectorXi::Constant(n, 5));
+    Vector b = Vector::Zero(n);
+    for (int k = 0; k < n; ++k) {
+        const int c = order_[k];
+        int rows[5], m = 0;
+        rows[m++] = k;
+        for (const int j : {c - w, c - 1, c + 1, c + w}) {
+            const FieldCellKind kj = kind[j];
+            if (kj == FieldCellKind::Solved) {
+                if (position_[j] > k) rows[m++] = position_[j];
+            } else if (kj == FieldCellKind::Fixed) {
+                b[k] += static_cast<Scalar>(fixed_psi[j]);
+            }
+            // Outside cells never border solved ones (a free cell beside an unknown one is a
+            // frontier, which is Fixed); were one to, it would count as 0.
+        }
+        for (int r = 1; r < m; ++r)  // insertion sort of at most 5 rows
+            for (int q = r; q > 0 && rows[q - 1] > rows[q]; --q) std::swap(rows[q - 1], rows[q]);
+        for (int r = 0; r < m; ++r) a.insert(rows[r], k) = rows[r] == k ? Scalar(4) : Scalar(-1);
+    }
+    a.makeCompressed();
+    // The factor is not kept: Eigen's decompositions cannot be copied, and the next solve
+    // factorises anew.
+    Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
+    ldlt.analyzePattern(a);
+    ldlt.factorize(a);
+    require(ldlt.info() == Eigen::Success, "DirectField: the LDL' factorisation failed (the Laplacian should be positive definite)");
+    stats.factor_nonzeros = ldlt.matrixL().nestedExpression().nonZeros();
+    const Vector x = ldlt.solve(b);
+    constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+    // Values this far below the largest one (double reaches 1e-308) go to long double.
+    const Scalar near_range = static_cast<Scalar>(1e-280);
+    Scalar largest = 0;
+    for (int k = 0; k < n; ++k) largest = std::max(largest, x[k]);
+    for (int k = 0; k < n; ++k) {
+        const Scalar v = x[k];
+        if (v > 0 && v < near_range * largest && !std::is_same_v<Scalar, long double>) return false;
+        log_psi_[order_[k]] = v > 0 ? static_cast<double>(std::log(v)) : kMinusInf;
+    }
+    // Underflow: a domain cell at 0 next to a positive one means the value fell out of range (a
+    // harmonic function is 0 on a whole component or positive on all of it).
+    underflow_ = false;
+    for (int k = 0; k < n && !underflow_; ++k) {
+        const int c = order_[k];
+        if (log_psi_[c] != kMinusInf) continue;
+        for (const int j : {c - w, c - 1, c + 1, c + w})
+            if (kind[j] == FieldCellKind::Solved && log_psi_[j] != kMinusInf) underflow_ = true;
+    }
+    return !underflow_ || std::is_same_v<Scalar, long double>;
+}
+
+DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
+    require(static_cast<int>(kind.size()) == g_.size() && kind.size() == fixed_psi.size(), "DirectField: boundary arrays differ from the grid");
+    const int w = g_.width, h = g_.height;
+    for (int x = 0; x < w; ++x)
+        require(kind[g_.index(x, 0)] != FieldCellKind::Solved && kind[g_.index(x, h - 1)] != FieldCellKind::Solved,
+                "DirectField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+    for (int y = 0; y < h; ++y)
+        require(kind[g_.index(0, y)] != FieldCellKind::Solved && kind[g_.index(w - 1, y)] != FieldCellKind::Solved,
+                "DirectField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+    DirectFieldStats stats;
+    stats.reordered = update_order(kind);
+    kind_ = kind;
+    const int n = static_cast<int>(order_.size());
+    stats.unknowns = n;
+    constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < g_.size(); ++i)
+        log_psi_[i] = kind[i] == FieldCellKind::Fixed && fixed_psi[i] > 0.0 ? std::log(fixed_psi[i]) : kMinusInf;
+    underflow_ = false;
+    if (n == 0) return stats;
+    // Double precision first; long double when the field comes near the range of double (its
+    // smallest values, or the factor's couplings between far ends, which are about as small).
+    stats.long_double = !solve_in<double>(kind, fixed_psi, stats);
+    if (stats.long_double) solve_in<long double>(kind, fixed_psi, stats);
+    return stats;
+}
+
+}  // namespace coex

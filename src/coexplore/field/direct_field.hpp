@@ -1,0 +1,92 @@
+#pragma once
+// The harmonic field of the paper's Sec. 2.2 / 3.1 solved directly instead of by relaxation.
+// The Dirichlet problem is HarmonicField's (same cell kinds and boundary values, psi = -phi):
+// for every domain cell i, 4 psi_i - sum of its domain 4-neighbours = sum of its fixed
+// 4-neighbours' values (the 5-point Laplace equation, Eq. SOR at its fixed point). The matrix A
+// of that system is a symmetric M-matrix, factorised as P A P' = L D L' by a sparse LDL'.
+//
+// Why this is exact over the whole range of the field (DESIGN "Numerical facts": it decays by
+// 0.27-0.71 per cell along corridors, to 1e-106 on the maze and below 1e-308 after ~90 m of a
+// 1.2 m corridor):
+// - For an M-matrix the factor L has no positive off-diagonal entries, and the right-hand side
+//   is non-negative. Forward and back substitution then add up non-negative terms only: no
+//   cancellation, so every component of psi comes out with a relative error of a few units of
+//   round-off times the number of terms, however small it is. An iterative solver converges in
+//   the absolute sense, or (SOR under a relative rule) takes hundreds to thousands of sweeps.
+// - Tiny values do not underflow: L, D and psi are held in long double (x87 extended precision,
+//   15 exponent bits), which reaches 1e-4931: about 8600 cells of the narrowest (1 cell wide)
+//   domain, 860 m at 0.1 m per cell, and 1450 m of a 1.2 m corridor at the 0.45 m planning
+//   radius. The factorisation couples far ends of eliminated stretches with entries as small as
+//   the field itself, so a double factor would lose them even with a wider solution vector.
+//   Beyond that range the field is 0 and DirectField::underflow() tells it (the planner reports
+//   it rather than a missing frontier).
+// - Extended precision on x86-64 is x87 arithmetic without fused multiply-adds: the same bits on
+//   every processor.
+// Cost: the elimination order is kept across solves (AMD on the domain, Amestoy, Davis & Duff
+// 1996, computed again when cells new since the last ordering exceed a share of the domain; new
+// cells are eliminated last until then), so a solve is the assembly, the symbolic analysis with
+// that order and the numeric factorisation.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "coexplore/field/harmonic_field.hpp"
+#include "coexplore/map/grid.hpp"
+
+namespace coex {
+
+struct DirectFieldParams {
+    /// A new elimination order is computed when the cells added to the domain since the last one
+    /// exceed this fraction of the domain (they are eliminated last until then, which fills the
+    /// factor). Range (0, inf); 0.1 by default.
+    double reorder_fraction = 1e-9;
+};
+
+struct DirectFieldStats {
+    int unknowns = 0;               ///< domain cells
+    long long factor_nonzeros = 0;  ///< nonzeros of L below the diagonal
+    bool reordered = false;         ///< a new elimination order was computed for this solve
+    bool long_double = false;       ///< the field came near the range of double: solved again in long double
+};
+
+class DirectField {
+public:
+    DirectField() = default;
+    explicit DirectField(const GridGeometry& g, DirectFieldParams params = {});
+
+    /// Solves the Dirichlet problem for these cell kinds and fixed values (as
+    /// HarmonicField::set_boundary takes them: a solved cell never on the grid border, fixed
+    /// values >= 0).
+    DirectFieldStats solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
+
+    const GridGeometry& geometry() const { return g_; }
+    FieldCellKind kind(int i) const { return kind_[i]; }
+    /// ln psi; -infinity where psi is 0 (outside, a zero boundary value, a domain component
+    /// without a positive boundary value, or beyond the range of long double).
+    double log_psi(int i) const { return log_psi_[i]; }
+    /// psi itself, 0 where it lies below the range of double (use log_psi to compare there).
+    double psi(int i) const;
+    /// Whether domain cells connected to a positive boundary value came out as 0 (the field
+    /// fell below the range of long double along the way).
+    bool underflow() const { return underflow_; }
+
+private:
+    // Assembles, factorises and solves in this precision; false when the double solve came
+    // near the range of double (then long double is used).
+    template <class Scalar>
+    bool solve_in(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
+    bool update_order(const std::vector<FieldCellKind>& kind);  // true when it computed a new order
+
+    GridGeometry g_;
+    DirectFieldParams params_;
+    std::vector<FieldCellKind> kind_;
+    std::vector<double> log_psi_;
+    std::vector<int> order_;     // domain cells in elimination order
+    std::vector<int> position_;  // of each cell in order_, -1 when not in the domain
+    std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
+    bool underflow_ = false;
+};
+
+}  // namespace coex

@@ -1,0 +1,92 @@
+#include "coexplore/ugv/ugv_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "coexplore/frontier/frontier_map.hpp"
+
+namespace coex {
+
+namespace {
+
+// A known belief map: occupied everywhere except a serpentine of `legs` corridors `width_m`
+// wide and `leg_m` long, joined at alternating ends, walls 0.3 m thick; unknown space only
+// beyond the far end of the last leg. The UGV starts at the near end of the first leg.
+struct Serpentine {
+    BeliefMap belief;
+    Vec2 start{};
+    double far_x_m = 0;  // where the unknown space begins (x), past the last leg's end
+    double last_leg_y_m = 0;
+    Serpentine(double width_m, double leg_m, int legs) {
+        const double res = 0.1;
+        const int cw = static_cast<int>(std::lround(width_m / res)), wall = 3, len = static_cast<int>(std::lround(leg_m / res));
+        const int w = len + 2 * wall + 2 * cw + 4, h = legs * (cw + wall) + wall;
+        belief = BeliefMap(GridGeometry{w, h, res, 0, 0});
+        const GridGeometry& g = belief.geometry();
+        for (int i = 0; i < g.size(); ++i) belief.set(i, CellState::Occupied, 1.0f);
+        auto free_rect = [&](int x0, int y0, int x1, int y1) {
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x) belief.set(g.index(x, y), CellState::Free);
+        };
+        const int x0 = wall + cw, x1 = x0 + len;  // legs span [x0, x1); turns beyond either end
+        for (int leg = 0; leg < legs; ++leg) {
+            const int y0 = wall + leg * (cw + wall);
+            free_rect(x0, y0, x1, y0 + cw);
+            if (leg + 1 < legs) {
+                const bool right = leg % 2 == 0;
+                free_rect(right ? x1 : x0 - cw, y0, right ? x1 + cw : x0, y0 + 2 * cw + wall);
+            }
+        }
+        // The last leg runs towards the end opposite its entry; unknown space beyond it.
+        const int last_y0 = wall + (legs - 1) * (cw + wall);
+        const bool ends_right = (legs - 1) % 2 == 0;
+        const int ux0 = ends_right ? x1 : 0, ux1 = ends_right ? w : x0;
+        for (int y = last_y0; y < last_y0 + cw; ++y)
+            for (int x = ux0; x < ux1; ++x) belief.set(g.index(x, y), CellState::Unknown);
+        far_x_m = (ends_right ? x1 : x0) * res;
+        last_leg_y_m = (last_y0 + cw / 2.0) * res;
+        start = {(x0 + 3) * res, (wall + cw / 2.0) * res};
+    }
+};
+
+UgvPlan plan_on(const Serpentine& s, FieldSolver solver) {
+    FrontierMap f;
+    f.recompute(s.belief);
+    UgvPlannerParams p;
+    p.radius_m = 0.45;
+    p.solver = solver;
+    UgvPlanner planner(p);
+    return planner.plan(s.belief, f, s.start);
+}
+
+}  // namespace
+
+TEST(UgvPlanner, FollowsA300MetreSerpentineOf1point2MetreCorridorsToItsFarEnd) {
+    const Serpentine s(1.2, 25.0, 12);  // 12 legs of 25 m: 300 m and the turns
+    for (const FieldSolver solver : {FieldSolver::Auto, FieldSolver::Direct}) {
+        const UgvPlan plan = plan_on(s, solver);
+        ASSERT_TRUE(plan.reached_frontier) << to_string(solver) << ": " << plan.failure;
+        EXPECT_NEAR(plan.target.y, s.last_leg_y_m, 0.7) << to_string(solver);
+        EXPECT_NEAR(plan.target.x, s.far_x_m, 0.5) << to_string(solver);
+        EXPECT_GT(plan.path_length_m, 290.0) << to_string(solver);
+        EXPECT_EQ(plan.stats.solver, FieldSolver::Direct) << to_string(solver);
+    }
+    // What the direct solve mends: SOR in double loses the field after about 90 m.
+    const UgvPlan sor = plan_on(s, FieldSolver::Sor);
+    EXPECT_FALSE(sor.reached_frontier);
+}
+
+TEST(UgvPlanner, FollowsA200MetreCorridorOneMetreWideToItsEnd) {
+    const Serpentine s(1.0, 200.0, 1);
+    const UgvPlan plan = plan_on(s, FieldSolver::Auto);
+    ASSERT_TRUE(plan.reached_frontier) << plan.failure;
+    EXPECT_NEAR(plan.target.x, s.far_x_m, 0.5);
+    EXPECT_GT(plan.path_length_m, 195.0);
+}
+
+TEST(UgvPlanner, ParsesFieldSolverNames) {
+    for (const FieldSolver s : {FieldSolver::Auto, FieldSolver::Direct, FieldSolver::Multigrid, FieldSolver::Sor})
+        EXPECT_EQ(parse_field_solver(to_string(s)), s);
+    EXPECT_THROW(parse_field_solver("fast"), InputError);
+}
+
+}  // namespace coex
