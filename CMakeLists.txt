@@ -8,6 +8,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# No fused multiply-adds: GCC contracts a * b + c into FMA even in ISO C++ mode where the target
+# has it (the AVX-512 clone of the multigrid kernels), which would make results depend on the
+# processor.
+add_compile_options(-ffp-contract=off)
 
 option(COEXPLORE_BUILD_TESTS "Build the test suite" ON)
 option(COEXPLORE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

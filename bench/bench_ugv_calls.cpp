@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
                 bp.max_piece_duration_s = reader.params().max_piece_duration_s;
                 UgvCall call;
                 FrontierMap frontiers;
+#ifdef COEX_HAS_BERNSTEIN_WARM_START
+                BernsteinWarmStart ladder;
+#endif
                 while (reader.next(call)) {
                     frontiers.recompute(call.belief);  // the simulator keeps frontiers up to date outside the call
                     const auto t0 = std::chrono::steady_clock::now();
@@ -92,7 +95,11 @@ int main(int argc, char** argv) {
                     double traj_ms = 0, duration = 0;
                     bool ok = false;
                     if (plan.reached_frontier && !plan.corridor.empty()) {
+#ifdef COEX_HAS_BERNSTEIN_WARM_START
+                        const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, call.p, call.v, call.a, plan.path.back(), bp, &ladder);
+#else
                         const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, call.p, call.v, call.a, plan.path.back(), bp);
+#endif
                         traj_ms = r.solve_ms;
                         ok = r.ok;
                         if (ok) duration = r.trajectory.duration();

@@ -345,3 +345,38 @@ TEST(MinimumJerk, TenWaypointsThroughEveryOneWithinLimitsAndC4) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+// The warm start: a second plan of the same kind starts its ladder where the first one's
+// feasible allocation was, so it tries fewer allocations and ends at about the same stretch.
+TEST(Bernstein, WarmStartBeginsTheLadderAtTheLastFeasibleLevel) {
+    BernsteinParams p;
+    p.allocation_fraction = 3.0;  // levels 0 and 1 are infeasible
+    const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 4, 4}};
+    BernsteinWarmStart warm;
+    const BernsteinResult cold = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p, &warm);
+    ASSERT_TRUE(cold.ok) << cold.failure;
+    ASSERT_GT(cold.stretch_level, 1.0);
+    EXPECT_TRUE(warm.valid);
+    EXPECT_EQ(warm.stretch_level, cold.stretch_level);
+    const BernsteinResult again = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p, &warm);
+    ASSERT_TRUE(again.ok) << again.failure;
+    EXPECT_LT(again.attempts, cold.attempts);
+    EXPECT_LE(again.stretch_level, cold.stretch_level);
+    EXPECT_GT(again.stretch_level, cold.stretch_level - 1.0);
+    // A warm start above what is needed still finds the short allocation: levels below it are
+    // bisected down to one level under the start.
+    BernsteinWarmStart high{true, cold.stretch_level + 0.5};
+    const BernsteinResult from_high = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p, &high);
+    ASSERT_TRUE(from_high.ok);
+    EXPECT_LE(from_high.stretch_level, cold.stretch_level + 0.5);
+    // A warm start too low for this corridor: the ladder climbs from it.
+    p.allocation_fraction = 6.0;
+    BernsteinWarmStart low{true, 0.0};
+    const BernsteinResult climb = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p, &low);
+    ASSERT_TRUE(climb.ok) << climb.failure;
+    EXPECT_GT(low.stretch_level, cold.stretch_level);
+}
+
+}  // namespace coex

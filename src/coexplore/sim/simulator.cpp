@@ -329,7 +329,7 @@ private:
             bp.max_accel_mps2 = c_.ugv.max_accel_mps2;
             bp.allocation_fraction = c_.ugv.allocation_fraction;
             bp.max_piece_duration_s = c_.ugv.max_piece_duration_s;
-            const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv_.p, ugv_.v, ugv_.a, plan.path.back(), bp);
+            const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv_.p, ugv_.v, ugv_.a, plan.path.back(), bp, &ugv_ladder_);
             if (r.ok) trajectory = r.trajectory;
             if (!r.ok) failure = "trajectory: " + r.failure.substr(0, r.failure.find(" for every") == std::string::npos ? r.failure.size() : r.failure.find(" for every"));
         }
@@ -553,6 +553,7 @@ private:
     LaserScanner laser_;
     DepthCamera camera_;
     UgvPlanner ugv_planner_;
+    BernsteinWarmStart ugv_ladder_;  // the UGV's last feasible stretch level
     UavPlanner uav_planner_;
     MovingVehicle ugv_, uav_;
     std::vector<std::uint8_t> counted_;

@@ -125,6 +125,7 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
     qp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), row);
     QpSettings settings;
     settings.stall_iterations = prm.qp_stall_iterations;
+    settings.refinement_steps = prm.qp_refinement_steps;
     const QpResult r = solve_qp(qp, settings);
     status = r.status;
     iterations += r.iterations;
@@ -248,11 +249,12 @@ std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec
 }
 
 BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc, Vec2 goal,
-                                          const BernsteinParams& prm) {
+                                          const BernsteinParams& prm, BernsteinWarmStart* warm_start) {
     const auto t0 = std::chrono::steady_clock::now();
     BernsteinResult out;
     require(prm.degree >= 5, "plan_bernstein_trajectory: degree must be at least 5 (position, velocity, acceleration at both ends)");
     require(prm.qp_stall_iterations >= 0, "plan_bernstein_trajectory: qp_stall_iterations must not be negative");
+    require(prm.qp_refinement_steps >= 0, "plan_bernstein_trajectory: qp_refinement_steps must not be negative");
     require(prm.max_speed_mps > 0 && prm.max_accel_mps2 > 0, "plan_bernstein_trajectory: limits must be positive");
     if (boxes.empty()) {
         out.failure = "empty corridor";
@@ -285,7 +287,9 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         // Once a level j > 0 is feasible, stretch_refinements bisection steps (geometric, with the
         // first-piece factor that worked) look for a shorter feasible stretch between levels j - 1
         // and j: a 1.5 ladder alone left trajectories up to 1.5 times slower than they could be.
+        double attempt_level = 0.0;
         auto attempt = [&](double stretch, double first) {
+            ++out.attempts;
             std::vector<double> T = schedule.durations;
             for (std::size_t k = 0; k < T.size(); ++k) T[k] *= stretch * (k == 0 ? first : 1.0);
             QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
@@ -312,18 +316,37 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             out.trajectory = PiecewisePolynomial(std::move(pieces));
             out.piece_box = schedule.piece_box;
             out.ok = true;
+            out.stretch_level = attempt_level;
             return true;
         };
-        for (int level = 0; level <= prm.max_retries && !out.ok; ++level)
+        // One level of the ladder (stretch = time_stretch^level), each first-piece factor in turn;
+        // once one is feasible, bisection towards `below` (taken as infeasible).
+        auto try_level = [&](double level, double below) {
             for (double first : {1.0, 0.5, 0.25}) {
+                attempt_level = level;
                 if (!attempt(std::pow(prm.time_stretch, level), first)) continue;
-                double infeasible = level - 1.0, feasible = level;  // in levels: stretch = time_stretch^level
+                double infeasible = below, feasible = level;
                 for (int r = 0; r < prm.stretch_refinements && level > 0; ++r) {
                     const double mid = (infeasible + feasible) / 2;
+                    attempt_level = mid;
                     (attempt(std::pow(prm.time_stretch, mid), first) ? feasible : infeasible) = mid;  // a failure leaves out as it was
                 }
-                break;
+                return;
             }
+        };
+        // The ladder starts at the vehicle's last feasible level (BernsteinWarmStart), bisecting
+        // down to a level below it; then goes up by whole levels, and only then tries the
+        // levels below. Without a warm start: 0, 1, 2, ... (bisecting down to the level below).
+        const double first_level = warm_start && warm_start->valid && v_start == start_speeds.front()
+                                       ? std::clamp(warm_start->stretch_level, 0.0, static_cast<double>(prm.max_retries))
+                                       : 0.0;
+        for (double level = first_level; level <= prm.max_retries + 1e-9 && !out.ok; level += 1.0)
+            try_level(level, std::max(level - 1.0, level == first_level ? 0.0 : level - 1.0));
+        for (int level = 0; level < first_level - 1e-9 && !out.ok; ++level) try_level(level, level - 1.0);
+    }
+    if (warm_start && out.ok) {
+        warm_start->valid = true;
+        warm_start->stretch_level = out.stretch_level;
     }
     if (!out.ok)
         out.failure = std::string("QP ") + to_string(last) + " for every time allocation tried (" + std::to_string(out.retries) + ")";

@@ -43,7 +43,22 @@ struct BernsteinParams {
     /// end at rest or a turn out of reach in the time given) and the stall test ends them after
     /// about 10 interior-point iterations instead of 30 to 80 (same trajectories; 0: off).
     int qp_stall_iterations = 5;
+    /// QpSettings::refinement_steps of the QPs (iterative refinement rounds per KKT solve).
+    /// Range >= 0; 2 by default: the corridor QPs' directions need no more (the same plans on
+    /// the recorded calls of tests/data/ugv_calls as with 10), at half the time per iteration.
+    int qp_refinement_steps = 2;
 };
+
+/// What one plan tells the next of the same vehicle: the stretch level (in steps of
+/// time_stretch) of its last feasible allocation. The next plan starts its ladder at the level
+/// below or at it (floor), not at 0: on the maze the unstretched allocation was feasible in 0 of
+/// 493 plans, and each failed level costs three attempts. Levels below the start are tried too
+/// when none above it is feasible.
+struct BernsteinWarmStart {
+    bool valid = false;
+    double stretch_level = 0.0;
+};
+#define COEX_HAS_BERNSTEIN_WARM_START 1
 
 struct BernsteinResult {
     bool ok = false;
@@ -52,6 +67,8 @@ struct BernsteinResult {
     std::vector<std::vector<Vec2>> control_points;  ///< per piece
     std::vector<int> piece_box;  ///< per piece, the index of its corridor box
     int retries = 0;  ///< QP attempts that failed (before the one that succeeded, and in its refinement)
+    int attempts = 0;  ///< allocations tried (each one or two QPs)
+    double stretch_level = 0.0;  ///< of the trajectory returned, in steps of time_stretch
     int qp_iterations = 0;  ///< interior-point iterations over all QPs solved (both axes, every attempt)
     double solve_ms = 0.0;
 };
@@ -62,8 +79,10 @@ std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec
 
 /// The boxes must form a chain in which consecutive boxes overlap or share a face, start in the
 /// first box, goal in the last.
+/// warm_start: when given, the ladder starts from its level and the level of the result is
+/// written back (a vehicle keeps one across its plans).
 BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc,
-                                          Vec2 goal, const BernsteinParams& params = {});
+                                          Vec2 goal, const BernsteinParams& params = {}, BernsteinWarmStart* warm_start = nullptr);
 
 /// Jerk-cost Hessian of one Bernstein piece of degree n on [0, 1] (scale by 1 / T^5).
 Eigen::MatrixXd bernstein_jerk_hessian(int degree);

@@ -90,7 +90,8 @@ StandardForm to_standard_form(const QpProblem& p) {
 // Regularised KKT system with a fixed sparsity pattern (the pattern of P + G'G and E).
 class KktSystem {
 public:
-    KktSystem(const SpMat& P, const StandardForm& f, double delta) : P_(P), f_(f), delta_(delta) {
+    KktSystem(const SpMat& P, const StandardForm& f, double delta, int refinement_steps)
+        : P_(P), f_(f), delta_(delta), refinement_steps_(refinement_steps) {
         n_ = P.rows();
         me_ = f.E.rows();
         Gt_ = f.G.transpose();
@@ -133,7 +134,7 @@ public:
         Vec rhs(n_ + me_);
         rhs << rx, ry;
         Vec sol = ldlt_.solve(rhs);
-        for (int k = 0; k < 10; ++k) {
+        for (int k = 0; k < refinement_steps_; ++k) {
             const Vec x = sol.head(n_), y = sol.tail(me_);
             Vec res(n_ + me_);
             res.head(n_) = rx - H_ * x - f_.E.transpose() * y;
@@ -149,6 +150,7 @@ private:
     const SpMat& P_;
     const StandardForm& f_;
     double delta_;
+    int refinement_steps_;
     Eigen::Index n_ = 0, me_ = 0;
     SpMat Gt_, H_, K_;
     Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
@@ -170,7 +172,8 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
     const StandardForm f = to_standard_form(p);
     const Eigen::Index me = f.E.rows(), mi = f.G.rows();
     const double tol = settings.tolerance;
-    KktSystem kkt(p.P, f, settings.regularisation);
+    require(settings.refinement_steps >= 0, "solve_qp: refinement_steps must not be negative");
+    KktSystem kkt(p.P, f, settings.regularisation, settings.refinement_steps);
 
     // Start: the least-squares-like point of the KKT system with W = I, slacks pushed inside.
     Vec x(n), y(me), z = Vec::Ones(mi), s(mi);

@@ -43,6 +43,9 @@ struct QpSettings {
     /// approach its nearest point (no Farkas certificate shows before the KKT matrix breaks down,
     /// tens of iterations later). 0: off; some feasible problems plateau this long (Maros-Meszaros).
     int stall_iterations = 0;
+    /// Iterative-refinement rounds per KKT solve against the unregularised system, at most
+    /// (each stops earlier once the residual is at round-off). Range >= 0; 10 by default.
+    int refinement_steps = 10;
 };
 
 struct QpResult {
