@@ -15,6 +15,12 @@ add_compile_options(-ffp-contract=off)
 
 option(COEXPLORE_BUILD_TESTS "Build the test suite" ON)
 option(COEXPLORE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer without recovery (make test-sanitize).
+option(COEXPLORE_SANITIZE "Build everything with ASan and UBSan, stopping at the first finding" OFF)
+if(COEXPLORE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -4,7 +4,9 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all setup build test demo bench clean
+SANITIZE_DIR ?= build-sanitize
+
+.PHONY: all setup build test test-sanitize demo bench clean
 
 all: build
 
@@ -18,6 +20,15 @@ build: setup
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The library, the tool and the test suite with AddressSanitizer and UndefinedBehaviorSanitizer
+# (no recovery: the first finding fails the test), in a build directory of its own.
+test-sanitize: setup
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOEXPLORE_SANITIZE=ON -DCOEXPLORE_BUILD_BENCHMARKS=OFF > $(SANITIZE_DIR).cmake.log 2>&1 || (cat $(SANITIZE_DIR).cmake.log; exit 1)
+	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+
 demo: build
 	./$(BUILD_DIR)/coexplore run --env maze --seed 1 --mode collab --config configs/paper.yaml --out out/demo
 	@echo "demo: wrote out/demo/summary.json, progress.csv, trajectories.png and final_map.png"
@@ -26,4 +37,4 @@ bench: build
 	@for b in $(BUILD_DIR)/bench_*; do $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).cmake.log
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).cmake.log $(SANITIZE_DIR) $(SANITIZE_DIR).cmake.log

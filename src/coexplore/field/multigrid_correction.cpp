@@ -200,7 +200,7 @@ void MultigridCorrection::build_hierarchy(const GridGeometry& g, const std::vect
         for (int j : {i + 1, i - 1, i + c.w, i - c.w})
             if (local[j] >= 0) a(k, local[j]) = -1.0;
     }
-    coarsest_.compute(a);
+    coarsest_.emplace(a);
 }
 
 void MultigridCorrection::smooth(std::size_t k, bool red_first) {
@@ -220,7 +220,7 @@ void MultigridCorrection::v_cycle(std::size_t k) {
     if (k + 1 == level_count_) {
         Eigen::VectorXd rhs(static_cast<Eigen::Index>(coarsest_cells_.size()));
         for (std::size_t q = 0; q < coarsest_cells_.size(); ++q) rhs[static_cast<Eigen::Index>(q)] = l.b[coarsest_cells_[q]];
-        const Eigen::VectorXd sol = coarsest_.solve(rhs);
+        const Eigen::VectorXd sol = coarsest_->solve(rhs);
         for (std::size_t q = 0; q < coarsest_cells_.size(); ++q)
             l.x[coarsest_cells_[q]] = static_cast<float>(sol[static_cast<Eigen::Index>(q)]);
         return;

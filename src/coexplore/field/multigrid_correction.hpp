@@ -18,6 +18,7 @@
 // (machine precision is relative to max psi). The caller keeps its own value wherever the
 // corrected value is tiny and finishes with SOR under the relative stopping rule.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -69,7 +70,9 @@ private:
     MultigridParams params_;
     std::vector<Level> levels_;
     std::size_t level_count_ = 0;
-    Eigen::LLT<Eigen::MatrixXd> coarsest_;
+    // Empty until the first hierarchy is built: a default-constructed Eigen 3.4 LLT leaves its
+    // info flag uninitialised, and copying one (the planner copies its field) reads it.
+    std::optional<Eigen::LLT<Eigen::MatrixXd>> coarsest_;
     std::vector<int> coarsest_cells_;  // rows of the coarsest dense matrix
     int box_x0_ = 0, box_y0_ = 0;
     std::vector<double> mask_;           // level 0: 1 on active cells

@@ -132,26 +132,16 @@ DirectFieldStats UgvPlanner::solve_direct() {
 UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
     const auto t0 = std::chrono::steady_clock::now();
     if (params_.solver == FieldSolver::Direct) {
-        update_configuration_space(belief);
+        update_configuration_space(belief);  // the SOR field's boundary values are not needed
         set_boundary_values(frontiers, ugv, ignored);
-        const double ms_setup = ms_since(t0);
-        const auto t1 = std::chrono::steady_clock::now();
-        const DirectFieldStats ds = solve_direct();
-        const double ms_field = ms_since(t1);
-        UgvPlan plan = extract_plan(frontiers, ugv);
-        plan.stats.direct = ds;
-        plan.stats.solver = used_;
-        plan.stats.ms_setup = ms_setup;
-        plan.stats.ms_field = ms_field;
-        plan.stats.ms_total = ms_since(t0);
-        return plan;
+    } else {
+        prepare(belief, frontiers, ugv, ignored);
     }
-    prepare(belief, frontiers, ugv, ignored);
     const double ms_setup = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
     // Auto: where multigrid cannot resolve the field (much of it tiny, SOR would need hundreds
     // of sweeps under the relative rule), solve it directly and keep it as the next warm start.
-    const bool direct_first = params_.solver == FieldSolver::Auto && !field_.multigrid_resolves();
+    const bool direct_first = params_.solver == FieldSolver::Direct || (params_.solver == FieldSolver::Auto && !field_.multigrid_resolves());
     FieldSolveStats all;
     DirectFieldStats ds;
     if (direct_first) {
