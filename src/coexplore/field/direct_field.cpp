@@ -11,13 +11,11 @@
 
 namespace coex {
 
-DirectField::DirectField(const GridGeometry& g, DirectFieldParams params)
+DirectField::DirectField(const GridGeometry& g)
     : g_(g),
-      params_(params),
       kind_(static_cast<std::size_t>(g.size()), FieldCellKind::Outside),
       log_psi_(static_cast<std::size_t>(g.size()), -std::numeric_limits<double>::infinity()),
       position_(static_cast<std::size_t>(g.size()), -1) {
-    require(params.reorder_fraction > 0.0, "DirectField: reorder_fraction must be positive");
 }
 
 double DirectField::psi(int i) const { return std::exp(log_psi_[i]); }
@@ -51,11 +49,10 @@ void dissect(const GridGeometry& g, int x0, int x1, int y0, int y1, std::vector<
 
 }  // namespace
 
-bool DirectField::update_order(const std::vector<FieldCellKind>& kind) {
+void DirectField::update_order(const std::vector<FieldCellKind>& kind) {
     // The grid's nested-dissection order restricted to the domain: its separators restricted to
     // any domain are separators of that domain, so one order computed once serves every solve.
-    const bool first = grid_order_.empty();
-    if (first) {
+    if (grid_order_.empty()) {
         grid_order_.reserve(static_cast<std::size_t>(g_.size()));
         dissect(g_, 0, g_.width, 0, g_.height, grid_order_);
     }
@@ -67,7 +64,6 @@ bool DirectField::update_order(const std::vector<FieldCellKind>& kind) {
         } else {
             position_[c] = -1;
         }
-    return first;
 }
 
 template <class Scalar>
@@ -129,16 +125,9 @@ bool DirectField::solve_in(const std::vector<FieldCellKind>& kind, const std::ve
 }
 
 DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
-    require(static_cast<int>(kind.size()) == g_.size() && kind.size() == fixed_psi.size(), "DirectField: boundary arrays differ from the grid");
-    const int w = g_.width, h = g_.height;
-    for (int x = 0; x < w; ++x)
-        require(kind[g_.index(x, 0)] != FieldCellKind::Solved && kind[g_.index(x, h - 1)] != FieldCellKind::Solved,
-                "DirectField: a solved cell lies on the grid border (make the border Fixed or Outside)");
-    for (int y = 0; y < h; ++y)
-        require(kind[g_.index(0, y)] != FieldCellKind::Solved && kind[g_.index(w - 1, y)] != FieldCellKind::Solved,
-                "DirectField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+    require_valid_boundary(g_, kind, fixed_psi);
     DirectFieldStats stats;
-    stats.reordered = update_order(kind);
+    update_order(kind);
     kind_ = kind;
     const int n = static_cast<int>(order_.size());
     stats.unknowns = n;

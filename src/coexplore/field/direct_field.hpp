@@ -13,8 +13,9 @@
 //   cancellation, so every component of psi comes out with a relative error of a few units of
 //   round-off times the number of terms, however small it is. An iterative solver converges in
 //   the absolute sense, or (SOR under a relative rule) takes hundreds to thousands of sweeps.
-// - Tiny values do not underflow: L, D and psi are held in long double (x87 extended precision,
-//   15 exponent bits), which reaches 1e-4931: about 8600 cells of the narrowest (1 cell wide)
+// - Tiny values do not underflow: the solve runs in double, and again with L, D and psi in long
+//   double (x87 extended precision, 15 exponent bits) when a value comes within 1e-280 of the
+//   largest one or underflows. Long double reaches 1e-4931: about 8600 cells of the narrowest (1 cell wide)
 //   domain, 860 m at 0.1 m per cell, and 1450 m of a 1.2 m corridor at the 0.45 m planning
 //   radius. The factorisation couples far ends of eliminated stretches with entries as small as
 //   the field itself, so a double factor would lose them even with a wider solution vector.
@@ -22,10 +23,10 @@
 //   it rather than a missing frontier).
 // - Extended precision on x86-64 is x87 arithmetic without fused multiply-adds: the same bits on
 //   every processor.
-// Cost: the elimination order is kept across solves (AMD on the domain, Amestoy, Davis & Duff
-// 1996, computed again when cells new since the last ordering exceed a share of the domain; new
-// cells are eliminated last until then), so a solve is the assembly, the symbolic analysis with
-// that order and the numeric factorisation.
+// Cost: the elimination order is the grid's nested dissection (George 1973), computed once per
+// map and restricted to each solve's domain, so a solve is the assembly, the symbolic analysis
+// with that order and the numeric factorisation (docs/experiments.md: AMD on every solve cost
+// more than it saved).
 #include <cstdint>
 #include <vector>
 
@@ -37,24 +38,16 @@
 
 namespace coex {
 
-struct DirectFieldParams {
-    /// A new elimination order is computed when the cells added to the domain since the last one
-    /// exceed this fraction of the domain (they are eliminated last until then, which fills the
-    /// factor). Range (0, inf); 0.1 by default.
-    double reorder_fraction = 1e-9;
-};
-
 struct DirectFieldStats {
     int unknowns = 0;               ///< domain cells
     long long factor_nonzeros = 0;  ///< nonzeros of L below the diagonal
-    bool reordered = false;         ///< a new elimination order was computed for this solve
     bool long_double = false;       ///< the field came near the range of double: solved again in long double
 };
 
 class DirectField {
 public:
     DirectField() = default;
-    explicit DirectField(const GridGeometry& g, DirectFieldParams params = {});
+    explicit DirectField(const GridGeometry& g);
 
     /// Solves the Dirichlet problem for these cell kinds and fixed values (as
     /// HarmonicField::set_boundary takes them: a solved cell never on the grid border, fixed
@@ -77,10 +70,9 @@ private:
     // near the range of double (then long double is used).
     template <class Scalar>
     bool solve_in(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
-    bool update_order(const std::vector<FieldCellKind>& kind);  // true when it computed a new order
+    void update_order(const std::vector<FieldCellKind>& kind);  // order_ and position_ for this domain
 
     GridGeometry g_;
-    DirectFieldParams params_;
     std::vector<FieldCellKind> kind_;
     std::vector<double> log_psi_;
     std::vector<int> order_;     // domain cells in elimination order

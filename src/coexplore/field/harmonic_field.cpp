@@ -43,16 +43,20 @@ HarmonicField::HarmonicField(const GridGeometry& g, FieldParams params)
     require(params.relative_tolerance > 0.0, "HarmonicField: tolerance must be positive");
 }
 
-void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
-    require(static_cast<int>(kind.size()) == g_.size() && kind.size() == fixed_psi.size(),
-            "HarmonicField: boundary arrays differ from the grid");
-    const int w = g_.width, h = g_.height;
+void require_valid_boundary(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
+    require(static_cast<int>(kind.size()) == g.size() && kind.size() == fixed_psi.size(), "harmonic field: boundary arrays differ from the grid");
+    const int w = g.width, h = g.height;
     auto not_solved = [&](int x, int y) {
-        require(kind[g_.index(x, y)] != FieldCellKind::Solved,
-                "HarmonicField: a solved cell lies on the grid border (make the border Fixed or Outside)");
+        require(kind[g.index(x, y)] != FieldCellKind::Solved,
+                "harmonic field: a solved cell lies on the grid border (make the border Fixed or Outside)");
     };
     for (int x = 0; x < w; ++x) not_solved(x, 0), not_solved(x, h - 1);
     for (int y = 0; y < h; ++y) not_solved(0, y), not_solved(w - 1, y);
+}
+
+void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
+    require_valid_boundary(g_, kind, fixed_psi);
+    const int w = g_.width;
     seeds_.clear();
     new_cells_.clear();
     queue_.clear();  // positive boundary values: the sources of the fill below

@@ -43,6 +43,11 @@ struct FieldParams {
 
 enum class FieldCellKind : std::uint8_t { Outside = 0, Fixed = 1, Solved = 2 };
 
+/// The preconditions of a boundary (HarmonicField::set_boundary, DirectField::solve): one kind
+/// and one fixed value per cell of g, and no Solved cell on the grid border (the 5-point stencil
+/// reads all four neighbours without bounds checks). PreconditionError otherwise.
+void require_valid_boundary(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
+
 struct FieldSolveStats {
     int iterations = 0;          ///< sweeps until no cell changed by more than the tolerance
     long long cell_updates = 0;  ///< cell updates summed over the sweeps

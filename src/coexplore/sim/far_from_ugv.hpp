@@ -1,5 +1,5 @@
 #pragma once
-// Team coordination (session 9): per-cell weights on the UAV's gains that favour what the UGV
+// Team coordination (d452a30): per-cell weights on the UAV's gains that favour what the UGV
 // would reach last. A cell the UGV drives to in d metres weighs 1 + gain x min(d / distance_m, 1);
 // obstacle tops (frontier B) weigh 1, since only the UAV can see them wherever the UGV is.
 // What lies next to the UGV, its laser will see soon; what lies far along its roads, the UAV

@@ -54,7 +54,7 @@ void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
         // (a cold start along a 200 m corridor otherwise sweeps 20000 times first).
         if (params_.solver == FieldSolver::Auto) fp.max_iterations = std::min(fp.max_iterations, kAutoMaxSweeps);
         field_ = HarmonicField(g_, fp);
-        direct_ = DirectField(g_, params_.direct);
+        direct_ = DirectField(g_);
         known_.assign(static_cast<std::size_t>(g_.size()), CellState::Unknown);
         occ_near_.assign(static_cast<std::size_t>(g_.size()), 0);
         disk_ = disk_offsets(params_.radius_m, g_.resolution_m);

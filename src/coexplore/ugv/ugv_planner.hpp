@@ -30,7 +30,6 @@ struct UgvPlannerParams {
     FieldParams field;      ///< of the SOR solvers
     UpdateOrder order = UpdateOrder::Spreading;  ///< of the SOR solvers
     FieldSolver solver = FieldSolver::Auto;
-    DirectFieldParams direct;
     CorridorParams corridor;
 };
 
