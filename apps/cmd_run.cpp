@@ -1,5 +1,6 @@
 // coexplore run (--env NAME [--seed N] | --map FILE [map options]) [--mode collab|ugv|uav]
 //               [--planner paper|nearest] [--config FILE] [--time-limit S] --out DIR
+#include <filesystem>
 #include <unistd.h>
 
 #include <cstdio>
@@ -55,6 +56,12 @@ void register_run(CLI::App& app) {
                 std::fprintf(stderr, "\r[%-40s] %5.1f %%  t = %6.1f s", std::string(static_cast<std::size_t>(filled), '#').c_str(),
                              100 * progress, t);
             };
+        }
+        if (!o->record_ugv_calls.empty()) {
+            // Refused before the run rather than after it.
+            const std::filesystem::path parent = std::filesystem::path(o->record_ugv_calls).parent_path();
+            if (!parent.empty() && !std::filesystem::is_directory(parent))
+                throw InputError(o->record_ugv_calls, 0, "cannot write: folder " + parent.string() + " does not exist");
         }
         std::optional<UgvCallWriter> recorder;
         if (!o->record_ugv_calls.empty()) {

@@ -20,7 +20,9 @@ namespace {
 Vec2 json_xy(const nlohmann::json& j, const std::string& path, const std::string& what) {
     if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
         throw InputError(path, 0, what + ": expected [x, y] numbers");
-    return {j[0].get<double>(), j[1].get<double>()};
+    const Vec2 p{j[0].get<double>(), j[1].get<double>()};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InputError(path, 0, what + ": expected finite numbers");
+    return p;
 }
 
 void draw(const std::vector<Box>& boxes, const std::vector<Vec2>& waypoints, const PiecewisePolynomial& t, const std::string& path) {
@@ -61,6 +63,9 @@ nlohmann::json read_json_file(const std::string& path) {
         const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
         const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
         throw InputError(path, line, "JSON syntax error");
+    } catch (const nlohmann::json::out_of_range&) {
+        // The parser's only other error (406): a number beyond the range of a double ("1e400").
+        throw InputError(path, 0, "bad JSON: a number is not a finite double");
     }
 }
 
@@ -100,6 +105,8 @@ void register_traj(CLI::App& app) {
                 if (!b.is_array() || b.size() != 4 || !std::all_of(b.begin(), b.end(), [](const auto& v) { return v.is_number(); }))
                     throw InputError(path, 0, "each box must be [xmin, ymin, xmax, ymax] numbers");
                 Box box{b[0].get<double>(), b[1].get<double>(), b[2].get<double>(), b[3].get<double>()};
+                if (!std::isfinite(box.xmin) || !std::isfinite(box.ymin) || !std::isfinite(box.xmax) || !std::isfinite(box.ymax))
+                    throw InputError(path, 0, "a box has a coordinate that is not a finite number");
                 if (!(box.xmin < box.xmax && box.ymin < box.ymax)) throw InputError(path, 0, "a box has xmin >= xmax or ymin >= ymax");
                 boxes.push_back(box);
             }

@@ -1,5 +1,9 @@
 #pragma once
-// Helpers for the tests: paths of the test data and temporary folders.
+// Helpers for the tests: paths of the test data, temporary folders, running the tool.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -25,6 +29,25 @@ public:
 private:
     std::filesystem::path path_;
 };
+
+/// What the command-line tool printed (stdout and stderr) and its exit code (-1 if it did not exit).
+struct CliResult {
+    int code = -1;
+    std::string output;
+};
+
+/// Runs `coexplore ARGS` through the shell.
+inline CliResult run_cli(const std::string& args) {
+    const std::string cmd = std::string(COEX_CLI_PATH) + " " + args + " 2>&1";
+    CliResult r;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return r;
+    std::array<char, 4096> buf{};
+    while (fgets(buf.data(), static_cast<int>(buf.size()), pipe)) r.output += buf.data();
+    const int status = pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
 
 }  // namespace coex::test
 

@@ -14,23 +14,8 @@
 
 namespace coex {
 
-namespace {
-struct Result {
-    int code = -1;
-    std::string output;  // stdout and stderr
-};
-
-Result run_cli(const std::string& args) {
-    const std::string cmd = std::string(COEX_CLI_PATH) + " " + args + " 2>&1";
-    Result r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::array<char, 4096> buf{};
-    while (pipe && fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-    const int status = pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-}  // namespace
+using Result = test::CliResult;
+using test::run_cli;
 
 TEST(Cli, WorldWritesMapThatInfoReadsBack) {
     test::TempDir dir;

@@ -147,6 +147,38 @@ TEST(RosMap, ReadsAsciiPgmWithCommentsAndPng) {
     EXPECT_EQ(b.cells, a.cells);
 }
 
+// Files from Windows tools: a UTF-8 byte order mark and CRLF line ends are read as the plain
+// file; a 16-bit PGM (maxval 65535) is scaled to 8 bits before the thresholds.
+TEST(RosMap, ReadsYamlWithBomAndCrlfAndSixteenBitPgm) {
+    test::TempDir dir;
+    const std::string wide = std::string("P5\n2 1\n65535\n") + std::string("\x00\x00\xff\xff", 4);
+    write_file_atomically(dir.file("w.pgm"), wide);
+    write_file_atomically(dir.file("w.yaml"), "\xEF\xBB\xBFimage: w.pgm\r\nresolution: 0.1\r\norigin: [0, 0, 0]\r\nnegate: 0\r\n"
+                                              "occupied_thresh: 0.65\r\nfree_thresh: 0.196\r\n");
+    const SourceGrid g = load_ros_map(dir.file("w.yaml"));
+    ASSERT_EQ(g.cells.size(), 2u);
+    EXPECT_EQ(g.cells[0], SourceCell::Occupied);  // 0 of 65535: black
+    EXPECT_EQ(g.cells[1], SourceCell::Free);      // 65535 of 65535: white
+    EXPECT_DOUBLE_EQ(g.geometry.resolution_m, 0.1);
+}
+
+// A header that claims more pixels than kMaxGridCells is refused before anything is allocated,
+// and so is a map whose planning grid would be that large.
+TEST(RosMap, RefusesHugeGridsBeforeAllocating) {
+    test::TempDir dir;
+    write_file_atomically(dir.file("huge.pgm"), "P5\n6000 6000\n255\n");
+    write_file_atomically(dir.file("ok.pgm"), "P5\n2 2\n255\nabcd");
+    const std::string tail = "origin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    write_file_atomically(dir.file("a.yaml"), "image: huge.pgm\nresolution: 0.1\n" + tail);
+    EXPECT_THROW((void)load_ros_map(dir.file("a.yaml")), InputError);
+    write_file_atomically(dir.file("b.yaml"), "image: ok.pgm\nresolution: 3000\n" + tail);
+    MapOptions options;  // 0.1 m planning cells: 60000 x 60000
+    EXPECT_NO_THROW((void)load_ros_map(dir.file("b.yaml")));
+    EXPECT_THROW((void)load_source_grid(dir.file("b.yaml"), options), InputError);
+    options.planning_resolution_m = 1000.0;  // 6 x 6
+    EXPECT_EQ(load_source_grid(dir.file("b.yaml"), options).geometry.width, 2);
+}
+
 TEST(RosMap, BadInputNamesFileAndLine) {
     test::TempDir dir;
     write_file_atomically(dir.file("ok.pgm"), "P5\n2 2\n255\nabcd");

@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cstdio>
 
+#include "coexplore/map/grid.hpp"
+
 #include "coexplore/util/atomic_file.hpp"
 #include "coexplore/util/error.hpp"
 
@@ -66,8 +68,9 @@ std::uint8_t scale_to_8bit(int value, int maxval) {
 
 }  // namespace
 
-GreyImage read_pgm(const std::string& path) {
-    const std::string bytes = read_file(path);
+namespace {
+
+GreyImage decode_pgm(const std::string& path, const std::string& bytes) {
     if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2'))
         throw InputError(path, 1, "not a PGM file (expected magic P5 or P2)");
     const bool binary = bytes[1] == '5';
@@ -78,8 +81,8 @@ GreyImage read_pgm(const std::string& path) {
     const int maxval = header.next_int("maxval");
     if (image.width <= 0 || image.height <= 0) throw InputError(path, header.line(), "bad PGM header: zero image size");
     if (maxval <= 0 || maxval > 65535) throw InputError(path, header.line(), "bad PGM header: maxval must be 1..65535");
+    require_grid_size(image.width, image.height, path, header.line(), "PGM image");
     const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
-    image.pixels.resize(count);
     if (binary) {
         header.skip_single_whitespace();
         const std::size_t bytes_per = maxval > 255 ? 2 : 1;
@@ -88,6 +91,7 @@ GreyImage read_pgm(const std::string& path) {
         if (have < need)
             throw InputError(path, header.line(),
                              "truncated image: expected " + std::to_string(need) + " bytes of pixels, found " + std::to_string(have));
+        image.pixels.resize(count);
         const auto* data = reinterpret_cast<const unsigned char*>(bytes.data() + header.pos());
         for (std::size_t k = 0; k < count; ++k) {
             const int v = bytes_per == 2 ? (data[2 * k] << 8) | data[2 * k + 1] : data[k];
@@ -95,6 +99,12 @@ GreyImage read_pgm(const std::string& path) {
             image.pixels[k] = scale_to_8bit(v, maxval);
         }
     } else {
+        // Each ASCII pixel takes at least one digit and one separator: a header that claims more
+        // pixels than the file can hold is truncated, and is refused before allocating.
+        if (count > (bytes.size() - header.pos() + 1) / 2)
+            throw InputError(path, header.line(),
+                             "truncated image: expected " + std::to_string(count) + " pixels, the file is too short for them");
+        image.pixels.resize(count);
         for (std::size_t k = 0; k < count; ++k) {
             header.skip_space_and_comments();
             if (header.pos() >= bytes.size())
@@ -108,8 +118,7 @@ GreyImage read_pgm(const std::string& path) {
     return image;
 }
 
-GreyImage read_png_grey(const std::string& path) {
-    const std::string bytes = read_file(path);
+GreyImage decode_png(const std::string& path, const std::string& bytes) {
     if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
         throw InputError(path, 0, "not a PNG file");
     // libpng's simplified API reports errors through the png_image struct (no longjmp here).
@@ -117,6 +126,12 @@ GreyImage read_png_grey(const std::string& path) {
     png.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()))
         throw InputError(path, 0, std::string("bad PNG: ") + png.message);
+    try {
+        require_grid_size(png.width, png.height, path, 0, "PNG image");
+    } catch (const InputError&) {
+        png_image_free(&png);
+        throw;
+    }
     png.format = PNG_FORMAT_RGBA;
     std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(png));
     if (!png_image_finish_read(&png, nullptr, rgba.data(), 0, nullptr)) {
@@ -135,14 +150,16 @@ GreyImage read_png_grey(const std::string& path) {
     return image;
 }
 
+}  // namespace
+
+GreyImage read_pgm(const std::string& path) { return decode_pgm(path, read_file(path)); }
+
+GreyImage read_png_grey(const std::string& path) { return decode_png(path, read_file(path)); }
+
 GreyImage read_grey_image(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw InputError(path, 0, "no such file");
-    unsigned char magic[2] = {0, 0};
-    const std::size_t n = std::fread(magic, 1, 2, f);
-    std::fclose(f);
-    if (n == 2 && magic[0] == 0x89 && magic[1] == 'P') return read_png_grey(path);
-    if (n == 2 && magic[0] == 'P') return read_pgm(path);
+    const std::string bytes = read_file(path);
+    if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x89 && bytes[1] == 'P') return decode_png(path, bytes);
+    if (bytes.size() >= 2 && bytes[0] == 'P') return decode_pgm(path, bytes);
     throw InputError(path, 1, "unsupported image format (expected PGM P5/P2 or PNG)");
 }
 

@@ -3,6 +3,8 @@
 // [origin_x + ix*res, origin_x + (ix+1)*res) x [origin_y + iy*res, ...); iy = 0 is the smallest y.
 #include <cmath>
 #include <cstdint>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "coexplore/util/error.hpp"
@@ -48,6 +50,23 @@ struct GridGeometry {
     double height_m() const { return height * resolution_m; }
     friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
 };
+
+/// The largest grid any loader accepts, an image in a file or a planning grid: 2^25 cells (for
+/// example 5792 x 5792, a 579 m square at 0.1 m). The sizes are checked before anything is
+/// allocated, so a header that claims a huge image costs nothing.
+inline constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 25;
+
+/// Throws InputError(file, line, ...) unless a width x height grid (given as doubles so that a
+/// size computed from metres cannot overflow) has at least one cell and at most kMaxGridCells.
+inline void require_grid_size(double width, double height, const std::string& file, int line, const std::string& what = "grid") {
+    if (width >= 1.0 && height >= 1.0 && width * height <= static_cast<double>(kMaxGridCells)) return;
+    std::ostringstream m;
+    m.precision(6);
+    m << what << " of " << width << " x " << height << " cells";
+    if (width >= 1.0 && height >= 1.0) m << " is larger than the limit of " << kMaxGridCells << " cells";
+    else m << " is empty";
+    throw InputError(file, line, m.str());
+}
 
 /// 4-neighbour offsets (right, left, up, down).
 inline constexpr int kDx4[4] = {1, -1, 0, 0};

@@ -1,5 +1,6 @@
 #include "coexplore/map/movingai_map.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -40,10 +41,22 @@ int header_value(const std::vector<std::string>& lines, std::size_t k, const std
 SourceGrid load_movingai_map(const std::string& path, double resolution_m) {
     if (!(resolution_m > 0.0)) throw InputError(path, 0, "a MovingAI map needs --map-resolution > 0 (metres per character)");
     const std::vector<std::string> lines = split_lines(read_file(path));
-    if (lines.empty() || lines[0].rfind("type", 0) != 0) throw InputError(path, 1, "bad header: expected 'type ...'");
+    // The benchmark's maps are all "type octile" (8-connected, diagonal cost sqrt 2); other types
+    // (hexagonal grids, for one) would be read as something they are not.
+    if (lines.empty() || lines[0].rfind("type", 0) != 0) throw InputError(path, 1, "bad header: expected 'type octile'");
+    {
+        std::istringstream in(lines[0]);
+        std::string word, type, rest;
+        in >> word >> type;
+        if (type != "octile" || (in >> rest))
+            throw InputError(path, 1, "unsupported map type '" + lines[0].substr(std::min<std::size_t>(5, lines[0].size())) + "' (expected 'type octile')");
+    }
     const int height = header_value(lines, 1, "height", path);
     const int width = header_value(lines, 2, "width", path);
     if (lines.size() < 4 || lines[3] != "map") throw InputError(path, 4, "bad header: expected 'map'");
+    require_grid_size(width, height, path, 2, "map");
+    if (lines.size() < 4 + static_cast<std::size_t>(height))
+        throw InputError(path, static_cast<int>(lines.size()) + 1, "truncated map: expected " + std::to_string(height) + " rows");
 
     SourceGrid grid;
     grid.name = std::filesystem::path(path).stem().string();

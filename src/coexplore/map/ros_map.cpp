@@ -70,15 +70,17 @@ SourceGrid load_ros_map(const std::string& yaml_path) {
     const double ox = scalar<double>(origin[0], "origin", yaml_path, "a number");
     const double oy = scalar<double>(origin[1], "origin", yaml_path, "a number");
     const double yaw = scalar<double>(origin[2], "origin", yaml_path, "a number");
-    if (std::abs(yaw) > 1e-9) throw InputError(yaml_path, origin.Mark().line + 1, "key 'origin': rotated maps (yaw != 0) are not supported");
+    if (!std::isfinite(ox) || !std::isfinite(oy) || !std::isfinite(yaw))
+        throw InputError(yaml_path, origin.Mark().line + 1, "key 'origin': expected finite numbers");
+    if (!(std::abs(yaw) <= 1e-9)) throw InputError(yaml_path, origin.Mark().line + 1, "key 'origin': rotated maps (yaw != 0) are not supported");
     const bool negate = parse_negate(required(root, "negate", yaml_path), yaml_path);
     const YAML::Node occ_node = required(root, "occupied_thresh", yaml_path);
     const YAML::Node free_node = required(root, "free_thresh", yaml_path);
     const double occupied_thresh = scalar<double>(occ_node, "occupied_thresh", yaml_path, "a number");
     const double free_thresh = scalar<double>(free_node, "free_thresh", yaml_path, "a number");
-    if (occupied_thresh < 0.0 || occupied_thresh > 1.0)
+    if (!(occupied_thresh >= 0.0 && occupied_thresh <= 1.0))
         throw InputError(yaml_path, occ_node.Mark().line + 1, "key 'occupied_thresh': must be in [0, 1]");
-    if (free_thresh < 0.0 || free_thresh > 1.0 || free_thresh > occupied_thresh)
+    if (!(free_thresh >= 0.0 && free_thresh <= occupied_thresh))
         throw InputError(yaml_path, free_node.Mark().line + 1, "key 'free_thresh': must be in [0, occupied_thresh]");
     std::string mode = "trinary";
     if (root["mode"].IsDefined()) {
@@ -112,7 +114,8 @@ SourceGrid load_ros_map(const std::string& yaml_path) {
         const std::string height_name = scalar<std::string>(root["height_image"], "height_image", yaml_path, "a file name");
         const YAML::Node scale_node = required(root, "height_scale", yaml_path);
         const double scale = scalar<double>(scale_node, "height_scale", yaml_path, "a number");
-        if (!(scale > 0.0)) throw InputError(yaml_path, scale_node.Mark().line + 1, "key 'height_scale': must be positive");
+        if (!(scale > 0.0) || !std::isfinite(scale))
+            throw InputError(yaml_path, scale_node.Mark().line + 1, "key 'height_scale': must be a positive number");
         const std::string height_path = resolve_relative(yaml_path, height_name);
         const GreyImage heights = read_grey_image(height_path);
         if (heights.width != image.width || heights.height != image.height)

@@ -15,11 +15,29 @@ int SourceGrid::count(SourceCell c) const {
     return static_cast<int>(std::count(cells.begin(), cells.end(), c));
 }
 
-SourceGrid load_source_grid(const std::string& path, const MapOptions& options) {
+namespace {
+
+SourceGrid load_by_extension(const std::string& path, const MapOptions& options) {
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".yaml" || ext == ".yml") return load_ros_map(path);
     if (ext == ".map") return load_movingai_map(path, options.map_resolution_m);
     throw InputError(path, 0, "unknown map format (expected .yaml for ROS map_server or .map for MovingAI)");
+}
+
+// Cells along one side of the grid at another resolution (resample's rule), as a double so that
+// a tiny resolution cannot overflow the int.
+double cells_at(double side_m, double resolution_m) { return std::ceil(side_m / resolution_m - 1e-9); }
+
+}  // namespace
+
+SourceGrid load_source_grid(const std::string& path, const MapOptions& options) {
+    const double r = options.planning_resolution_m;
+    if (!(r > 0.0) || !std::isfinite(r)) throw InputError("--resolution", 0, "must be a positive number of metres per cell");
+    SourceGrid grid = load_by_extension(path, options);
+    const GridGeometry& g = grid.geometry;
+    require_grid_size(cells_at(g.width_m(), r), cells_at(g.height_m(), r), path, 0,
+                      "the map at the planning resolution (--resolution)");
+    return grid;
 }
 
 SourceGrid resample(const SourceGrid& source, double resolution_m) {
@@ -29,9 +47,10 @@ SourceGrid resample(const SourceGrid& source, double resolution_m) {
     SourceGrid out;
     out.name = source.name;
     out.airspace_free = source.airspace_free;
-    out.geometry = GridGeometry{static_cast<int>(std::ceil(sg.width_m() / resolution_m - 1e-9)),
-                                static_cast<int>(std::ceil(sg.height_m() / resolution_m - 1e-9)), resolution_m,
-                                sg.origin_x_m, sg.origin_y_m};
+    const double width = cells_at(sg.width_m(), resolution_m), height = cells_at(sg.height_m(), resolution_m);
+    require(width >= 1.0 && height >= 1.0 && width * height <= static_cast<double>(kMaxGridCells),
+            "resample: the grid at the new resolution is empty or larger than kMaxGridCells (load_source_grid checks it)");
+    out.geometry = GridGeometry{static_cast<int>(width), static_cast<int>(height), resolution_m, sg.origin_x_m, sg.origin_y_m};
     const GridGeometry& tg = out.geometry;
     const bool heights = !source.height_m.empty();
     out.cells.assign(static_cast<std::size_t>(tg.size()), SourceCell::Unknown);
@@ -71,7 +90,8 @@ SourceGrid resample(const SourceGrid& source, double resolution_m) {
 }
 
 World world_from_source(const SourceGrid& source, const MapOptions& options) {
-    if (!(options.obstacle_height_m >= 0.0)) throw InputError("--obstacle-height", 0, "must be non-negative");
+    if (!(options.obstacle_height_m >= 0.0) || !std::isfinite(options.obstacle_height_m))
+        throw InputError("--obstacle-height", 0, "must be a non-negative number");
     const SourceGrid grid = resample(source, options.planning_resolution_m);
     World world(grid.geometry);
     world.set_name(grid.name);

@@ -110,13 +110,18 @@ SimConfig load_sim_config(const std::string& path) {
     if (root.IsNull()) return c;
     if (!root.IsMap()) throw InputError(path, 1, "expected a mapping of sections (sim, ugv, uav, team, outdoor)");
     auto table = fields(c);
+    // A key must be a plain word: a sequence or mapping as a key ("? [a, b]: 1") is refused.
+    auto key_text = [&](const YAML::Node& key) {
+        if (!key.IsScalar()) throw InputError(path, key.Mark().line + 1, "expected a key name");
+        return key.Scalar();
+    };
     for (const auto& section : root) {
-        const std::string name = section.first.as<std::string>();
+        const std::string name = key_text(section.first);
         const auto it = table.find(name);
         if (it == table.end()) throw InputError(path, section.first.Mark().line + 1, "unknown key '" + name + "'");
         if (!section.second.IsMap()) throw InputError(path, section.second.Mark().line + 1, "key '" + name + "': expected a mapping");
         for (const auto& entry : section.second) {
-            const std::string key = entry.first.as<std::string>();
+            const std::string key = key_text(entry.first);
             const auto f = it->second.find(key);
             const int line = entry.first.Mark().line + 1;
             if (f == it->second.end()) throw InputError(path, line, "unknown key '" + name + "." + key + "'");

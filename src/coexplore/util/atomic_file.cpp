@@ -33,8 +33,13 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
 
 std::string read_file(const std::string& path) {
     std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a folder, not a file");
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError(path, 0, "no such file");
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxInputFileBytes)
+        throw InputError(path, 0, "file of " + std::to_string(size) + " bytes is larger than the limit of " +
+                                      std::to_string(kMaxInputFileBytes) + " bytes");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
     std::ostringstream ss;

@@ -1,0 +1,2 @@
+uav:
+  height_aware_prediction: maybe

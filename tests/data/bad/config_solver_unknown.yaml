@@ -1,0 +1,2 @@
+ugv:
+  field_solver: fast

@@ -1,0 +1,2 @@
+uav:
+  max_speed_mps: .inf

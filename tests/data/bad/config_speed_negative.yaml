@@ -1,0 +1,2 @@
+uav:
+  max_accel_mps2: -2

@@ -1,0 +1,2 @@
+ugv:
+  max_speed_mps: fast

@@ -1,0 +1,2 @@
+sim:
+  stop_progress: 1.5

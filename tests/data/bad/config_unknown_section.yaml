@@ -1,0 +1,2 @@
+robot:
+  speed: 1.0

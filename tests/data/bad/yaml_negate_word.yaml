@@ -1,0 +1,6 @@
+image: good.pgm
+resolution: 0.1
+origin: [0.0, 0.0, 0.0]
+negate: maybe
+occupied_thresh: 0.65
+free_thresh: 0.196
