@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 
 SANITIZE_DIR ?= build-sanitize
 
-.PHONY: all setup build test test-sanitize demo bench clean
+.PHONY: all setup build test test-sanitize fuzz soak demo bench clean
 
 all: build
 
@@ -29,6 +29,10 @@ test-sanitize: setup
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
 
+# The libFuzzer targets of the file loaders, FUZZ_SECONDS (default 60) each, in build-fuzz/.
+fuzz: setup
+	@./scripts/fuzz.sh
+
 demo: build
 	./$(BUILD_DIR)/coexplore run --env maze --seed 1 --mode collab --config configs/paper.yaml --out out/demo
 	@echo "demo: wrote out/demo/summary.json, progress.csv, trajectories.png and final_map.png"
@@ -37,4 +41,4 @@ bench: build
 	@for b in $(BUILD_DIR)/bench_*; do $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).cmake.log $(SANITIZE_DIR) $(SANITIZE_DIR).cmake.log
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).cmake.log $(SANITIZE_DIR) $(SANITIZE_DIR).cmake.log build-fuzz build-fuzz.cmake.log

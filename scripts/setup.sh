@@ -7,6 +7,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libpng-dev libcairo2-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev libfuzzer-14-dev
+  jq
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -181,8 +181,8 @@ public:
         }
         result_.sim_time_s = t;
         result_.final_progress = known_ / explorable_;
-        result_.field_iterations_mean = field_solves_ ? field_iterations_ / field_solves_ : 0.0;
-        result_.field_cg_iterations_mean = field_solves_ ? field_cg_iterations_ / field_solves_ : 0.0;
+        result_.field_iterations_mean = field_solves_ > 0 ? field_iterations_ / field_solves_ : 0.0;
+        result_.field_cg_iterations_mean = field_solves_ > 0 ? field_cg_iterations_ / field_solves_ : 0.0;
         result_.final_belief = belief_;
         return std::move(result_);
     }
