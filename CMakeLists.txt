@@ -68,6 +68,11 @@ if(COEXPLORE_BUILD_TESTS)
   add_dependencies(coexplore_tests coexplore)
   include(GoogleTest)
   gtest_discover_tests(coexplore_tests DISCOVERY_TIMEOUT 60)
+  # The short form of the soak (scripts/soak.sh runs 200): six explorations covering every world,
+  # mode and planner, 15 simulated seconds each, two of them repeated for determinism.
+  add_test(NAME Soak.SixShortRunsEveryWorldModeAndPlanner
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/soak.sh --runs 6 --determinism 2 --time-limit 15 --jobs 1
+                   --bin $<TARGET_FILE:coexplore> --out ${CMAKE_CURRENT_BINARY_DIR}/soak-short)
 endif()
 
 if(COEXPLORE_BUILD_BENCHMARKS)

@@ -34,7 +34,9 @@ Scene load_scene(const SceneOptions& o) {
     if (!o.env.empty()) {
         scene.world = generate_world(o.env, o.seed);
     } else if (!o.map.empty()) {
-        scene.world = world_from_source(load_source_grid(o.map, o.map_options), o.map_options);
+        const SourceGrid source = load_source_grid(o.map, o.map_options);
+        scene.start_from_file = source.start;
+        scene.world = world_from_source(source, o.map_options);
     } else if (!o.belief.empty()) {
         scene.belief = belief_from_source(load_source_grid(o.belief, o.map_options), o.map_options);
         scene.airspace_free = o.airspace_free;

@@ -30,6 +30,7 @@ struct Scene {
     BeliefMap belief;  ///< initial belief: for_world() of the world, or the --belief file
     GridGeometry geometry() const { return belief.geometry(); }
     bool airspace_free = false;
+    std::optional<Vec2> start_from_file;  ///< the map file's `start: [x, y]`
 };
 
 Scene load_scene(const SceneOptions& o);

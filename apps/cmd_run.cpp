@@ -9,11 +9,20 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "coexplore/map/start_pose.hpp"
 #include "coexplore/report/run_report.hpp"
 #include "coexplore/sim/simulator.hpp"
 #include "coexplore/util/error.hpp"
 
 namespace coex::cli {
+
+namespace {
+std::string fixed2(double v) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return text;
+}
+}  // namespace
 
 SimConfig load_config_option(const std::string& path) {
     return path.empty() ? SimConfig{} : load_sim_config(path);
@@ -22,7 +31,7 @@ SimConfig load_config_option(const std::string& path) {
 void register_run(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string mode = "collab", planner = "paper", config, out, record_ugv_calls;
+        std::string mode = "collab", planner = "paper", config, out, record_ugv_calls, ugv_start, uav_start;
         double time_limit = 0;
     };
     auto o = std::make_shared<Opts>();
@@ -31,6 +40,10 @@ void register_run(CLI::App& app) {
     cmd->add_option("--mode", o->mode, "collab, ugv or uav")->capture_default_str();
     cmd->add_option("--planner", o->planner, "paper or nearest (frontier baseline)")->capture_default_str();
     cmd->add_option("--config", o->config, "YAML parameters (default: the paper's, see configs/paper.yaml)");
+    cmd->add_option("--ugv-start", o->ugv_start,
+                    "UGV start X,Y [m] (default: the map file's start:, else the free cell with room for the UGV nearest the "
+                    "lower-left corner in the largest region it can drive in; generated worlds: their own start)");
+    cmd->add_option("--uav-start", o->uav_start, "UAV start X,Y [m] (default: the UGV's start)");
     cmd->add_option("--time-limit", o->time_limit, "simulated seconds at most (overrides sim.time_limit_s)");
     cmd->add_option("--out", o->out, "output folder")->required();
     cmd->add_option("--record-ugv-calls", o->record_ugv_calls,
@@ -50,6 +63,23 @@ void register_run(CLI::App& app) {
         options.planner = planner;
         options.config = config.for_world(world.name());
         validate(options.config, o->config.empty() ? "default configuration" : o->config);
+        if (!o->ugv_start.empty()) options.ugv_start = parse_xy(o->ugv_start, "--ugv-start");
+        if (!o->uav_start.empty()) options.uav_start = parse_xy(o->uav_start, "--uav-start");
+        if (!options.ugv_start && scene.start_from_file) options.ugv_start = scene.start_from_file;
+        if (!options.ugv_start && !o->scene.map.empty()) {
+            // A map file without a start: choose one with room for the UGV's planning radius and
+            // say where, since the map's own corner may be a pocket the UGV cannot leave.
+            // Without the UGV, any free cell of the largest free region will do for the UAV.
+            const double clearance = mode == TeamMode::UavOnly ? 0.0 : options.config.ugv.planning_radius_m();
+            const std::optional<StartChoice> s = choose_start(world, clearance);
+            if (!s)
+                throw InputError(o->scene.map, 0, "no free cell with " + fixed2(clearance) +
+                                                      " m of room for the UGV (radius plus safety margin): nowhere to start (give --ugv-start)");
+            options.ugv_start = s->position;
+            std::cerr << "coexplore: start " << fixed2(s->position.x) << "," << fixed2(s->position.y) << ": the free cell"
+                      << (clearance > 0 ? " with " + fixed2(clearance) + " m of room" : std::string()) << " nearest the lower-left corner, in the largest of "
+                      << s->regions << (clearance > 0 ? " regions the UGV can drive in (" : " free regions (") << s->region_cells << " cells)\n";
+        }
         if (isatty(STDERR_FILENO)) {
             options.on_progress = [](double t, double progress) {
                 const int filled = static_cast<int>(progress * 40);

@@ -230,11 +230,44 @@ TEST(Cli, RunOnARosMapStartsWithRoomForTheUgv) {
     EXPECT_GT(j["final_progress"].get<double>(), 0.1);
 }
 
+// A map file without a start: run chooses one with room for the UGV in the largest region it
+// can drive in and says where; --ugv-start and the YAML's start: override it, and a start
+// without room for the UGV's body is refused naming the option.
+TEST(Cli, RunChoosesTheStartOrTakesTheGivenOne) {
+    test::TempDir dir;
+    const std::string map = test::data_path("maps/ros/turtlebot3_world/map.yaml");
+    const Result chosen = run_cli("run --map " + map + " --time-limit 2 --out " + dir.file("a"));
+    ASSERT_EQ(chosen.code, 0) << chosen.output;
+    EXPECT_NE(chosen.output.find("coexplore: start -0.75,-2.05: the free cell with 0.45 m of room"), std::string::npos) << chosen.output;
+    const auto a = nlohmann::json::parse(read_file(dir.file("a/summary.json")));
+    EXPECT_NEAR(a["start"]["ugv"][0].get<double>(), -0.75, 1e-9);
+    EXPECT_NEAR(a["start"]["ugv"][1].get<double>(), -2.05, 1e-9);
+    EXPECT_EQ(a["start"]["uav"], a["start"]["ugv"]);
+
+    const Result given = run_cli("run --map " + map + " --ugv-start -0.75,-2.05 --uav-start 0.5,0.5 --time-limit 2 --out " + dir.file("b"));
+    ASSERT_EQ(given.code, 0) << given.output;
+    EXPECT_EQ(given.output.find("coexplore: start"), std::string::npos) << given.output;
+    const auto b = nlohmann::json::parse(read_file(dir.file("b/summary.json")));
+    EXPECT_NEAR(b["start"]["uav"][0].get<double>(), 0.5, 1e-9);
+
+    const Result wall = run_cli("run --map " + map + " --ugv-start 0,0 --time-limit 2 --out " + dir.file("c"));
+    EXPECT_EQ(wall.code, 3) << wall.output;
+    EXPECT_NE(wall.output.find("--ugv-start: the UGV's start"), std::string::npos) << wall.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("c")));
+
+    std::string yaml = read_file(map);
+    yaml.replace(yaml.find("image: map.pgm"), 14, "image: " + test::data_path("maps/ros/turtlebot3_world/map.pgm"));
+    write_file_atomically(dir.file("s.yaml"), yaml + "start: [-0.65, -2.05]\n");
+    const Result from_file = run_cli("run --map " + dir.file("s.yaml") + " --time-limit 2 --out " + dir.file("d"));
+    ASSERT_EQ(from_file.code, 0) << from_file.output;
+    const auto d = nlohmann::json::parse(read_file(dir.file("d/summary.json")));
+    EXPECT_NEAR(d["start"]["ugv"][0].get<double>(), -0.65, 1e-9);
+}
+
 TEST(Cli, HeightAwarePredictionLetsTheUavFinishTheTurtlebotWorld) {
-    // The UGV (0.45 m inflation) cannot leave the strip it starts in between the pillars, so the
-    // UAV explores alone. With the flat-footprint prediction it gives up on wall cells the camera
-    // sees only within 0.58 m of a 1 m wall (0.948 in the README); predicting with the expected
-    // surface heights it finishes.
+    // The UGV (0.45 m inflation) drives in a region of 99 cells between the pillars, so the UAV
+    // explores most of the map. Predicting the camera's view with the expected surface heights
+    // it finishes.
     test::TempDir dir;
     write_file_atomically(dir.file("c.yaml"), "uav:\n  height_aware_prediction: true\n");
     const Result r = run_cli("run --map " + test::data_path("maps/ros/turtlebot3_world/map.yaml") + " --config " + dir.file("c.yaml") +

@@ -126,6 +126,16 @@ SourceGrid load_ros_map(const std::string& yaml_path) {
                 grid.height_m[grid.geometry.index(x, image.height - 1 - row)] =
                     static_cast<float>(heights.at(x, row) * scale);
     }
+    if (root["start"].IsDefined()) {
+        // Our extension: where the vehicles start, in map coordinates.
+        const YAML::Node s = root["start"];
+        if (!s.IsSequence() || s.size() != 2)
+            throw InputError(yaml_path, s.Mark().line + 1, "key 'start': expected [x, y]");
+        const Vec2 p{scalar<double>(s[0], "start", yaml_path, "a number"), scalar<double>(s[1], "start", yaml_path, "a number")};
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !grid.geometry.contains_point(p))
+            throw InputError(yaml_path, s.Mark().line + 1, "key 'start': the point is not inside the map");
+        grid.start = p;
+    }
     if (root["airspace_free"].IsDefined())
         grid.airspace_free = scalar<bool>(root["airspace_free"], "airspace_free", yaml_path, "true or false");
     return grid;

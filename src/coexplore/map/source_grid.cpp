@@ -47,6 +47,7 @@ SourceGrid resample(const SourceGrid& source, double resolution_m) {
     SourceGrid out;
     out.name = source.name;
     out.airspace_free = source.airspace_free;
+    out.start = source.start;
     const double width = cells_at(sg.width_m(), resolution_m), height = cells_at(sg.height_m(), resolution_m);
     require(width >= 1.0 && height >= 1.0 && width * height <= static_cast<double>(kMaxGridCells),
             "resample: the grid at the new resolution is empty or larger than kMaxGridCells (load_source_grid checks it)");
@@ -106,7 +107,7 @@ World world_from_source(const SourceGrid& source, const MapOptions& options) {
             case SourceCell::Unknown: world.set_outside(i); break;
         }
     }
-    world.set_start(default_start(world));
+    world.set_start(grid.start ? *grid.start : default_start(world));
     return world;
 }
 

@@ -2,6 +2,7 @@
 // A map as a file gives it, at the file's own resolution: free / occupied / unknown per cell,
 // optionally obstacle heights. Converted to a World or a BeliefMap at the planning resolution.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct SourceGrid {
     std::vector<SourceCell> cells;    ///< row-major, iy = 0 is the smallest y
     std::vector<float> height_m;      ///< empty when the source has no heights
     bool airspace_free = false;       ///< from the height extension's metadata
+    std::optional<Vec2> start;        ///< the ROS YAML's `start: [x, y]` [m], when it has one
     std::string name;
 
     int count(SourceCell c) const;

@@ -42,6 +42,7 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"final_progress", r.final_progress},
             {"sim_time_s", r.sim_time_s},
             {"end_reason", r.end_reason},
+            {"start", {{"ugv", {r.ugv_start.x, r.ugv_start.y}}, {"uav", {r.uav_start.x, r.uav_start.y}}}},
             {"collisions", r.collisions.size()},
             {"collision_events", collisions},
             {"planning_ms", planning},

@@ -65,6 +65,24 @@ bool segment_clear(const GridGeometry& g, Vec2 a, Vec2 b, CellOk&& ok) {
     return clear;
 }
 
+/// A route pulled taut (string pulling): from each kept point, jump to the farthest later point
+/// that visible(a, b) can reach in a straight line. The first and last points are kept. Used on
+/// grid paths of cell centres, whose 0.1 m zig-zags no vehicle should fly.
+template <typename Visible>
+std::vector<Vec2> shortcut_path(const std::vector<Vec2>& raw, Visible&& visible) {
+    std::vector<Vec2> path;
+    if (raw.empty()) return path;
+    std::size_t i = 0;
+    path.push_back(raw[0]);
+    while (i + 1 < raw.size()) {
+        std::size_t j = i + 1;
+        while (j + 1 < raw.size() && visible(raw[i], raw[j + 1])) ++j;
+        path.push_back(raw[j]);
+        i = j;
+    }
+    return path;
+}
+
 /// One laser ray from p at `angle` [rad]: its cells in order up to `range_m`, measured to the
 /// cell centre (so that a full turn of rays covers the disk of the range); a cell outside the
 /// grid ends it. Calls visit(index) for each and stops when it returns false. Shared by

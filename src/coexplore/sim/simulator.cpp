@@ -98,6 +98,21 @@ bool ugv_collides(const World& w, Vec2 p, double r) {
     return false;
 }
 
+// The polyline with a waypoint at least every metre of each leg: one quintic over a long straight
+// leg would peak at 1.875 times its mean speed, so the time scaling would fly it at about half
+// the speed limit.
+std::vector<Vec2> every_metre(const std::vector<Vec2>& route) {
+    std::vector<Vec2> out;
+    if (route.empty()) return out;
+    out.push_back(route[0]);
+    for (std::size_t k = 1; k < route.size(); ++k) {
+        const Vec2 a = route[k - 1], b = route[k];
+        const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / 1.0)));
+        for (int m = 1; m <= pieces; ++m) out.push_back({a.x + (b.x - a.x) * m / pieces, a.y + (b.y - a.y) * m / pieces});
+    }
+    return out;
+}
+
 bool uav_collides(const World& w, Vec2 p, double altitude) {
     const GridGeometry& g = w.geometry();
     const Cell c = g.cell_at(p);
@@ -126,9 +141,18 @@ public:
         result_.world = world.name();
         result_.ugv.active = o.mode != TeamMode::UavOnly;
         result_.uav.active = o.mode != TeamMode::UgvOnly;
-        ugv_.p = uav_.p = world.start();
+        ugv_.p = o.ugv_start.value_or(world.start());
+        uav_.p = o.uav_start.value_or(ugv_.p);
+        auto xy = [](Vec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; };
         if (result_.ugv.active && ugv_collides(world, ugv_.p, c_.ugv.radius_m))
-            throw InputError("world", 0, "the start position collides with an obstacle for the UGV");
+            throw InputError(o.ugv_start ? "--ugv-start" : "world", 0,
+                             "the UGV's start " + xy(ugv_.p) + " leaves no room for its body (radius " + std::to_string(c_.ugv.radius_m) +
+                                 " m): an obstacle, an unknown cell of the map or the map's edge is too close");
+        if (result_.uav.active && uav_collides(world, uav_.p, c_.uav.altitude_m))
+            throw InputError(o.uav_start ? "--uav-start" : "world", 0,
+                             "the UAV's start " + xy(uav_.p) + " is outside the map or in an obstacle taller than its altitude");
+        result_.ugv_start = ugv_.p;
+        result_.uav_start = uav_.p;
         frontiers_.recompute(belief_);
     }
 
@@ -459,6 +483,7 @@ private:
         // centre would be needlessly slow); the primitive path is kept as it is. Where the
         // smooth curve through the thinned route cuts a corner into no-fly cells (a narrow
         // passage between unknown cells of a map file), denser waypoints are tried below.
+        const std::vector<Vec2> grid_route = global ? waypoints : std::vector<Vec2>{};
         const bool thin_route = waypoints.size() > 12;
         const std::vector<Vec2> route = thin_route ? waypoints : std::vector<Vec2>{};
         auto thinned = [&](double step_m) {
@@ -479,15 +504,8 @@ private:
             durations.clear();
             has_braking = false;
         }
-        // A straight global route gets a waypoint every metre: one quintic over the whole route
-        // would peak at 1.875 times its mean speed, so the time scaling would make the transit
-        // fly at about half the speed limit.
-        if (global && waypoints.size() == 2) {
-            const Vec2 a = waypoints[0], b = waypoints[1];
-            const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / 1.0)));
-            waypoints.resize(1);
-            for (int k = 1; k <= pieces; ++k) waypoints.push_back({a.x + (b.x - a.x) * k / pieces, a.y + (b.y - a.y) * k / pieces});
-        }
+        // A straight global route gets a waypoint every metre (every_metre).
+        if (global && waypoints.size() == 2) waypoints = every_metre(waypoints);
         std::optional<PiecewisePolynomial> trajectory;
         if (waypoints.size() >= 2) {
             MinimumJerkParams mp;
@@ -509,6 +527,24 @@ private:
                 waypoints = thinned(step_m);
                 const MinimumJerkResult s = plan_minimum_jerk(waypoints, uav_.v, uav_.a, mp);
                 if (s.ok && uav_trajectory_flyable(s.trajectory)) trajectory = s.trajectory;
+            }
+            // A grid route of a few cells with a corner: the minimum-jerk curve through 0.1 m
+            // pieces exceeds the limits even after the time scaling (seen on turtlebot3_world and
+            // on every UAV start of the nearest-frontier baseline on fence). Then the route
+            // pulled taut through flyable cells, and last its first straight leg alone: the UAV
+            // replans at the corner.
+            if (!trajectory && grid_route.size() >= 2) {
+                const std::vector<Vec2> taut = shortcut_path(grid_route, [&](Vec2 a, Vec2 b) {
+                    return segment_clear(g, a, b, [&](int k) { return uav_planner_.flyable(belief_, k); });
+                });
+                for (const std::vector<Vec2>& legs : {every_metre(taut), every_metre({taut[0], taut[1]})}) {
+                    const MinimumJerkResult s = plan_minimum_jerk(legs, uav_.v, uav_.a, mp);
+                    if (s.ok && uav_trajectory_flyable(s.trajectory)) {
+                        trajectory = s.trajectory;
+                        waypoints = legs;
+                        break;
+                    }
+                }
             }
         }
         uav_.last_plan_s = now;

@@ -33,6 +33,8 @@ struct RunOptions {
     /// When set, every UGV planning call of the paper's planner is recorded here (its belief,
     /// state and left-out cells), for the benchmark of real calls (ugv/ugv_call_log.hpp).
     UgvCallWriter* record_ugv_calls = nullptr;
+    /// Start positions [m]; by default the world's start (World::start()), and the UAV's the UGV's.
+    std::optional<Vec2> ugv_start, uav_start;
 };
 
 struct ProgressSample {
@@ -79,6 +81,7 @@ struct RunResult {
     double final_progress = 0;
     double sim_time_s = 0;
     std::string end_reason;
+    Vec2 ugv_start, uav_start;  ///< where the vehicles started [m]
     std::vector<Collision> collisions;
     VehicleLog ugv, uav;
     double field_iterations_mean = 0;     ///< SOR sweeps per UGV field solve

@@ -275,14 +275,7 @@ UgvPlan UgvPlanner::plan_along(const std::vector<int>& cells, Vec2 ugv) const {
         plan.failure = "the UGV is inside the safety margin and no step leads out of it";
         return plan;
     }
-    std::size_t i = 0;
-    plan.path.push_back(raw[0]);
-    while (i + 1 < raw.size()) {
-        std::size_t j = i + 1;
-        while (j + 1 < raw.size() && visible(raw[i], raw[j + 1])) ++j;
-        plan.path.push_back(raw[j]);
-        i = j;
-    }
+    plan.path = shortcut_path(raw, visible);
     for (std::size_t k = 1; k < plan.path.size(); ++k)
         plan.path_length_m += std::hypot(plan.path[k].x - plan.path[k - 1].x, plan.path[k].y - plan.path[k - 1].y);
     const auto t1 = std::chrono::steady_clock::now();

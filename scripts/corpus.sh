@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The map corpus: every map of tests/data/maps, the team and each vehicle alone, with and without
+# --airspace-free; MovingAI maps at 0.1, 0.2 and 0.3 m per character, ROS maps as they are. The
+# time limit is 120 s plus 1 s per 5 square metres of the map (the UGV's laser sweeps about
+# 10 m^2/s), at most 1200 s. Writes DIR/runs/NAME/ per run and
+# DIR/corpus.tsv (one row per run); prints the table as Markdown.
+#
+#   scripts/corpus.sh [--bin build/coexplore] [--out out/corpus] [--jobs N] [--quick]
+# --quick: the ROS maps and two MovingAI maps at 0.2 m, team and UGV alone, no --airspace-free.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --bin) bin=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    --quick) quick=1; shift ;;
+    *) echo "corpus: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+command -v jq > /dev/null || { echo "corpus: needs jq (scripts/setup.sh installs it)" >&2; exit 2; }
+[ -x "$bin" ] || { echo "corpus: $bin: no such program" >&2; exit 2; }
+rm -rf "$out" && mkdir -p "$out/runs"
+
+# Lines "name<TAB>map options<TAB>mode<TAB>airspace flag".
+cases() {
+  local modes=(collab ugv uav) air=("" --airspace-free) res=(0.1 0.2 0.3) movingai
+  movingai=$(ls tests/data/maps/movingai/*.map)
+  if [ "$quick" = 1 ]; then modes=(collab ugv) air=("") res=(0.2); movingai="tests/data/maps/movingai/room-64-64-8.map tests/data/maps/movingai/random-64-64-10.map"; fi
+  for m in tests/data/maps/ros/*/*.yaml; do
+    for mode in "${modes[@]}"; do for a in "${air[@]}"; do
+      printf '%s\t%s\t%s\t%s\n' "$(basename "$(dirname "$m")")" "--map $m" "$mode" "$a"
+    done; done
+  done
+  for m in $movingai; do for r in "${res[@]}"; do for mode in "${modes[@]}"; do for a in "${air[@]}"; do
+    printf '%s\t%s\t%s\t%s\n' "$(basename "$m" .map) $r" "--map $m --map-resolution $r" "$mode" "$a"
+  done; done; done; done
+}
+
+one() {
+  local name=$1 map=$2 mode=$3 air=$4
+  local id dir limit t0=$SECONDS row
+  id=$(echo "$name $mode $air" | tr ' /' '__')
+  dir="$out/runs/$id"
+  # The map's area from `info` (cells at the file's resolution).
+  # shellcheck disable=SC2086
+  limit=$("$bin" info $map | jq '[1200, 120 + (.width * .height * .resolution * .resolution / 5 | floor)] | min' 2>/dev/null || echo 300)
+  # shellcheck disable=SC2086
+  if "$bin" run $map --mode "$mode" $air --config configs/paper.yaml --time-limit "$limit" --out "$dir" > "$dir.json" 2> "$dir.stderr"; then
+    row=$(jq -r '[.final_progress, (.t95_s // "-"), .end_reason, .collisions, (.planning_ms.ugv.mean // "-"), (.planning_ms.uav.mean // "-")] | @tsv' "$dir.json")
+  else
+    row=$(printf 'error\t-\t%s\t-\t-\t-' "$(tail -1 "$dir.stderr" | sed 's/^coexplore: error: //' | cut -c1-90)")
+  fi
+  printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$mode" "${air:-}" "$row" "$((SECONDS - t0))" "$limit" > "$dir.row"
+}
+
+start=$SECONDS
+while IFS=$'\t' read -r name map mode air; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  one "$name" "$map" "$mode" "$air" &
+done < <(cases)
+wait
+{
+  printf 'map\tmode\tairspace\tfinal_progress\tt95_s\tend_reason\tcollisions\tugv_plan_ms\tuav_plan_ms\twall_s\ttime_limit_s\n'
+  cat "$out"/runs/*.row | sort
+} > "$out/corpus.tsv"
+awk -F'\t' 'NR == 1 { print "| " $1 " | " $2 " | " $3 " | progress | T95 (s) | end | coll. | UGV ms | wall (s) |"; print "|---|---|---|---|---|---|---|---|---|"; next }
+            { p = $4; if (p != "error") p = sprintf("%.3f", p); t = $5; if (t != "-") t = sprintf("%.1f", t);
+              u = $8; if (u != "-") u = sprintf("%.1f", u);
+              print "| " $1 " | " $2 " | " ($3 == "" ? "-" : "yes") " | " p " | " t " | " $6 " | " $7 " | " u " | " $10 " |" }' "$out/corpus.tsv"
+echo "corpus: $(($(wc -l < "$out/corpus.tsv") - 1)) runs, $(awk -F'\t' 'NR > 1 && $7 != "-" && $7 > 0' "$out/corpus.tsv" | wc -l) with a collision, $((SECONDS - start)) s wall" >&2

@@ -1,0 +1,81 @@
+#include "coexplore/map/start_pose.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "coexplore/map/inflation.hpp"
+
+namespace coex {
+
+namespace {
+
+std::vector<std::uint8_t> blocked_cells(const World& world) {
+    const int n = world.geometry().size();
+    std::vector<std::uint8_t> blocked(static_cast<std::size_t>(n), 0);
+    for (int i = 0; i < n; ++i) blocked[i] = !world.is_free(i);  // is_free: explorable and no obstacle
+    return blocked;
+}
+
+}  // namespace
+
+std::optional<StartChoice> choose_start(const World& world, double clearance_m) {
+    const GridGeometry& g = world.geometry();
+    std::vector<std::uint8_t> traversable = inflate(g, blocked_cells(world), clearance_m);
+    for (std::uint8_t& c : traversable) c = !c;
+    // Label the 4-connected regions; keep the largest (the first found wins a tie).
+    std::vector<int> region(static_cast<std::size_t>(g.size()), -1);
+    std::vector<int> stack;
+    int regions = 0, best_region = -1, best_size = 0;
+    for (int seed = 0; seed < g.size(); ++seed) {
+        if (!traversable[seed] || region[seed] >= 0) continue;
+        int size = 0;
+        region[seed] = regions;
+        stack.assign(1, seed);
+        while (!stack.empty()) {
+            const int i = stack.back();
+            stack.pop_back();
+            ++size;
+            const Cell c = g.cell_of_index(i);
+            for (int k = 0; k < 4; ++k) {
+                const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
+                if (!g.contains(nx, ny)) continue;
+                const int j = g.index(nx, ny);
+                if (traversable[j] && region[j] < 0) {
+                    region[j] = regions;
+                    stack.push_back(j);
+                }
+            }
+        }
+        if (size > best_size) best_size = size, best_region = regions;
+        ++regions;
+    }
+    if (best_region < 0) return std::nullopt;
+    // In it, the cell nearest the lower-left corner (index order breaks ties: lowest y, then x).
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < g.size(); ++i) {
+        if (region[i] != best_region) continue;
+        const Cell c = g.cell_of_index(i);
+        const double d2 = (c.x + 0.5) * (c.x + 0.5) + (c.y + 0.5) * (c.y + 0.5);
+        if (d2 < best_d2) best_d2 = d2, best = i;
+    }
+    return StartChoice{g.center(best), best_size, regions};
+}
+
+bool has_room(const World& world, Vec2 p, double radius_m) {
+    const GridGeometry& g = world.geometry();
+    if (!g.contains_point(p)) return false;
+    const int cells = static_cast<int>(std::ceil(radius_m / g.resolution_m)) + 1;
+    const Cell c = g.cell_at(p);
+    for (int dy = -cells; dy <= cells; ++dy)
+        for (int dx = -cells; dx <= cells; ++dx) {
+            const Vec2 q = g.center(Cell{c.x + dx, c.y + dy});
+            if (std::hypot(q.x - p.x, q.y - p.y) > radius_m) continue;
+            if (!g.contains(c.x + dx, c.y + dy)) return false;
+            const int i = g.index(c.x + dx, c.y + dy);
+            if (!world.is_free(i)) return false;
+        }
+    return true;
+}
+
+}  // namespace coex
