@@ -6,16 +6,21 @@
 # DIR/corpus.tsv (one row per run); prints the table as Markdown.
 #
 #   scripts/corpus.sh [--bin build/coexplore] [--out out/corpus] [--jobs N] [--quick]
+#                     [--max-time S] [--resolutions "0.1 0.2 0.3"] [--no-airspace-free]
 # --quick: the ROS maps and two MovingAI maps at 0.2 m, team and UGV alone, no --airspace-free.
+# --max-time: the cap of the time limit (1200 s); --no-airspace-free: only the runs without it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0
+bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 max_time=1200 resolutions="0.1 0.2 0.3" both_air=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --bin) bin=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --quick) quick=1; shift ;;
+    --max-time) max_time=$2; shift 2 ;;
+    --resolutions) resolutions=$2; shift 2 ;;
+    --no-airspace-free) both_air=0; shift ;;
     *) echo "corpus: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -25,7 +30,9 @@ rm -rf "$out" && mkdir -p "$out/runs"
 
 # Lines "name<TAB>map options<TAB>mode<TAB>airspace flag".
 cases() {
-  local modes=(collab ugv uav) air=("" --airspace-free) res=(0.1 0.2 0.3) movingai
+  local modes=(collab ugv uav) air=("" --airspace-free) res movingai
+  read -r -a res <<< "$resolutions"
+  [ "$both_air" = 1 ] || air=("")
   movingai=$(ls tests/data/maps/movingai/*.map)
   if [ "$quick" = 1 ]; then modes=(collab ugv) air=("") res=(0.2); movingai="tests/data/maps/movingai/room-64-64-8.map tests/data/maps/movingai/random-64-64-10.map"; fi
   for m in tests/data/maps/ros/*/*.yaml; do
@@ -45,7 +52,7 @@ one() {
   dir="$out/runs/$id"
   # The map's area from `info` (cells at the file's resolution).
   # shellcheck disable=SC2086
-  limit=$("$bin" info $map | jq '[1200, 120 + (.width * .height * .resolution * .resolution / 5 | floor)] | min' 2>/dev/null || echo 300)
+  limit=$("$bin" info $map | jq '['"$max_time"', 120 + (.width * .height * .resolution * .resolution / 5 | floor)] | min' 2>/dev/null || echo 300)
   # shellcheck disable=SC2086
   if "$bin" run $map --mode "$mode" $air --config configs/paper.yaml --time-limit "$limit" --out "$dir" > "$dir.json" 2> "$dir.stderr"; then
     row=$(jq -r '[.final_progress, (.t95_s // "-"), .end_reason, .collisions, (.planning_ms.ugv.mean // "-"), (.planning_ms.uav.mean // "-")] | @tsv' "$dir.json")
