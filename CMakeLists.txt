@@ -73,6 +73,16 @@ if(COEXPLORE_BUILD_TESTS)
   add_test(NAME Soak.SixShortRunsEveryWorldModeAndPlanner
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/soak.sh --runs 6 --determinism 2 --time-limit 15 --jobs 1
                    --bin $<TARGET_FILE:coexplore> --out ${CMAKE_CURRENT_BINARY_DIR}/soak-short)
+  # The quick map corpus: the ROS maps and two MovingAI maps, team and UGV alone, no collision
+  # and no error. Under the sanitizers (ten times slower) the same runs stop after 30 s.
+  if(COEXPLORE_SANITIZE)
+    set(COEX_CORPUS_MAX_TIME 30)
+  else()
+    set(COEX_CORPUS_MAX_TIME 1200)
+  endif()
+  add_test(NAME Corpus.QuickSubsetHasNoCollisionAndNoError
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/corpus.sh --quick --check --jobs 1 --max-time ${COEX_CORPUS_MAX_TIME}
+                   --bin $<TARGET_FILE:coexplore> --out ${CMAKE_CURRENT_BINARY_DIR}/corpus-quick)
 endif()
 
 if(COEXPLORE_BUILD_BENCHMARKS)

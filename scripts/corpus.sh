@@ -6,12 +6,13 @@
 # DIR/corpus.tsv (one row per run); prints the table as Markdown.
 #
 #   scripts/corpus.sh [--bin build/coexplore] [--out out/corpus] [--jobs N] [--quick]
-#                     [--max-time S] [--resolutions "0.1 0.2 0.3"] [--no-airspace-free]
+#                     [--max-time S] [--resolutions "0.1 0.2 0.3"] [--no-airspace-free] [--check]
 # --quick: the ROS maps and two MovingAI maps at 0.2 m, team and UGV alone, no --airspace-free.
 # --max-time: the cap of the time limit (1200 s); --no-airspace-free: only the runs without it.
+# --check: exit 1 when a run collides or fails (make test runs --quick --check).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 max_time=1200 resolutions="0.1 0.2 0.3" both_air=1
+bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 check=0 max_time=1200 resolutions="0.1 0.2 0.3" both_air=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --bin) bin=$2; shift 2 ;;
@@ -21,6 +22,7 @@ while [ $# -gt 0 ]; do
     --max-time) max_time=$2; shift 2 ;;
     --resolutions) resolutions=$2; shift 2 ;;
     --no-airspace-free) both_air=0; shift ;;
+    --check) check=1; shift ;;
     *) echo "corpus: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -77,3 +79,7 @@ awk -F'\t' 'NR == 1 { print "| " $1 " | " $2 " | " $3 " | progress | T95 (s) | e
               u = $8; if (u != "-") u = sprintf("%.1f", u);
               print "| " $1 " | " $2 " | " ($3 == "" ? "-" : "yes") " | " p " | " t " | " $6 " | " $7 " | " u " | " $10 " |" }' "$out/corpus.tsv"
 echo "corpus: $(($(wc -l < "$out/corpus.tsv") - 1)) runs, $(awk -F'\t' 'NR > 1 && $7 != "-" && $7 > 0' "$out/corpus.tsv" | wc -l) with a collision, $((SECONDS - start)) s wall" >&2
+if [ "$check" = 1 ]; then
+  bad=$(awk -F'\t' 'NR > 1 && ($4 == "error" || $7 > 0)' "$out/corpus.tsv")
+  [ -z "$bad" ] || { echo "corpus: runs with an error or a collision:"; echo "$bad"; exit 1; } >&2
+fi
