@@ -38,7 +38,8 @@ for t in "${targets[@]}"; do
   corpus="$BUILD/corpus/$t"
   mkdir -p "$corpus"
   mapfile -t files < <(seeds "$t")
-  cp "${files[@]}" "$corpus/"
+  # Flattened names: several seeds are called map.pgm or map.yaml in their own folders.
+  for f in "${files[@]}"; do cp "$f" "$corpus/$(echo "$f" | tr / _)"; done
   echo "fuzz: $t: ${#files[@]} regression and seed files" >&2
   "$BUILD/$t" "${bounds[@]}" "${files[@]}" > "$BUILD/$t.regression.log" 2>&1 || { tail -40 "$BUILD/$t.regression.log"; exit 1; }
   echo "fuzz: $t: fuzzing for $SECONDS_PER_TARGET s" >&2
