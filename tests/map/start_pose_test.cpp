@@ -1,6 +1,7 @@
-// choose_start and has_room on hand-made worlds.
+// choose_start on hand-made worlds.
 #include <gtest/gtest.h>
 
+#include "coexplore/map/inflation.hpp"
 #include "coexplore/map/start_pose.hpp"
 
 namespace coex {
@@ -9,6 +10,15 @@ namespace {
 
 // A 0.1 m world of W x H cells, all free, with walls drawn as filled rectangles of cells.
 World open_world(int w, int h) { return World(GridGeometry{w, h, 0.1, 0.0, 0.0}); }
+
+// Every cell of the disk of radius_m around the cell at p (inflate's disk) is free.
+bool disk_free(const World& world, Vec2 p, double radius_m) {
+    const GridGeometry& g = world.geometry();
+    const Cell c = g.cell_at(p);
+    for (const Cell& d : disk_offsets(radius_m, g.resolution_m))
+        if (!g.contains(c.x + d.x, c.y + d.y) || !world.is_free(g.index(c.x + d.x, c.y + d.y))) return false;
+    return true;
+}
 
 void wall(World& world, int x0, int y0, int x1, int y1) {
     for (int y = y0; y <= y1; ++y)
@@ -29,7 +39,7 @@ TEST(StartPose, ChoosesTheLargestRegionNotTheFirstFreeCell) {
     const Cell c = world.geometry().cell_at(s->position);
     EXPECT_EQ(c.x, 20);
     EXPECT_EQ(c.y, 4);
-    EXPECT_TRUE(has_room(world, s->position, 0.45));
+    EXPECT_TRUE(disk_free(world, s->position, 0.45));
     EXPECT_GT(s->region_cells, 15 * 21);
 }
 
@@ -52,17 +62,8 @@ TEST(StartPose, UnknownCellsOfTheMapAreNoRoom) {
     const std::optional<StartChoice> s = choose_start(world, 0.3);
     ASSERT_TRUE(s);
     EXPECT_GE(world.geometry().cell_at(s->position).x, 15);  // 3 cells from the unknown strip
-    EXPECT_FALSE(has_room(world, {1.25, 1.5}, 0.3));
-}
-
-TEST(StartPose, HasRoomChecksEveryCellUnderTheDiskAndTheMapEdge) {
-    World world = open_world(20, 20);
-    wall(world, 10, 10, 10, 10);
-    EXPECT_TRUE(has_room(world, {0.55, 0.55}, 0.3));
-    EXPECT_FALSE(has_room(world, {0.15, 0.55}, 0.3));   // the disk leaves the map
-    EXPECT_FALSE(has_room(world, {1.25, 1.05}, 0.3));   // the obstacle cell (1.05, 1.05) is 0.2 m away
-    EXPECT_FALSE(has_room(world, {-1.0, 1.0}, 0.1));    // outside the map
-    EXPECT_TRUE(has_room(world, {1.55, 1.05}, 0.3));    // 0.5 m from its centre
+    EXPECT_TRUE(disk_free(world, s->position, 0.3));
+    EXPECT_FALSE(disk_free(world, {1.25, 1.55}, 0.3));  // the cell next to the strip
 }
 
 }  // namespace coex

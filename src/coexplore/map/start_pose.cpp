@@ -1,6 +1,5 @@
 #include "coexplore/map/start_pose.hpp"
 
-#include <cmath>
 #include <limits>
 
 #include "coexplore/map/inflation.hpp"
@@ -60,22 +59,6 @@ std::optional<StartChoice> choose_start(const World& world, double clearance_m) 
         if (d2 < best_d2) best_d2 = d2, best = i;
     }
     return StartChoice{g.center(best), best_size, regions};
-}
-
-bool has_room(const World& world, Vec2 p, double radius_m) {
-    const GridGeometry& g = world.geometry();
-    if (!g.contains_point(p)) return false;
-    const int cells = static_cast<int>(std::ceil(radius_m / g.resolution_m)) + 1;
-    const Cell c = g.cell_at(p);
-    for (int dy = -cells; dy <= cells; ++dy)
-        for (int dx = -cells; dx <= cells; ++dx) {
-            const Vec2 q = g.center(Cell{c.x + dx, c.y + dy});
-            if (std::hypot(q.x - p.x, q.y - p.y) > radius_m) continue;
-            if (!g.contains(c.x + dx, c.y + dy)) return false;
-            const int i = g.index(c.x + dx, c.y + dy);
-            if (!world.is_free(i)) return false;
-        }
-    return true;
 }
 
 }  // namespace coex

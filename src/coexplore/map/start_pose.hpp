@@ -22,8 +22,4 @@ struct StartChoice {
 /// traversable.
 std::optional<StartChoice> choose_start(const World& world, double clearance_m);
 
-/// Whether a round vehicle of radius_m fits at p: inside the map and every cell whose centre lies
-/// within radius_m of p is free and explorable.
-bool has_room(const World& world, Vec2 p, double radius_m);
-
 }  // namespace coex
