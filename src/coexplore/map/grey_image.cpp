@@ -6,7 +6,6 @@
 #include <cstdio>
 
 #include "coexplore/map/grid.hpp"
-
 #include "coexplore/util/atomic_file.hpp"
 #include "coexplore/util/error.hpp"
 
@@ -65,10 +64,6 @@ std::uint8_t scale_to_8bit(int value, int maxval) {
     if (maxval == 255) return static_cast<std::uint8_t>(value);
     return static_cast<std::uint8_t>((value * 255 + maxval / 2) / maxval);
 }
-
-}  // namespace
-
-namespace {
 
 GreyImage decode_pgm(const std::string& path, const std::string& bytes) {
     if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2'))

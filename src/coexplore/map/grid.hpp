@@ -56,10 +56,15 @@ struct GridGeometry {
 /// allocated, so a header that claims a huge image costs nothing.
 inline constexpr std::int64_t kMaxGridCells = std::int64_t{1} << 25;
 
-/// Throws InputError(file, line, ...) unless a width x height grid (given as doubles so that a
-/// size computed from metres cannot overflow) has at least one cell and at most kMaxGridCells.
+/// Whether a width x height grid (given as doubles so that a size computed from metres cannot
+/// overflow) has at least one cell and at most kMaxGridCells.
+inline bool grid_size_ok(double width, double height) {
+    return width >= 1.0 && height >= 1.0 && width * height <= static_cast<double>(kMaxGridCells);
+}
+
+/// Throws InputError(file, line, ...) unless grid_size_ok(width, height).
 inline void require_grid_size(double width, double height, const std::string& file, int line, const std::string& what = "grid") {
-    if (width >= 1.0 && height >= 1.0 && width * height <= static_cast<double>(kMaxGridCells)) return;
+    if (grid_size_ok(width, height)) return;
     std::ostringstream m;
     m.precision(6);
     m << what << " of " << width << " x " << height << " cells";

@@ -49,7 +49,7 @@ SourceGrid resample(const SourceGrid& source, double resolution_m) {
     out.airspace_free = source.airspace_free;
     out.start = source.start;
     const double width = cells_at(sg.width_m(), resolution_m), height = cells_at(sg.height_m(), resolution_m);
-    require(width >= 1.0 && height >= 1.0 && width * height <= static_cast<double>(kMaxGridCells),
+    require(grid_size_ok(width, height),
             "resample: the grid at the new resolution is empty or larger than kMaxGridCells (load_source_grid checks it)");
     out.geometry = GridGeometry{static_cast<int>(width), static_cast<int>(height), resolution_m, sg.origin_x_m, sg.origin_y_m};
     const GridGeometry& tg = out.geometry;
