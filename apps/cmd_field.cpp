@@ -100,7 +100,7 @@ nlohmann::json ugv_plan_json(const UgvPlan& plan) {
                      {"corridor", boxes},
                      {"ms", {{"setup", plan.stats.ms_setup}, {"field", plan.stats.ms_field}, {"path", plan.stats.ms_path},
                              {"corridor", plan.stats.ms_corridor}, {"total", plan.stats.ms_total}}}};
-    if (!plan.reached_frontier) j["failure"] = plan.failure;
+    if (!plan.reached_frontier) j["failure"] = to_string(plan.failure);
     return j;
 }
 

@@ -93,7 +93,7 @@ void register_run(CLI::App& app) {
             const std::filesystem::path parent = std::filesystem::path(o->record_ugv_calls).parent_path();
             if (!parent.empty() && !std::filesystem::is_directory(parent))
                 throw InputError(o->record_ugv_calls, 0, "cannot write: folder " + parent.string() + " does not exist");
-            const SimConfig::Ugv& u = options.config.ugv;
+            const UgvConfig& u = options.config.ugv;
             recorder.emplace(world.geometry(), UgvCallParams{u.planning_radius_m(), u.max_speed_mps, u.max_accel_mps2, u.allocation_fraction,
                                                              u.max_piece_duration_s});
             options.record_ugv_calls = &*recorder;

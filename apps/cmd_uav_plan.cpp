@@ -73,12 +73,12 @@ void register_uav_plan(CLI::App& app) {
             path.push_back({w.p.x, w.p.y});
             times.push_back(w.t);
         }
-        nlohmann::json j{{"primitives", plan.primitives}, {"trimmed", plan.trimmed}, {"selector", plan.selector},
+        nlohmann::json j{{"primitives", plan.primitives}, {"trimmed", plan.trimmed}, {"selector", to_string(plan.selector)},
                          {"score", plan.score},           {"info_gain", plan.info_gain}, {"cost", plan.cost},
                          {"path", path},                  {"times", times},             {"ok", plan.ok},
                          {"ms", plan.ms}};
         if (plan.ok) j["target"] = {plan.target.x, plan.target.y};
-        else j["failure"] = plan.failure;
+        else j["failure"] = to_string(plan.failure);
         write_json(o->json, j);
         if (!o->png.empty()) draw_tree(scene.belief, frontiers, plan, params, o->png);
     });

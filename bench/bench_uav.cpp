@@ -8,7 +8,7 @@
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/laser_preview.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
-#include "coexplore/sim/far_from_ugv.hpp"
+#include "coexplore/team/far_from_ugv.hpp"
 #include "coexplore/uav/uav_planner.hpp"
 
 namespace {
@@ -55,7 +55,7 @@ void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wid
     }
     state.counters["primitives"] = plan.primitives;
     state.counters["trimmed"] = plan.trimmed;
-    state.counters["global"] = plan.selector == "global";
+    state.counters["global"] = plan.selector == UavSelector::Global;
     state.counters["frontier_cells"] = static_cast<double>(frontiers.cells().size());
 }
 

@@ -116,7 +116,8 @@ int main(int argc, char** argv) {
                     traj_ok += ok;
                     if (rep == 0 && plans_out)
                         plans_out << file << ' ' << call.t_s << ' ' << plan.reached_frontier << ' ' << plan.target.x << ' ' << plan.target.y << ' '
-                                  << plan.path_length_m << ' ' << plan.descent_path.size() << ' ' << ok << ' ' << duration << '\n';
+                                  << plan.path_length_m << ' ' << plan.descent_path.size() << ' ' << ok << ' ' << duration << ' ' << to_string(plan.stats.solver) << ' '
+                                  << plan.stats.direct.unknowns << ' ' << plan.stats.direct.factor_nonzeros << ' ' << field << ' ' << traj_ms << '\n';
                 }
             }
             auto col = [](const std::vector<double>& v) {

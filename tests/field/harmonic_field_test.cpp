@@ -265,7 +265,7 @@ TEST(UgvPlanner, SerpentineCorridorOneMetreWideIsFollowedToItsFarEnd) {
     params.field.relative_tolerance = 1e-8;
     UgvPlanner planner(params);
     const UgvPlan plan = planner.plan(m, f, {1.5, 0.6});
-    ASSERT_TRUE(plan.reached_frontier) << plan.failure;
+    ASSERT_TRUE(plan.reached_frontier) << to_string(plan.failure);
     EXPECT_LT(plan.target.x, 1.0);
     EXPECT_GT(plan.target.y, 3.4);
     // The path runs the length of every leg (shortcuts cut the turns diagonally).
@@ -294,7 +294,7 @@ TEST(UgvPlanner, PathNeverCrossesObstacleOrUnknownAndCorridorIsSafe) {
             f.recompute(m);
             UgvPlanner planner;
             const UgvPlan plan = planner.plan(m, f, ugv);
-            ASSERT_TRUE(plan.reached_frontier) << env << ": " << plan.failure;
+            ASSERT_TRUE(plan.reached_frontier) << env << ": " << to_string(plan.failure);
             const GridGeometry& g = w.geometry();
             for (const Vec2& p : plan.descent_path) {
                 const int i = g.index(g.cell_at(p));
@@ -328,7 +328,7 @@ TEST(UgvPlanner, ReportsWhenNoFrontierIsReachable) {
     UgvPlanner planner;
     const UgvPlan plan = planner.plan(m, f, {1.5, 1.5});
     EXPECT_FALSE(plan.reached_frontier);
-    EXPECT_FALSE(plan.failure.empty());
+    EXPECT_NE(plan.failure, UgvFailure::None);
 }
 
 }  // namespace coex

@@ -27,7 +27,7 @@ nlohmann::json untimed(nlohmann::json j) {
 
 TEST(Simulator, TeamExploresTheOutdoorSiteWithoutCollision) {
     const RunResult r = run("outdoor", TeamMode::Collab, 200);
-    ASSERT_TRUE(r.t95_s.has_value()) << "final progress " << r.final_progress << ", " << r.end_reason;
+    ASSERT_TRUE(r.t95_s.has_value()) << "final progress " << r.final_progress << ", " << to_string(r.end_reason);
     EXPECT_TRUE(r.collisions.empty());
     EXPECT_GT(r.ugv.path_length_m, 1.0);
     EXPECT_GT(r.uav.path_length_m, 1.0);

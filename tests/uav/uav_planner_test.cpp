@@ -175,7 +175,7 @@ TEST(UavPlanner, GainWeightsScaleTheGainOfEveryCell) {
     const UavState uav{{4.1, 5.1}, {0, 0}};
     const UavPlan plain = planner.plan(m, f, uav);
     ASSERT_TRUE(plain.ok);
-    ASSERT_EQ(plain.selector, "primitive");
+    ASSERT_EQ(plain.selector, UavSelector::Primitive);
     std::vector<float> twice(g.size(), 2.0f), none(g.size(), 0.0f);
     const UavPlan doubled = planner.plan(m, f, uav, nullptr, nullptr, nullptr, &twice);
     ASSERT_TRUE(doubled.ok);
@@ -194,8 +194,8 @@ TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
     const UavState uav{{2, 2}, {0, 0}};
     const UavPlan plan = planner.plan(m, f, uav);
     for (const Primitive& q : plan.tree) EXPECT_LE(q.score, 0.0);
-    ASSERT_TRUE(plan.ok) << plan.failure;
-    EXPECT_EQ(plan.selector, "global");
+    ASSERT_TRUE(plan.ok) << to_string(plan.failure);
+    EXPECT_EQ(plan.selector, UavSelector::Global);
     // The formula: the frontier cell maximising hover gain / distance.
     DepthCamera cam;
     double best = 0;
@@ -215,7 +215,7 @@ TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
     // With something to see nearby, a primitive wins.
     m.set(g.index(35, 35), CellState::Unknown);
     f.recompute(m);
-    EXPECT_EQ(planner.plan(m, f, uav).selector, "primitive");
+    EXPECT_EQ(planner.plan(m, f, uav).selector, UavSelector::Primitive);
 }
 
 TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
@@ -230,21 +230,21 @@ TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
     p.w_u = 0.15;
     UavPlanner paper(p);
     const UavPlan local = paper.plan(m, f, uav);
-    ASSERT_TRUE(local.ok) << local.failure;
-    EXPECT_EQ(local.selector, "primitive");
+    ASSERT_TRUE(local.ok) << to_string(local.failure);
+    EXPECT_EQ(local.selector, UavSelector::Primitive);
     p.global_rate_factor = 1.0;
     UavPlanner eager(p);
     const UavPlan global = eager.plan(m, f, uav);
-    ASSERT_TRUE(global.ok) << global.failure;
-    EXPECT_EQ(global.selector, "global");
+    ASSERT_TRUE(global.ok) << to_string(global.failure);
+    EXPECT_EQ(global.selector, UavSelector::Global);
     EXPECT_GT(global.target.x, 11.5);
     EXPECT_GT(global.target.y, 11.5);
     // The switch happens exactly where the ratio of the two rates lies.
     const double ratio = global.score * p.max_speed_mps / local.score;
     p.global_rate_factor = ratio * 1.01;
-    EXPECT_EQ(UavPlanner(p).plan(m, f, uav).selector, "primitive");
+    EXPECT_EQ(UavPlanner(p).plan(m, f, uav).selector, UavSelector::Primitive);
     p.global_rate_factor = ratio * 0.99;
-    EXPECT_EQ(UavPlanner(p).plan(m, f, uav).selector, "global");
+    EXPECT_EQ(UavPlanner(p).plan(m, f, uav).selector, UavSelector::Global);
     p.global_rate_factor = -1;
     EXPECT_THROW(UavPlanner{p}, std::exception);
 }
@@ -261,14 +261,14 @@ TEST(UavPlanner, RegionRateTargetsPreferALargeRegionToANearPocket) {
     UavPlannerParams p;
     p.w_u = 0.15;
     const UavPlan paper = UavPlanner(p).plan(m, f, uav);
-    ASSERT_TRUE(paper.ok) << paper.failure;
-    EXPECT_EQ(paper.selector, "global");
+    ASSERT_TRUE(paper.ok) << to_string(paper.failure);
+    EXPECT_EQ(paper.selector, UavSelector::Global);
     EXPECT_LT(paper.target.x, 6.0);
     EXPECT_LT(paper.target.y, 6.0);
     p.region_rate_targets = true;
     const UavPlan region = UavPlanner(p).plan(m, f, uav);
-    ASSERT_TRUE(region.ok) << region.failure;
-    EXPECT_EQ(region.selector, "global");
+    ASSERT_TRUE(region.ok) << to_string(region.failure);
+    EXPECT_EQ(region.selector, UavSelector::Global);
     EXPECT_GT(region.target.x, 11.5);
     EXPECT_GT(region.target.y, 11.5);
     EXPECT_NEAR(region.score, region.info_gain / region.cost, 1e-12);
@@ -295,8 +295,8 @@ TEST(UavPlanner, NoPrimitiveOrRouteEntersANoFlyCell) {
             ASSERT_TRUE(planner.flyable(m, g.index(g.cell_at(p))));
         }
     }
-    ASSERT_TRUE(plan.ok) << plan.failure;
-    EXPECT_EQ(plan.selector, "global");
+    ASSERT_TRUE(plan.ok) << to_string(plan.failure);
+    EXPECT_EQ(plan.selector, UavSelector::Global);
     for (std::size_t k = 1; k < plan.path.size(); ++k)
         for (double t = 0; t <= 1; t += 0.05) {
             const Vec2 a = plan.path[k - 1].p, b = plan.path[k].p;

@@ -75,7 +75,7 @@ TEST(Corridor, PruningRedundantBoxesKeepsTheCorridorValidAndRemovesSomeOnTheMaze
     for (int k = 0; k < 20; ++k) {
         f.update(m, m.integrate(laser.scan(w, ugv), Observer::Ugv));
         const UgvPlan plan = planner.plan(m, f, ugv);
-        ASSERT_TRUE(plan.reached_frontier) << plan.failure;
+        ASSERT_TRUE(plan.reached_frontier) << to_string(plan.failure);
         auto free = [&](int i) { return planner.traversable(i); };
         CorridorParams raw_params;
         raw_params.prune_redundant = false;
@@ -107,7 +107,7 @@ TEST(UgvPlanner, PlansItsWayOutOfTheSafetyMarginOfAnObstacleSeenLate) {
     const UgvPlan plan = planner.plan(m, f, ugv);
     const GridGeometry& g = w.geometry();
     ASSERT_FALSE(planner.traversable(g.index(g.cell_at(ugv))));
-    ASSERT_TRUE(plan.reached_frontier) << plan.failure;
+    ASSERT_TRUE(plan.reached_frontier) << to_string(plan.failure);
     ASSERT_GE(plan.corridor.size(), 2u);
     EXPECT_TRUE(plan.corridor.front().contains(ugv));
     for (std::size_t k = 1; k < plan.corridor.size(); ++k) {

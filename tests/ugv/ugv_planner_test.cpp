@@ -64,7 +64,7 @@ TEST(UgvPlanner, FollowsA300MetreSerpentineOf1point2MetreCorridorsToItsFarEnd) {
     const Serpentine s(1.2, 25.0, 12);  // 12 legs of 25 m: 300 m and the turns
     for (const FieldSolver solver : {FieldSolver::Auto, FieldSolver::Direct}) {
         const UgvPlan plan = plan_on(s, solver);
-        ASSERT_TRUE(plan.reached_frontier) << to_string(solver) << ": " << plan.failure;
+        ASSERT_TRUE(plan.reached_frontier) << to_string(solver) << ": " << to_string(plan.failure);
         EXPECT_NEAR(plan.target.y, s.last_leg_y_m, 0.7) << to_string(solver);
         EXPECT_NEAR(plan.target.x, s.far_x_m, 0.5) << to_string(solver);
         EXPECT_GT(plan.path_length_m, 290.0) << to_string(solver);
@@ -78,7 +78,7 @@ TEST(UgvPlanner, FollowsA300MetreSerpentineOf1point2MetreCorridorsToItsFarEnd) {
 TEST(UgvPlanner, FollowsA200MetreCorridorOneMetreWideToItsEnd) {
     const Serpentine s(1.0, 200.0, 1);
     const UgvPlan plan = plan_on(s, FieldSolver::Auto);
-    ASSERT_TRUE(plan.reached_frontier) << plan.failure;
+    ASSERT_TRUE(plan.reached_frontier) << to_string(plan.failure);
     EXPECT_NEAR(plan.target.x, s.far_x_m, 0.5);
     EXPECT_GT(plan.path_length_m, 195.0);
 }

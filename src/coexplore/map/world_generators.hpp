@@ -12,7 +12,7 @@
 namespace coex {
 
 /// Clearance [m] at which the generators keep all free space connected to the start: the
-/// simulator's UGV radius plus its safety margin (SimConfig::Ugv::planning_radius_m; a test ties
+/// simulator's UGV radius plus its safety margin (UgvConfig::planning_radius_m; a test ties
 /// the two, since the map layer cannot depend on the simulator's configuration).
 inline constexpr double kGeneratedWorldClearance = 0.45;
 

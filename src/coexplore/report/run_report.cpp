@@ -23,16 +23,18 @@ nlohmann::json timing_stats(const std::vector<double>& ms) {
 
 nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind planner, std::uint64_t seed) {
     nlohmann::json collisions = nlohmann::json::array();
-    for (const Collision& c : r.collisions) collisions.push_back({{"t_s", c.t_s}, {"vehicle", c.vehicle}, {"position", {c.position.x, c.position.y}}});
+    for (const Collision& c : r.collisions) collisions.push_back({{"t_s", c.t_s}, {"vehicle", to_string(c.vehicle)}, {"position", {c.position.x, c.position.y}}});
     nlohmann::json planning = nlohmann::json::object(), length = nlohmann::json::object(), events = nlohmann::json::object();
     for (const auto& [name, log] : {std::pair<const char*, const VehicleLog*>{"ugv", &r.ugv}, {"uav", &r.uav}}) {
         if (!log->active) continue;
         planning[name] = timing_stats(log->planning.ms);
         length[name] = log->path_length_m;
+        nlohmann::json reasons = nlohmann::json::object();
+        for (const auto& [failure, count] : log->failure_reasons) reasons[to_string(failure)] = count;
         events[name] = {{"replans", log->replans},
                         {"plan_failures", log->plan_failures},
                         {"emergency_stops", log->emergency_stops},
-                        {"failure_reasons", log->failure_reasons}};
+                        {"failure_reasons", reasons}};
     }
     return {{"mode", to_string(mode)},
             {"planner", to_string(planner)},
@@ -41,7 +43,7 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"t95_s", r.t95_s ? nlohmann::json(*r.t95_s) : nlohmann::json()},
             {"final_progress", r.final_progress},
             {"sim_time_s", r.sim_time_s},
-            {"end_reason", r.end_reason},
+            {"end_reason", to_string(r.end_reason)},
             {"start", {{"ugv", {r.ugv_start.x, r.ugv_start.y}}, {"uav", {r.uav_start.x, r.uav_start.y}}}},
             {"collisions", r.collisions.size()},
             {"collision_events", collisions},
@@ -79,8 +81,9 @@ void write_run_outputs(const std::string& dir, const World& world, const RunResu
     std::ostringstream plans;
     plans << "time_s,vehicle,x,y,selector,outcome,target_x,target_y,duration_s,ms,failure\n";
     for (const PlanEvent& e : r.plans)
-        plans << e.t_s << "," << e.vehicle << "," << e.position.x << "," << e.position.y << "," << e.selector << "," << e.outcome
-              << "," << e.target.x << "," << e.target.y << "," << e.duration_s << "," << e.ms << ",\"" << e.failure << "\"\n";
+        plans << e.t_s << "," << to_string(e.vehicle) << "," << e.position.x << "," << e.position.y << "," << to_string(e.selector) << ","
+              << to_string(e.outcome) << "," << e.target.x << "," << e.target.y << "," << e.duration_s << "," << e.ms << ",\"" << to_string(e.failure)
+              << "\"\n";
     write_file_atomically(dir + "/plans.csv", plans.str());
     std::ostringstream title;
     title.precision(4);

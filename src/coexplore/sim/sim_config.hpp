@@ -4,6 +4,8 @@
 // errors naming the file, the line and the key.
 #include <string>
 
+#include "coexplore/team/team_config.hpp"
+
 namespace coex {
 
 struct SimConfig {
@@ -13,63 +15,9 @@ struct SimConfig {
         double time_limit_s = 900.0;
         double stop_progress = 0.99;
     } sim;
-    struct Ugv {
-        double radius_m = 0.3;
-        double safety_margin_m = 0.15;
-        double max_speed_mps = 1.0;
-        double max_accel_mps2 = 1.0;
-        double laser_range_m = 6.0;
-        double laser_resolution_deg = 0.5;
-        double replan_period_s = 2.0;
-        double uav_claim_radius_m = 2.0;  ///< frontier-A cells this close to the UAV's target are left to the UAV
-        double allocation_fraction = 0.9;  ///< trajectory time allocation: trapezoid at this fraction of the limits
-        double max_piece_duration_s = 1.0;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
-        /// How the field is solved (UgvPlannerParams::solver): auto (multigrid where it resolves the field, the direct solve elsewhere), direct (sparse LDL' in double or long
-        /// double, DirectField), multigrid (multigrid-corrected SOR) or sor (SOR alone).
-        std::string field_solver = "auto";
-        /// The obstacle inflation the UGV plans with: its radius plus the safety margin.
-        double planning_radius_m() const { return radius_m + safety_margin_m; }
-    } ugv;
-    struct Uav {
-        double altitude_m = 2.0;
-        double max_speed_mps = 1.4;
-        double max_accel_mps2 = 2.0;
-        double fov_x_deg = 60.0;
-        double fov_y_deg = 60.0;
-        double replan_period_s = 1.0;
-        double primitive_duration_s = 1.0;
-        double accel_weight = 0.05;  ///< R = r I of Eq. cost
-        double time_weight = 1.0;    ///< rho of Eq. cost
-        double ugv_claim_radius_m = 3.0;
-        /// Eq. UAV_info_gain weights. The paper's w_U is 0.01; 0.15 gives faster teams and a faster
-        /// UAV alone on all four environments over seeds 1-6 (README, "Results").
-        double weight_frontier_a = 0.1, weight_frontier_b = 0.89, weight_unknown = 0.15;
-        double allocation_fraction = 0.9;  ///< minimum-jerk time allocation: trapezoid at this fraction of the limits
-        /// A global target replaces the best primitive when it gains this many times more per
-        /// second (UavPlannerParams::global_rate_factor; 0: the paper's fallback-only rule).
-        double global_rate_factor = 3.0;
-        /// Predict what a pose sees with the cells' expected surface heights (an obstacle top
-        /// close below the camera is seen in a narrow strip only; UavPlannerParams::
-        /// unseen_obstacle_height_m), also for giving up on cells as hopeless. false: the flat
-        /// ground footprint.
-        bool height_aware_prediction = false;
-        double unseen_obstacle_height_m = 1.0;  ///< expected height of an obstacle only the laser has seen
-    } uav;
-    struct Team {
-        bool ground_frontiers_to_ugv = true;  ///< the paper's split: the UAV leaves every frontier-A cell the UGV can reach to it
-        /// The UAV's global targets by the rate of clearing a whole unknown region
-        /// (UavPlannerParams::region_rate_targets), in the team only.
-        bool region_rate_targets = true;
-        /// > 0: the UAV leaves to the UGV every cell its laser is expected to see
-        /// (preview_laser_view) from the poses of its trajectory, each second, over the next
-        /// laser_preview_m / ugv.max_speed_mps seconds. 0: off.
-        double laser_preview_m = 3.0;
-        double laser_preview_unknown_m = 3.0;  ///< the preview's rays stop after this much unknown space
-        /// > 0: the UAV's gains weigh 1 + far_from_ugv_gain x min(d / far_from_ugv_distance_m, 1),
-        /// d the UGV's driving distance to the cell (far_from_ugv_weights); obstacle tops weigh 1.
-        double far_from_ugv_gain = 1.0;
-        double far_from_ugv_distance_m = 8.0;
-    } team;
+    UgvConfig ugv;
+    UavConfig uav;
+    TeamConfig team;
     struct Outdoor {
         double ugv_max_speed_mps = 0.5;
         double camera_footprint_m = 2.0;

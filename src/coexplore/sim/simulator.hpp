@@ -1,8 +1,9 @@
 #pragma once
 // The team exploration simulator: simulated time with a fixed step, sensors at a set rate, a
-// shared belief map, each vehicle following its optimised trajectory and replanning on arrival,
-// on a lost target, on an unsafe trajectory and at a regular rate. Every executed step is checked
-// against the ground truth; a collision is recorded, never ignored.
+// shared belief map, each vehicle following the trajectory the team's coordinator
+// (team/coordinator.hpp) gives it. The simulator senses, integrates, asks the coordinator,
+// moves the vehicles and checks every executed step against the ground truth; a collision is
+// recorded, never ignored.
 #include <functional>
 #include <map>
 #include <optional>
@@ -12,17 +13,24 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/world.hpp"
 #include "coexplore/sim/sim_config.hpp"
+#include "coexplore/team/plan_event.hpp"
 #include "coexplore/ugv/ugv_call_log.hpp"
 
 namespace coex {
 
 enum class TeamMode { Collab, UgvOnly, UavOnly };
-enum class PlannerKind { Paper, Nearest };
 
-TeamMode parse_team_mode(const std::string& s);      ///< collab | ugv | uav (InputError otherwise)
-PlannerKind parse_planner_kind(const std::string& s); ///< paper | nearest
+TeamMode parse_team_mode(const std::string& s);  ///< collab | ugv | uav (InputError otherwise)
 const char* to_string(TeamMode m);
-const char* to_string(PlannerKind p);
+
+/// Why a run ended.
+enum class EndReason {
+    StopProgress,    ///< sim.stop_progress reached
+    NoFrontierLeft,  ///< the belief has no frontier cell
+    Exhausted,       ///< every vehicle at rest, each failing to plan (Coordinator::exhausted)
+    TimeLimit,       ///< sim.time_limit_s
+};
+const char* to_string(EndReason r);  ///< the words of summary.json
 
 struct RunOptions {
     TeamMode mode = TeamMode::Collab;
@@ -53,25 +61,12 @@ struct VehicleLog {
     int replans = 0;
     int plan_failures = 0;    ///< planning calls that produced no trajectory
     int emergency_stops = 0;  ///< no safe trajectory from the current state: the vehicle stopped
-    std::map<std::string, int> failure_reasons;
-};
-
-/// One planning call, for the plans.csv log: what the vehicle decided and why.
-struct PlanEvent {
-    double t_s = 0;
-    std::string vehicle;   ///< "ugv" or "uav"
-    Vec2 position{};
-    std::string selector;  ///< "field", "nearest", "primitive" or "global"
-    std::string outcome;   ///< "followed", "kept" (the current trajectory stays: consistency) or "failed"
-    Vec2 target{};
-    double duration_s = 0;  ///< of the new trajectory (0 when failed)
-    double ms = 0;          ///< wall-clock of the call
-    std::string failure;
+    std::map<PlanFailure, int> failure_reasons;
 };
 
 struct Collision {
     double t_s = 0;
-    std::string vehicle;
+    VehicleKind vehicle = VehicleKind::Ground;
     Vec2 position{};
 };
 
@@ -80,7 +75,7 @@ struct RunResult {
     std::optional<double> t95_s;  ///< first time progress reached 95 %
     double final_progress = 0;
     double sim_time_s = 0;
-    std::string end_reason;
+    EndReason end_reason = EndReason::TimeLimit;
     Vec2 ugv_start, uav_start;  ///< where the vehicles started [m]
     std::vector<Collision> collisions;
     VehicleLog ugv, uav;

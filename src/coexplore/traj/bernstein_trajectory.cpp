@@ -257,15 +257,18 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
     require(prm.qp_refinement_steps >= 0, "plan_bernstein_trajectory: qp_refinement_steps must not be negative");
     require(prm.max_speed_mps > 0 && prm.max_accel_mps2 > 0, "plan_bernstein_trajectory: limits must be positive");
     if (boxes.empty()) {
+        out.status = BernsteinStatus::EmptyCorridor;
         out.failure = "empty corridor";
         return out;
     }
     if (!boxes.front().contains(start) || !boxes.back().contains(goal)) {
+        out.status = BernsteinStatus::EndsOutsideCorridor;
         out.failure = "start must lie in the first box and goal in the last";
         return out;
     }
     for (std::size_t k = 1; k < boxes.size(); ++k)
         if (!boxes[k - 1].connects(boxes[k])) {
+            out.status = BernsteinStatus::BoxesDisjoint;
             out.failure = "boxes " + std::to_string(k - 1) + " and " + std::to_string(k) + " neither overlap nor share a face";
             return out;
         }
@@ -316,6 +319,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             out.trajectory = PiecewisePolynomial(std::move(pieces));
             out.piece_box = schedule.piece_box;
             out.ok = true;
+            out.status = BernsteinStatus::Ok;
             out.stretch_level = attempt_level;
             return true;
         };
@@ -348,6 +352,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         warm_start->valid = true;
         warm_start->stretch_level = out.stretch_level;
     }
+    out.qp_status = last;
     if (!out.ok)
         out.failure = std::string("QP ") + to_string(last) + " for every time allocation tried (" + std::to_string(out.retries) + ")";
     out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

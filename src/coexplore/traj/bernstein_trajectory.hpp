@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "coexplore/traj/piecewise_polynomial.hpp"
+#include "coexplore/traj/qp_solver.hpp"
 #include "coexplore/ugv/corridor.hpp"
 
 namespace coex {
@@ -60,9 +61,20 @@ struct BernsteinWarmStart {
 };
 #define COEX_HAS_BERNSTEIN_WARM_START 1
 
+/// Why plan_bernstein_trajectory gave no trajectory (BernsteinResult::status).
+enum class BernsteinStatus {
+    Ok,
+    EmptyCorridor,
+    EndsOutsideCorridor,  ///< the start is not in the first box or the goal not in the last
+    BoxesDisjoint,        ///< two consecutive boxes neither overlap nor share a face
+    QpFailed,             ///< no time allocation tried gave a solution (BernsteinResult::qp_status says how the last failed)
+};
+
 struct BernsteinResult {
     bool ok = false;
-    std::string failure;
+    BernsteinStatus status = BernsteinStatus::QpFailed;
+    QpStatus qp_status = QpStatus::Solved;  ///< of the last QP solved
+    std::string failure;  ///< the same in words, with the details (which boxes, how many attempts)
     PiecewisePolynomial trajectory;
     std::vector<std::vector<Vec2>> control_points;  ///< per piece
     std::vector<int> piece_box;  ///< per piece, the index of its corridor box

@@ -12,6 +12,24 @@
 
 namespace coex {
 
+const char* to_string(UavSelector s) {
+    switch (s) {
+        case UavSelector::None: return "";
+        case UavSelector::Primitive: return "primitive";
+        case UavSelector::Global: return "global";
+    }
+    return "unknown";
+}
+
+const char* to_string(UavFailure f) {
+    switch (f) {
+        case UavFailure::None: return "";
+        case UavFailure::GlobalTargetUnreachable: return "the global target cannot be reached without entering no-fly cells";
+        case UavFailure::NothingToExplore: return "no primitive scores above zero and no frontier is left";
+    }
+    return "unknown";
+}
+
 UavPlanner::UavPlanner(UavPlannerParams params) : params_(params), camera_(params.camera) {
     require(params.accel_levels >= 2 && params.depth >= 1 && params.tau_s > 0 && params.max_speed_mps > 0 &&
                 params.max_accel_mps2 > 0 && params.camera_samples >= 1,
@@ -320,7 +338,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         if (!route.empty()) {
             out.best = -1;
             out.ok = true;
-            out.selector = "global";
+            out.selector = UavSelector::Global;
             out.target = target;
             out.score = best_score;
             out.info_gain = best_gain;
@@ -332,14 +350,14 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 out.path.push_back({t, route[k]});
             }
         } else if (out.best < 0) {
-            out.failure = "the global target cannot be reached without entering no-fly cells";
+            out.failure = UavFailure::GlobalTargetUnreachable;
         }
     } else if (out.best < 0) {
-        out.failure = "no primitive scores above zero and no frontier is left";
+        out.failure = UavFailure::NothingToExplore;
     }
     if (!out.ok && out.best >= 0) {
         out.ok = true;
-        out.selector = "primitive";
+        out.selector = UavSelector::Primitive;
         const Primitive& best = out.tree[out.best];
         out.score = best.score;
         out.info_gain = best.info_gain;

@@ -63,10 +63,22 @@ struct TimedWaypoint {
     Vec2 p{};
 };
 
+/// Which rule chose the plan's target (Sec. 3.2: the best primitive, or the global frontier target).
+enum class UavSelector { None, Primitive, Global };
+const char* to_string(UavSelector s);  ///< "", "primitive", "global"
+
+/// Why the planner gave no path (UavPlan::failure).
+enum class UavFailure {
+    None,
+    GlobalTargetUnreachable,  ///< the global target cannot be reached without entering no-fly cells
+    NothingToExplore,         ///< no primitive scores above zero and no frontier is left
+};
+const char* to_string(UavFailure f);  ///< the message ("" for None)
+
 struct UavPlan {
     bool ok = false;
-    std::string failure;
-    std::string selector;  ///< "primitive" or "global"
+    UavFailure failure = UavFailure::None;
+    UavSelector selector = UavSelector::None;
     std::vector<TimedWaypoint> path;
     Vec2 target{};
     double score = 0, info_gain = 0, cost = 0;

@@ -60,7 +60,7 @@ FieldBenchResult run_field_bench(const World& world, const UgvPlannerParams& par
         }
         const UgvPlan plan = planner.extract_plan(frontiers, ugv);
         if (!plan.reached_frontier) {
-            r.stop_reason = plan.failure;
+            r.stop_reason = to_string(plan.failure);
             break;
         }
         ugv = advance_along(plan.path, bench.drive_m);

@@ -7,14 +7,9 @@
 
 #include "coexplore/map/inflation.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/util/stopwatch.hpp"
 
 namespace coex {
-
-namespace {
-double ms_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 const char* to_string(FieldSolver s) {
     switch (s) {
@@ -22,6 +17,18 @@ const char* to_string(FieldSolver s) {
         case FieldSolver::Direct: return "direct";
         case FieldSolver::Multigrid: return "multigrid";
         case FieldSolver::Sor: return "sor";
+    }
+    return "unknown";
+}
+
+const char* to_string(UgvFailure f) {
+    switch (f) {
+        case UgvFailure::None: return "";
+        case UgvFailure::NotOnFreeCell: return "UGV position is not on a known free cell";
+        case UgvFailure::DescentStalled: return "gradient descent stalled before a frontier";
+        case UgvFailure::FieldUnderflow: return "the field underflows before it reaches the UGV (frontier too far along narrow corridors)";
+        case UgvFailure::NoReachableFrontier: return "no reachable frontier (field is zero around the UGV)";
+        case UgvFailure::InsideSafetyMargin: return "the UGV is inside the safety margin and no step leads out of it";
     }
     return "unknown";
 }
@@ -203,7 +210,7 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
     const auto t0 = std::chrono::steady_clock::now();
     const Cell start = g_.cell_at(ugv);
     if (!g_.contains(start) || known_[g_.index(start)] != CellState::Free) {
-        plan.failure = "UGV position is not on a known free cell";
+        plan.failure = UgvFailure::NotOnFreeCell;
         return plan;
     }
     // Steepest ascent of psi (descent of phi) over 8-neighbours; psi must strictly increase,
@@ -243,9 +250,9 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
         for (int i : cells) plan.descent_path.push_back(g_.center(i));
         plan.descent_path.front() = ugv;
         plan.stalled = used_ == FieldSolver::Direct ? value > kZero : std::exp(value) > params_.field.zero_floor;
-        plan.failure = plan.stalled                                         ? "gradient descent stalled before a frontier"
-                       : used_ == FieldSolver::Direct && direct_.underflow() ? "the field underflows before it reaches the UGV (frontier too far along narrow corridors)"
-                                                                                      : "no reachable frontier (field is zero around the UGV)";
+        plan.failure = plan.stalled                                          ? UgvFailure::DescentStalled
+                       : used_ == FieldSolver::Direct && direct_.underflow() ? UgvFailure::FieldUnderflow
+                                                                             : UgvFailure::NoReachableFrontier;
         plan.stats.ms_path = ms_since(t0);
         return plan;
     }
@@ -272,7 +279,7 @@ UgvPlan UgvPlanner::plan_along(const std::vector<int>& cells, Vec2 ugv) const {
     const bool escape = !traversable(cells[0]);
     if (escape && (cells.size() < 2 || !traversable(cells[1]))) {
         plan.reached_frontier = false;
-        plan.failure = "the UGV is inside the safety margin and no step leads out of it";
+        plan.failure = UgvFailure::InsideSafetyMargin;
         return plan;
     }
     plan.path = shortcut_path(raw, visible);

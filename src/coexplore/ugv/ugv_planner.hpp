@@ -25,6 +25,18 @@ const char* to_string(FieldSolver s);
 /// auto | direct | multigrid | sor; InputError otherwise.
 FieldSolver parse_field_solver(const std::string& s);
 
+/// Why a plan reached no frontier (UgvPlan::failure).
+enum class UgvFailure {
+    None,
+    NotOnFreeCell,        ///< the UGV's position is not a known free cell
+    DescentStalled,       ///< the ascent met a maximum of the field that is not a frontier
+    FieldUnderflow,       ///< the direct field fell below the range of long double before the UGV
+    NoReachableFrontier,  ///< the field is zero around the UGV
+    InsideSafetyMargin,   ///< the UGV is within the margin of an obstacle and no step leads out
+};
+/// The message for a failure ("" for None).
+const char* to_string(UgvFailure f);
+
 struct UgvPlannerParams {
     double radius_m = 0.3;  ///< UGV radius: obstacles are inflated by it
     FieldParams field;      ///< of the SOR solvers
@@ -42,7 +54,7 @@ struct UgvPlanStats {
 
 struct UgvPlan {
     bool reached_frontier = false;
-    std::string failure;            ///< why no plan, when reached_frontier is false
+    UgvFailure failure = UgvFailure::None;  ///< why no plan, when reached_frontier is false
     bool stalled = false;           ///< the ascent met a maximum of the field that is not a frontier
     std::vector<Vec2> descent_path; ///< cell centres of the gradient descent, UGV first
     std::vector<Vec2> path;         ///< shortcut path (UGV position first, target last)

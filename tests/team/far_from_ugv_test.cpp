@@ -1,4 +1,4 @@
-#include "coexplore/sim/far_from_ugv.hpp"
+#include "coexplore/team/far_from_ugv.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "coexplore/sim/nearest_frontier.hpp"
+#include "coexplore/team/nearest_frontier.hpp"
 
 #include <algorithm>
 

@@ -1,0 +1,452 @@
+#include "coexplore/team/coordinator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "coexplore/map/inflation.hpp"
+#include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/sensing/laser_preview.hpp"
+#include "coexplore/sensing/surface_heights.hpp"
+#include "coexplore/team/far_from_ugv.hpp"
+#include "coexplore/team/nearest_frontier.hpp"
+#include "coexplore/traj/minimum_jerk.hpp"
+#include "coexplore/util/error.hpp"
+#include "coexplore/util/stopwatch.hpp"
+
+namespace coex {
+
+namespace {
+
+UgvPlannerParams ugv_planner_params(const UgvConfig& u) {
+    UgvPlannerParams p;
+    p.radius_m = u.planning_radius_m();
+    p.solver = parse_field_solver(u.field_solver);
+    return p;
+}
+
+UavPlannerParams uav_planner_params(const CoordinatorParams& c, bool team) {
+    UavPlannerParams p;
+    p.altitude_m = c.uav.altitude_m;
+    p.max_speed_mps = c.uav.max_speed_mps;
+    p.max_accel_mps2 = c.uav.max_accel_mps2;
+    p.tau_s = c.uav.primitive_duration_s;
+    p.r_accel = c.uav.accel_weight;
+    p.rho = c.uav.time_weight;
+    p.w_a = c.uav.weight_frontier_a;
+    p.w_b = c.uav.weight_frontier_b;
+    p.w_u = c.uav.weight_unknown;
+    p.airspace_free = c.airspace_free;
+    p.camera = CameraParams{c.uav.altitude_m, c.uav.fov_x_deg, c.uav.fov_y_deg};
+    p.ugv_claim_radius_m = c.uav.ugv_claim_radius_m;
+    p.claim_unknown = true;
+    p.global_rate_factor = c.uav.global_rate_factor;
+    p.region_rate_targets = c.team.region_rate_targets && team;
+    p.unseen_obstacle_height_m = c.uav.height_aware_prediction ? c.uav.unseen_obstacle_height_m : -1.0;
+    return p;
+}
+
+// The polyline with a waypoint at least every metre of each leg: one quintic over a long straight
+// leg would peak at 1.875 times its mean speed, so the time scaling would fly it at about half
+// the speed limit.
+std::vector<Vec2> every_metre(const std::vector<Vec2>& route) {
+    std::vector<Vec2> out;
+    if (route.empty()) return out;
+    out.push_back(route[0]);
+    for (std::size_t k = 1; k < route.size(); ++k) {
+        const Vec2 a = route[k - 1], b = route[k];
+        const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / 1.0)));
+        for (int m = 1; m <= pieces; ++m) out.push_back({a.x + (b.x - a.x) * m / pieces, a.y + (b.y - a.y) * m / pieces});
+    }
+    return out;
+}
+
+// The route with one waypoint about every step_m (its ends always kept).
+std::vector<Vec2> thinned(const std::vector<Vec2>& route, double step_m) {
+    std::vector<Vec2> thin{route.front()};
+    double run = 0;
+    for (std::size_t k = 1; k + 1 < route.size(); ++k) {
+        run += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y);
+        if (run >= step_m) {
+            thin.push_back(route[k]);
+            run = 0;
+        }
+    }
+    thin.push_back(route.back());
+    return thin;
+}
+
+double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+bool has(const std::vector<VehicleKind>& team, VehicleKind kind) { return std::find(team.begin(), team.end(), kind) != team.end(); }
+
+}  // namespace
+
+Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team, const CoordinatorParams& params)
+    : team_(std::move(team)),
+      c_(params),
+      camera_(CameraParams{params.uav.altitude_m, params.uav.fov_x_deg, params.uav.fov_y_deg}),
+      ugv_planner_(ugv_planner_params(params.ugv)),
+      uav_planner_(uav_planner_params(params, has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial))),
+      intent_(team_.size()) {
+    for (int k = 0; k < static_cast<int>(team_.size()); ++k) {
+        int& slot = team_[k] == VehicleKind::Ground ? ground_ : aerial_;
+        require(slot < 0, "Coordinator: teams of more than one vehicle of a kind are not supported yet");
+        slot = k;
+    }
+    const auto n = static_cast<std::size_t>(belief.geometry().size());
+    camera_misses_.assign(n, 0);
+    hopeless_.assign(n, 0);
+    ugv_ignored_.assign(n, 0);
+    frontiers_.recompute(belief);
+}
+
+void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles, double now) {
+    require(vehicles.size() == team_.size(), "Coordinator::observe: one state per vehicle of the team");
+    if (aerial_ >= 0) {
+        // Unknown cells that stayed unknown under the camera's footprint were occluded (with
+        // height_aware_prediction: only where their expected surface was in view).
+        const GridGeometry& g = belief.geometry();
+        const Vec2 p = vehicles[aerial_].p;
+        const auto unseen = static_cast<float>(c_.uav.unseen_obstacle_height_m);
+        camera_.footprint_cells(g, p, footprint_);
+        for (int i : footprint_) {
+            if (belief.state(i) != CellState::Unknown) continue;
+            if (c_.uav.height_aware_prediction && !camera_.predicted_in_view(p, g.center(i), expected_surface_height(belief, i, unseen))) continue;
+            if (++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
+        }
+    }
+    frontiers_.update(belief, changed);
+    if (ground_ >= 0) ugv_planner_.update_configuration_space(belief);
+    const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
+    if (!all_idle) stalled_since_ = -1;
+    else if (stalled_since_ < 0) stalled_since_ = now;
+}
+
+bool Coordinator::exhausted(double now) const { return now > 1.0 && stalled_since_ >= 0 && now - stalled_since_ > kGiveUpAfter; }
+
+std::vector<Decision> Coordinator::decide(const BeliefMap& belief, const std::vector<VehicleState>& vehicles, double now) {
+    require(vehicles.size() == team_.size(), "Coordinator::decide: one state per vehicle of the team");
+    std::vector<Decision> out(vehicles.size());
+    std::vector<VehicleState> state = vehicles;  // with the decisions made so far applied
+    for (int k = 0; k < static_cast<int>(state.size()); ++k) {
+        require(state[k].kind == team_[k], "Coordinator::decide: the vehicles' kinds differ from the team's");
+        const VehicleState* ugv = ground_ >= 0 ? &state[ground_] : nullptr;
+        const VehicleState* uav = aerial_ >= 0 ? &state[aerial_] : nullptr;
+        out[k] = team_[k] == VehicleKind::Ground ? decide_ugv(belief, k, state[k], uav, now) : decide_uav(belief, k, state[k], ugv, now);
+        if (out[k].action == Action::Follow) {
+            state[k].trajectory = &out[k].trajectory;
+            state[k].trajectory_start_s = now;
+        } else if (out[k].action == Action::Stop) {
+            state[k].trajectory = nullptr;
+            state[k].v = state[k].a = {};
+        }
+    }
+    return out;
+}
+
+// --- UGV -------------------------------------------------------------------------------------
+
+bool Coordinator::ugv_trajectory_safe(const BeliefMap& belief, const VehicleState& ugv, double now) const {
+    if (!ugv.moving()) return true;
+    const GridGeometry& g = belief.geometry();
+    // The cell the trajectory starts in is exempt: a UGV that finds itself within the safety
+    // margin of an obstacle seen late plans its way out of it (UgvPlanner::plan_along).
+    const Cell start = g.cell_at(ugv.trajectory->evaluate(0.0));
+    for (double s = now - ugv.trajectory_start_s; s < ugv.trajectory->duration(); s += 0.1) {
+        const Cell c = g.cell_at(ugv.trajectory->evaluate(s));
+        if (c == start) continue;
+        if (!g.contains(c) || !ugv_planner_.traversable(g.index(c))) return false;
+    }
+    return true;
+}
+
+void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me) {
+    // Arrived, and the target is still a frontier: the laser cannot resolve it from where the
+    // UGV can stand. Give up on the frontier cells around it.
+    const GridGeometry& g = belief.geometry();
+    if (ugv.moving() || !me.has_target || distance(ugv.p, me.target) >= 0.3 || frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A)
+        return;
+    for (int i : frontiers_.cells())
+        if (distance(g.center(i), me.target) <= 0.5) ugv_ignored_[i] = 1;
+    me.has_target = false;
+}
+
+UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, const VehicleState& ugv, const VehicleState* uav, double now) {
+    const GridGeometry& g = belief.geometry();
+    // The UAV's claim: frontier-A cells near where it is flying to are left to it (its camera
+    // will resolve them first), unless that leaves the UGV without a frontier.
+    const std::vector<std::uint8_t>* ignored = &ugv_ignored_;
+    if (uav && uav->moving() && c_.ugv.uav_claim_radius_m > 0) {
+        ugv_claimed_ = ugv_ignored_;
+        const Vec2 claim = intent_[aerial_].target;
+        for (int i : frontiers_.cells())
+            if (distance(g.center(i), claim) <= c_.ugv.uav_claim_radius_m) ugv_claimed_[i] = 1;
+        ignored = &ugv_claimed_;
+    }
+    if (c_.record_ugv_calls)
+        c_.record_ugv_calls->add(now, ugv.p, ugv.v, ugv.a, belief, ugv_ignored_, ignored != &ugv_ignored_ ? ignored : nullptr);
+    UgvPlan plan;
+    auto solve = [&](const std::vector<std::uint8_t>* leave_out) {
+        plan = ugv_planner_.plan(belief, frontiers_, ugv.p, leave_out);
+        field_iterations_ += plan.stats.field.iterations;
+        field_cg_iterations_ += plan.stats.field.multigrid_iterations;
+        ++field_solves_;
+    };
+    solve(ignored);
+    if (!plan.reached_frontier && ignored != &ugv_ignored_) solve(&ugv_ignored_);
+    return plan;
+}
+
+Decision Coordinator::decide_ugv(const BeliefMap& belief, int self, const VehicleState& ugv, const VehicleState* uav, double now) {
+    const GridGeometry& g = belief.geometry();
+    Intent& me = intent_[self];
+    give_up_reached_target(belief, ugv, me);
+    // Replan triggers: an unsafe trajectory (an obstacle seen on it), a lost target (no longer a
+    // frontier), at rest, or the replanning period.
+    const bool target_lost = ugv.moving() && frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A;
+    const bool unsafe = !ugv_trajectory_safe(belief, ugv, now);
+    const bool periodic = now - me.last_plan_s >= c_.ugv.replan_period_s;
+    if (!(unsafe || target_lost || !ugv.moving() || periodic)) return {};
+    if (!ugv.moving() && now < me.next_attempt_s) return {};
+    if (!unsafe && now - me.last_plan_s < kMinReplanInterval) return {};
+    const auto t0 = std::chrono::steady_clock::now();
+    UgvPlan plan;
+    PlanFailure failure = PlanFailure::None;
+    if (c_.planner == PlannerKind::Paper) {
+        plan = ugv_field_plan(belief, ugv, uav, now);
+        failure = plan_failure(plan.failure);
+    } else {
+        const std::vector<int> cells = nearest_frontier_path(
+            g, g.index(g.cell_at(ugv.p)), [&](int i) { return ugv_planner_.traversable(i); },
+            [&](int i) { return frontiers_.type(i) == FrontierType::A && !ugv_ignored_[i] && ugv_planner_.traversable(i); });
+        if (!cells.empty()) plan = ugv_planner_.plan_along(cells, ugv.p);
+        failure = cells.empty() ? PlanFailure::NoFrontierPath : plan_failure(plan.failure);
+    }
+    me.last_plan_s = now;
+    Decision d;
+    bool ok = false;
+    if (plan.reached_frontier && plan.corridor.empty()) failure = PlanFailure::NoCorridor;
+    if (plan.reached_frontier && !plan.corridor.empty()) {
+        BernsteinParams bp;
+        bp.max_speed_mps = c_.ugv.max_speed_mps;
+        bp.max_accel_mps2 = c_.ugv.max_accel_mps2;
+        bp.allocation_fraction = c_.ugv.allocation_fraction;
+        bp.max_piece_duration_s = c_.ugv.max_piece_duration_s;
+        BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv.p, ugv.v, ugv.a, plan.path.back(), bp, &ugv_ladder_);
+        ok = r.ok;
+        if (ok) d.trajectory = std::move(r.trajectory);
+        else failure = plan_failure(r.status, r.qp_status);
+    }
+    d.plan = PlanEvent{now, VehicleKind::Ground, self, ugv.p, c_.planner == PlannerKind::Paper ? Selector::Field : Selector::Nearest,
+                       Outcome::Failed, plan.target, ok ? d.trajectory.duration() : 0.0, ms_since(t0), ok ? PlanFailure::None : failure};
+    if (!ok) {
+        me.next_attempt_s = now + kRetryAfterFailure;
+        // A trajectory that is still safe is kept when only its target is lost and no new plan
+        // came out (no QP solution from the current state in a narrow diagonal gap, say): it
+        // still leads to where the frontier was, and stopping would cost a restart from rest and
+        // kRetryAfterFailure of standing still.
+        d.action = unsafe ? Action::Stop : Action::Keep;
+        return d;
+    }
+    // Consistency: a periodic replan (the current trajectory is safe and its target still a
+    // frontier) is accepted only when the new trajectory is clearly shorter than what remains
+    // of the current one, whether it changes the target or only the way there: the descent
+    // around an obstacle can flip sides from one replan to the next when both are nearly as
+    // good, and following each flip turned the UGV back and forth.
+    const bool keep = ugv.moving() && !unsafe && !target_lost && d.plan->duration_s > 0.8 * ugv.remaining_s(now);
+    d.plan->outcome = keep ? Outcome::Kept : Outcome::Followed;
+    if (keep) return d;
+    me.target = plan.target;
+    me.has_target = true;
+    d.action = Action::Follow;
+    return d;
+}
+
+// --- UAV -------------------------------------------------------------------------------------
+
+std::vector<Vec2> Coordinator::ugv_preview_poses(const VehicleState& ugv, double now) const {
+    // Where the UGV will be each second along its trajectory over the next team.laser_preview_m
+    // at its top speed (held at the trajectory's end); none when it stands (what its laser sees
+    // from where it is, it has seen: a UGV stuck in a strip must not keep cells from the UAV).
+    std::vector<Vec2> poses;
+    if (!ugv.moving()) return poses;
+    const double horizon_s = c_.team.laser_preview_m / c_.ugv.max_speed_mps;
+    for (double s = 1.0; s <= horizon_s + 1e-9; s += 1.0)
+        poses.push_back(ugv.trajectory->evaluate(std::min(now - ugv.trajectory_start_s + s, ugv.trajectory->duration())));
+    return poses;
+}
+
+const std::vector<std::uint8_t>* Coordinator::cells_left_to_ugv(const BeliefMap& belief, const VehicleState& ugv, double now) {
+    // team.ground_frontiers_to_ugv, the paper's division of labour: ground frontiers the UGV can
+    // drive to are the UGV's; the UAV takes obstacle tops, unknown space and the frontiers
+    // beyond its reach. And the laser preview: what the UGV's laser will see soon.
+    const bool preview = c_.team.laser_preview_m > 0;
+    if (!c_.team.ground_frontiers_to_ugv && !preview) return nullptr;
+    const GridGeometry& g = belief.geometry();
+    uav_left_to_ugv_.assign(static_cast<std::size_t>(g.size()), 0);
+    if (c_.team.ground_frontiers_to_ugv) {
+        const Cell uc = g.cell_at(ugv.p);
+        std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
+        for (int i = 0; i < g.size(); ++i) drivable[i] = ugv_planner_.traversable(i) ? 1 : 0;
+        if (g.contains(uc)) {
+            drivable[g.index(uc)] = 1;
+            uav_left_to_ugv_ = flood_fill(g, drivable, g.index(uc));
+        }
+        // Cells the UGV has given up on (it arrived and its laser could not resolve them) go
+        // back to the UAV, else no one would take them.
+        for (int i = 0; i < g.size(); ++i)
+            if (frontiers_.type(i) != FrontierType::A || ugv_ignored_[i]) uav_left_to_ugv_[i] = 0;
+    }
+    if (preview)
+        preview_laser_view(belief, ugv_preview_poses(ugv, now), LaserPreviewParams{c_.ugv.laser_range_m, kPreviewRays, c_.team.laser_preview_unknown_m},
+                           uav_left_to_ugv_);
+    return &uav_left_to_ugv_;
+}
+
+const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const VehicleState& ugv) {
+    const GridGeometry& g = belief.geometry();
+    if (c_.team.far_from_ugv_gain <= 0 || !g.contains(g.cell_at(ugv.p))) return nullptr;
+    uav_drivable_.assign(static_cast<std::size_t>(g.size()), 0);
+    for (int i = 0; i < g.size(); ++i) {
+        const CellState st = belief.state(i);
+        uav_drivable_[i] = st == CellState::Unknown || (st == CellState::Free && ugv_planner_.traversable(i));
+    }
+    far_from_ugv_weights(g, g.index(g.cell_at(ugv.p)), uav_drivable_, frontiers_,
+                         FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m}, far_weights_);
+    return &far_weights_;
+}
+
+Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, const VehicleState& uav, const VehicleState* ugv, double now) {
+    const Vec2* claim = ugv && ugv->moving() ? &intent_[ground_].target : nullptr;
+    const std::vector<std::uint8_t>* left_to_ugv = ugv ? cells_left_to_ugv(belief, *ugv, now) : nullptr;
+    const std::vector<float>* gain_weights = ugv ? far_from_ugv_gains(belief, *ugv) : nullptr;
+    const UavPlan plan = uav_planner_.plan(belief, frontiers_, UavState{uav.p, uav.v}, claim, &hopeless_, left_to_ugv, gain_weights);
+    UavRoute route;
+    for (const TimedWaypoint& w : plan.path) route.waypoints.push_back(w.p);
+    route.global = plan.selector == UavSelector::Global;
+    if (route.global || plan.best < 0) return route;
+    for (std::size_t k = 1; k < plan.path.size(); ++k) route.durations.push_back(plan.path[k].t - plan.path[k - 1].t);
+    // The primitive ends moving; the trajectory must end at rest. A braking segment beyond its
+    // end (at half the acceleration limit) keeps the primitive's speed profile; replanning every
+    // period means the braking is rarely flown.
+    const Vec2 v_end = plan.tree[plan.best].end.v;
+    const double speed = std::hypot(v_end.x, v_end.y);
+    if (speed > 0.05) {
+        const double brake = 0.5 * c_.uav.max_accel_mps2, d = speed * speed / (2 * brake);
+        const Vec2 last = route.waypoints.back();
+        route.waypoints.push_back({last.x + v_end.x / speed * d, last.y + v_end.y / speed * d});
+        route.durations.push_back(2 * d / speed);
+        route.has_braking = true;
+    }
+    return route;
+}
+
+Coordinator::UavRoute Coordinator::uav_nearest_route(const BeliefMap& belief, const VehicleState& uav) const {
+    const GridGeometry& g = belief.geometry();
+    const std::vector<int> cells = nearest_frontier_path(
+        g, g.index(g.cell_at(uav.p)), [&](int i) { return uav_planner_.flyable(belief, i); },
+        [&](int i) { return frontiers_.type(i) != FrontierType::None; });
+    UavRoute route;
+    for (int i : cells) route.waypoints.push_back(g.center(i));
+    if (!route.waypoints.empty()) route.waypoints.front() = uav.p;
+    route.global = true;
+    return route;
+}
+
+bool Coordinator::uav_trajectory_flyable(const BeliefMap& belief, const PiecewisePolynomial& t) const {
+    const GridGeometry& g = belief.geometry();
+    for (double s = 0; s <= t.duration(); s += 0.05) {
+        const Cell c = g.cell_at(t.evaluate(s));
+        if (!g.contains(c) || !uav_planner_.flyable(belief, g.index(c))) return false;
+    }
+    return true;
+}
+
+std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& belief, const VehicleState& uav, UavRoute& route) const {
+    // Keep one waypoint about every metre of a long grid route (min-jerk through every cell
+    // centre would be needlessly slow); the primitive path is kept as it is. Where the smooth
+    // curve through the thinned route cuts a corner into no-fly cells (a narrow passage between
+    // unknown cells of a map file), denser waypoints are tried below.
+    std::vector<Vec2>& waypoints = route.waypoints;
+    const std::vector<Vec2> grid_route = route.global ? waypoints : std::vector<Vec2>{};
+    const bool thin_route = waypoints.size() > 12;
+    const std::vector<Vec2> full = thin_route ? waypoints : std::vector<Vec2>{};
+    if (thin_route) {
+        waypoints = thinned(full, 1.0);
+        route.durations.clear();
+        route.has_braking = false;
+    }
+    if (route.global && waypoints.size() == 2) waypoints = every_metre(waypoints);  // a straight global route
+    if (waypoints.size() < 2) return std::nullopt;
+    MinimumJerkParams mp;
+    mp.max_speed_mps = c_.uav.max_speed_mps;
+    mp.max_accel_mps2 = c_.uav.max_accel_mps2;
+    mp.allocation_fraction = c_.uav.allocation_fraction;
+    auto fit = [&](const std::vector<Vec2>& w, const std::vector<double>& durations) -> std::optional<PiecewisePolynomial> {
+        MinimumJerkResult r = plan_minimum_jerk(w, uav.v, uav.a, mp, durations);
+        if (r.ok && uav_trajectory_flyable(belief, r.trajectory)) return std::move(r.trajectory);
+        return std::nullopt;
+    };
+    if (auto t = fit(waypoints, route.durations)) return t;
+    // The braking segment may leave the map or the flyable cells: then stop at the primitive's
+    // end instead.
+    if (route.has_braking && waypoints.size() >= 3) {
+        waypoints.pop_back();
+        route.durations.pop_back();
+        if (auto t = fit(waypoints, route.durations)) return t;
+    }
+    if (thin_route)
+        for (const double step_m : {0.4, 0.0}) {
+            waypoints = thinned(full, step_m);
+            if (auto t = fit(waypoints, {})) return t;
+        }
+    // A grid route of a few cells with a corner: the minimum-jerk curve through 0.1 m pieces
+    // exceeds the limits even after the time scaling (seen on turtlebot3_world and on every UAV
+    // start of the nearest-frontier baseline on fence). Then the route pulled taut through
+    // flyable cells, and last its first straight leg alone: the UAV replans at the corner.
+    if (grid_route.size() < 2) return std::nullopt;
+    const GridGeometry& g = belief.geometry();
+    const std::vector<Vec2> taut = shortcut_path(
+        grid_route, [&](Vec2 a, Vec2 b) { return segment_clear(g, a, b, [&](int k) { return uav_planner_.flyable(belief, k); }); });
+    for (const std::vector<Vec2>& legs : {every_metre(taut), every_metre({taut[0], taut[1]})})
+        if (auto t = fit(legs, {})) {
+            waypoints = legs;
+            return t;
+        }
+    return std::nullopt;
+}
+
+Decision Coordinator::decide_uav(const BeliefMap& belief, int self, const VehicleState& uav, const VehicleState* ugv, double now) {
+    Intent& me = intent_[self];
+    // Periodic replanning also during a flight to a global target: the UGV's laser may resolve
+    // the target first, or gain may show up on the way.
+    const bool periodic = now - me.last_plan_s >= c_.uav.replan_period_s;
+    if (uav.moving() && !periodic) return {};
+    if (!uav.moving() && now < me.next_attempt_s) return {};
+    const auto t0 = std::chrono::steady_clock::now();
+    UavRoute route = c_.planner == PlannerKind::Paper ? uav_paper_route(belief, uav, ugv, now) : uav_nearest_route(belief, uav);
+    std::optional<PiecewisePolynomial> trajectory = uav_trajectory(belief, uav, route);
+    me.last_plan_s = now;
+    const std::vector<Vec2>& waypoints = route.waypoints;
+    const PlanFailure failure = waypoints.size() < 2 ? PlanFailure::NoTarget : PlanFailure::NotFlyable;
+    const Selector selector = c_.planner == PlannerKind::Paper ? (route.global ? Selector::Global : Selector::Primitive) : Selector::Nearest;
+    Decision d;
+    d.plan = PlanEvent{now,          VehicleKind::Aerial, self, uav.p, selector, Outcome::Failed, waypoints.empty() ? uav.p : waypoints.back(),
+                       trajectory ? trajectory->duration() : 0.0, ms_since(t0), trajectory ? PlanFailure::None : failure};
+    if (!trajectory) {
+        me.next_attempt_s = now + kRetryAfterFailure;
+        return d;
+    }
+    // Consistency: still heading for the same global target, keep the trajectory flown.
+    const bool same_global = route.global && uav.moving() && me.global_target && distance(waypoints.back(), me.target) < 0.5;
+    d.plan->outcome = same_global ? Outcome::Kept : Outcome::Followed;
+    if (same_global) return d;
+    me.global_target = route.global;
+    me.target = waypoints.back();
+    d.action = Action::Follow;
+    d.trajectory = std::move(*trajectory);
+    return d;
+}
+
+}  // namespace coex

@@ -1,0 +1,157 @@
+#pragma once
+// The team's decisions, free of any simulation: given the shared belief and the state of each
+// vehicle, what each vehicle does now (keep its trajectory, follow a new one, stop) and why.
+// It never sees the ground truth; the simulator (sim/simulator.hpp) and, later, a robot's
+// nodes drive it the same way:
+//
+//   Coordinator team(belief, {VehicleKind::Ground, VehicleKind::Aerial}, params);
+//   every sensor frame: integrate the observations into the belief, then
+//     team.observe(belief, changed_cells, vehicles, now);
+//     for each decision of team.decide(belief, vehicles, now): keep, follow or stop.
+//
+// The rules are the paper's (Sec. 3: the UGV's harmonic field over frontier A, the UAV's
+// primitives and global targets over obstacle tops and unknown space) and ours beyond it (the
+// claims around each other's targets, the laser preview, the far-from-UGV weights, the cells
+// given up on, the replan triggers and the consistency rules; README, "Team exploration").
+// Teams so far: at most one ground and one aerial vehicle.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "coexplore/frontier/frontier_map.hpp"
+#include "coexplore/map/belief_map.hpp"
+#include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/team/plan_event.hpp"
+#include "coexplore/team/team_config.hpp"
+#include "coexplore/traj/bernstein_trajectory.hpp"
+#include "coexplore/traj/piecewise_polynomial.hpp"
+#include "coexplore/uav/uav_planner.hpp"
+#include "coexplore/ugv/ugv_call_log.hpp"
+#include "coexplore/ugv/ugv_planner.hpp"
+
+namespace coex {
+
+/// A vehicle as the coordinator sees it at a decision.
+struct VehicleState {
+    VehicleKind kind = VehicleKind::Ground;
+    Vec2 p{}, v{}, a{};
+    /// The trajectory it follows, begun at trajectory_start_s; null when it is at rest.
+    const PiecewisePolynomial* trajectory = nullptr;
+    double trajectory_start_s = 0;
+
+    bool moving() const { return trajectory != nullptr; }
+    /// Seconds of its trajectory still ahead at time now (0 at rest).
+    double remaining_s(double now) const { return moving() ? trajectory->duration() - (now - trajectory_start_s) : 0.0; }
+};
+
+/// What a vehicle does now.
+enum class Action {
+    Keep,    ///< go on as before (its trajectory, or rest)
+    Follow,  ///< follow Decision::trajectory from now on
+    Stop,    ///< emergency stop: its trajectory is unsafe and no new one came out
+};
+
+struct Decision {
+    Action action = Action::Keep;
+    PiecewisePolynomial trajectory;  ///< for Follow, starting now at the vehicle's state
+    std::optional<PlanEvent> plan;   ///< the planning call, when one was made
+};
+
+struct CoordinatorParams {
+    UgvConfig ugv;
+    UavConfig uav;
+    TeamConfig team;
+    PlannerKind planner = PlannerKind::Paper;
+    bool airspace_free = false;  ///< the UAV may fly over unknown cells (declared free airspace)
+    /// When set, every UGV planning call of the paper's planner is recorded (ugv/ugv_call_log.hpp).
+    UgvCallWriter* record_ugv_calls = nullptr;
+};
+
+class Coordinator {
+public:
+    /// [s] every vehicle at rest this long with nothing to plan: exhausted().
+    static constexpr double kGiveUpAfter = 10.0;
+    /// [s] between UGV replans unless its trajectory became unsafe.
+    static constexpr double kMinReplanInterval = 0.5;
+    /// [s] a vehicle at rest waits this long after a failed plan before it tries again.
+    static constexpr double kRetryAfterFailure = 2.0;
+    /// Camera frames over an unknown cell that stays unknown before it is given up as hopeless
+    /// (occluded by a tall obstacle): it gives the UAV no gain any more.
+    static constexpr int kHopelessAfter = 5;
+    /// Rays of the laser preview (team.laser_preview_m): 1.5 degrees apart.
+    static constexpr int kPreviewRays = 240;
+
+    /// team: the kinds of the vehicles, in the order observe() and decide() take their states
+    /// (at most one of each kind). belief: the shared map at the start.
+    Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team, const CoordinatorParams& params);
+
+    /// After a sensor frame: the belief with the frame's observations and the cells that
+    /// changed (BeliefMap::integrate), the vehicles as they are now.
+    void observe(const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles, double now);
+    /// What each vehicle does now, in the order of the team. The vehicles plan in that order,
+    /// each seeing the decisions of the ones before it.
+    std::vector<Decision> decide(const BeliefMap& belief, const std::vector<VehicleState>& vehicles, double now);
+    /// Every vehicle has been at rest for more than kGiveUpAfter (each keeps failing to plan).
+    bool exhausted(double now) const;
+
+    const FrontierMap& frontiers() const { return frontiers_; }
+    /// Frontier-A cells the UGV has given up on: it stood at them and they stayed frontiers.
+    const std::vector<std::uint8_t>& ugv_ignored() const { return ugv_ignored_; }
+    /// Unknown cells the camera has failed to observe kHopelessAfter times.
+    const std::vector<std::uint8_t>& hopeless() const { return hopeless_; }
+    /// Mean SOR sweeps and multigrid CG iterations per UGV field solve (0 before any).
+    double field_iterations_mean() const { return field_solves_ > 0 ? field_iterations_ / field_solves_ : 0.0; }
+    double field_cg_iterations_mean() const { return field_solves_ > 0 ? field_cg_iterations_ / field_solves_ : 0.0; }
+
+private:
+    // What the coordinator remembers of each vehicle between decisions.
+    struct Intent {
+        double last_plan_s = -1e9;
+        double next_attempt_s = 0;  // after a failed plan
+        Vec2 target{};
+        bool has_target = false;
+        bool global_target = false;  // UAV: heading to a target of the global selector
+    };
+    // A route for the UAV before its trajectory is fitted.
+    struct UavRoute {
+        std::vector<Vec2> waypoints;
+        std::vector<double> durations;  // the primitive path's own timing, when it has one
+        bool global = false, has_braking = false;
+    };
+
+    Decision decide_ugv(const BeliefMap& belief, int self, const VehicleState& ugv, const VehicleState* uav, double now);
+    UgvPlan ugv_field_plan(const BeliefMap& belief, const VehicleState& ugv, const VehicleState* uav, double now);
+    bool ugv_trajectory_safe(const BeliefMap& belief, const VehicleState& ugv, double now) const;
+    void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
+
+    Decision decide_uav(const BeliefMap& belief, int self, const VehicleState& uav, const VehicleState* ugv, double now);
+    UavRoute uav_paper_route(const BeliefMap& belief, const VehicleState& uav, const VehicleState* ugv, double now);
+    UavRoute uav_nearest_route(const BeliefMap& belief, const VehicleState& uav) const;
+    const std::vector<std::uint8_t>* cells_left_to_ugv(const BeliefMap& belief, const VehicleState& ugv, double now);
+    const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const VehicleState& ugv);
+    std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const VehicleState& uav, UavRoute& route) const;
+    bool uav_trajectory_flyable(const BeliefMap& belief, const PiecewisePolynomial& t) const;
+    std::vector<Vec2> ugv_preview_poses(const VehicleState& ugv, double now) const;
+
+    std::vector<VehicleKind> team_;
+    int ground_ = -1, aerial_ = -1;  // their places in the team
+    CoordinatorParams c_;
+    FrontierMap frontiers_;
+    DepthCamera camera_;
+    UgvPlanner ugv_planner_;
+    BernsteinWarmStart ugv_ladder_;  // the UGV's last feasible stretch level
+    UavPlanner uav_planner_;
+    std::vector<Intent> intent_;
+    std::vector<int> footprint_;
+    std::vector<std::uint16_t> camera_misses_;
+    std::vector<std::uint8_t> hopeless_;
+    std::vector<std::uint8_t> ugv_ignored_;
+    std::vector<std::uint8_t> ugv_claimed_;      // ugv_ignored_ plus the UAV's claim, per plan
+    std::vector<std::uint8_t> uav_drivable_;     // where the UGV may drive, unknown cells included, per UAV plan
+    std::vector<float> far_weights_;             // far_from_ugv_weights, per UAV plan
+    std::vector<std::uint8_t> uav_left_to_ugv_;  // frontier-A cells the UGV can drive to and its laser preview, per UAV plan
+    double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;
+    double stalled_since_ = -1;
+};
+
+}  // namespace coex

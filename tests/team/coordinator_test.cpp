@@ -1,0 +1,244 @@
+#include "coexplore/team/coordinator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace coex {
+
+namespace {
+
+// A strip of known free space inside walls (0.1 m cells): x in [x0, x1) m, y in [0.3, 2.7) m,
+// walls 0.3 m thick; unknown beyond x0 and x1 (the open ends), so that frontier A lies along
+// both ends. x0 = 0 means the left end is a wall as well.
+BeliefMap strip(double x0_m, double x1_m, double length_m = 10.0) {
+    const double res = 0.1;
+    BeliefMap b(GridGeometry{static_cast<int>(std::lround(length_m / res)), 30, res, 0, 0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            const double cx = (x + 0.5) * res;
+            const bool wall = y < 3 || y >= g.height - 3 || x < 3 || x >= g.width - 3 || (x0_m == 0 && cx < 0.3);
+            const bool known = cx >= x0_m && cx < x1_m;
+            if (wall && (known || y < 3 || y >= g.height - 3)) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else if (known) b.set(g.index(x, y), CellState::Free);
+        }
+    return b;
+}
+
+CoordinatorParams params() {
+    CoordinatorParams p;
+    p.airspace_free = true;
+    return p;
+}
+
+VehicleState at_rest(VehicleKind kind, Vec2 p) {
+    VehicleState s;
+    s.kind = kind;
+    s.p = p;
+    return s;
+}
+
+// The vehicle t seconds along the trajectory it began at `start`.
+VehicleState along(VehicleKind kind, const PiecewisePolynomial& trajectory, double start, double t) {
+    VehicleState s;
+    s.kind = kind;
+    s.trajectory = &trajectory;
+    s.trajectory_start_s = start;
+    s.p = trajectory.evaluate(t - start);
+    s.v = trajectory.evaluate(t - start, 1);
+    s.a = trajectory.evaluate(t - start, 2);
+    return s;
+}
+
+}  // namespace
+
+TEST(Coordinator, UgvAtRestPlansAlongTheFieldAndFollows) {
+    const BeliefMap b = strip(1.0, 6.0);
+    Coordinator team(b, {VehicleKind::Ground}, params());
+    const std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
+    team.observe(b, {}, ugv, 0.0);
+    const std::vector<Decision> d = team.decide(b, ugv, 0.0);
+    ASSERT_EQ(d.size(), 1u);
+    ASSERT_EQ(d[0].action, Action::Follow);
+    ASSERT_TRUE(d[0].plan);
+    EXPECT_EQ(d[0].plan->selector, Selector::Field);
+    EXPECT_EQ(d[0].plan->outcome, Outcome::Followed);
+    EXPECT_EQ(d[0].plan->failure, PlanFailure::None);
+    // The nearer open end (x = 1 m), and the trajectory starts where the UGV stands.
+    EXPECT_LT(d[0].plan->target.x, 1.3);
+    EXPECT_EQ(team.frontiers().type(b.geometry().index(b.geometry().cell_at(d[0].plan->target))), FrontierType::A);
+    const Vec2 p0 = d[0].trajectory.evaluate(0.0);
+    EXPECT_NEAR(p0.x, 2.0, 1e-6);
+    EXPECT_NEAR(p0.y, 1.5, 1e-6);
+    EXPECT_NEAR(d[0].plan->duration_s, d[0].trajectory.duration(), 1e-12);
+}
+
+TEST(Coordinator, NoReplanBeforeThePeriodWhileTheTrajectoryIsSafe) {
+    const BeliefMap b = strip(1.0, 6.0);
+    Coordinator team(b, {VehicleKind::Ground}, params());
+    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
+    team.observe(b, {}, ugv, 0.0);
+    const Decision first = team.decide(b, ugv, 0.0)[0];
+    ASSERT_EQ(first.action, Action::Follow);
+    ugv = {along(VehicleKind::Ground, first.trajectory, 0.0, 1.0)};
+    const Decision later = team.decide(b, ugv, 1.0)[0];
+    EXPECT_EQ(later.action, Action::Keep);
+    EXPECT_FALSE(later.plan);
+}
+
+TEST(Coordinator, PeriodicReplanKeepsTheTrajectoryUnlessTheNewOneIsClearlyShorter) {
+    // The consistency rule: at the replanning period the UGV plans again from where it is; the
+    // new trajectory to the same frontier is about as long as what remains, so it is kept.
+    const BeliefMap b = strip(1.0, 6.0);
+    Coordinator team(b, {VehicleKind::Ground}, params());
+    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
+    team.observe(b, {}, ugv, 0.0);
+    const Decision first = team.decide(b, ugv, 0.0)[0];
+    ASSERT_EQ(first.action, Action::Follow);
+    const double period = CoordinatorParams{}.ugv.replan_period_s;
+    ASSERT_LT(period, first.trajectory.duration());
+    ugv = {along(VehicleKind::Ground, first.trajectory, 0.0, period)};
+    const Decision again = team.decide(b, ugv, period)[0];
+    ASSERT_TRUE(again.plan);
+    EXPECT_EQ(again.plan->outcome, Outcome::Kept);
+    EXPECT_EQ(again.action, Action::Keep);
+    EXPECT_GT(again.plan->duration_s, 0.8 * ugv[0].remaining_s(period));
+}
+
+TEST(Coordinator, UnsafeTrajectoryWithoutANewPlanStopsTheUgv) {
+    BeliefMap b = strip(1.0, 6.0);
+    Coordinator team(b, {VehicleKind::Ground}, params());
+    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
+    team.observe(b, {}, ugv, 0.0);
+    const Decision first = team.decide(b, ugv, 0.0)[0];
+    ASSERT_EQ(first.action, Action::Follow);
+    // A wall seen right behind the UGV, across the strip, between it and its target; and
+    // another ahead of it: nothing is reachable any more.
+    const GridGeometry& g = b.geometry();
+    std::vector<int> changed;
+    for (int y = 0; y < g.height; ++y)
+        for (const double x : {1.6, 3.0})
+            if (b.set(g.index(g.cell_at({x, (y + 0.5) * 0.1})), CellState::Occupied, 1.0f)) changed.push_back(g.index(g.cell_at({x, (y + 0.5) * 0.1})));
+    ugv = {along(VehicleKind::Ground, first.trajectory, 0.0, 0.1)};
+    team.observe(b, changed, ugv, 0.1);
+    const Decision d = team.decide(b, ugv, 0.1)[0];  // before kMinReplanInterval: only an unsafe trajectory replans this soon
+    ASSERT_TRUE(d.plan);
+    EXPECT_EQ(d.plan->outcome, Outcome::Failed);
+    EXPECT_EQ(d.plan->failure, PlanFailure::NoReachableFrontier);
+    EXPECT_EQ(d.action, Action::Stop);
+}
+
+TEST(Coordinator, UgvGivesUpAFrontierItStandsAtThatStaysAFrontier) {
+    // The give-up rule: at rest within 0.3 m of its target, which is still a frontier (the laser
+    // could not resolve it), the UGV leaves the frontier cells within 0.5 m of it to others.
+    const BeliefMap b = strip(1.0, 6.0);
+    Coordinator team(b, {VehicleKind::Ground}, params());
+    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
+    team.observe(b, {}, ugv, 0.0);
+    const Decision first = team.decide(b, ugv, 0.0)[0];
+    ASSERT_EQ(first.action, Action::Follow);
+    const Vec2 target = first.plan->target;
+    const double end = first.trajectory.duration();
+    ugv = {at_rest(VehicleKind::Ground, first.trajectory.evaluate(end))};
+    ASSERT_LT(std::hypot(ugv[0].p.x - target.x, ugv[0].p.y - target.y), 0.3);
+    team.observe(b, {}, ugv, end);
+    const Decision next = team.decide(b, ugv, end)[0];
+    const GridGeometry& g = b.geometry();
+    int ignored = 0;
+    for (int i : team.frontiers().cells()) {
+        const Vec2 c = g.center(i);
+        const bool near = std::hypot(c.x - target.x, c.y - target.y) <= 0.5;
+        EXPECT_EQ(team.ugv_ignored()[i] != 0, near) << "cell " << c.x << ", " << c.y;
+        ignored += near;
+    }
+    EXPECT_GT(ignored, 0);
+    // Its next plan goes to a frontier cell it has not given up on.
+    ASSERT_TRUE(next.plan);
+    EXPECT_EQ(next.action, Action::Follow);
+    EXPECT_GT(std::hypot(next.plan->target.x - target.x, next.plan->target.y - target.y), 0.5);
+}
+
+TEST(Coordinator, TheUavsTargetClaimsTheFrontierNearItFromTheUgv) {
+    // The UGV stands nearer the left end; the UAV hovers at that end and flies to a target there.
+    // Frontier-A cells within ugv.uav_claim_radius_m of the UAV's target are left to the UAV, so
+    // the UGV's next plan heads for the right end; without the claim it keeps to the left.
+    auto ugv_target_x = [](double claim_radius_m) {
+        const BeliefMap b = strip(1.0, 7.0);
+        CoordinatorParams p = params();
+        p.ugv.uav_claim_radius_m = claim_radius_m;
+        Coordinator team(b, {VehicleKind::Ground, VehicleKind::Aerial}, p);
+        std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {3.5, 1.5}), at_rest(VehicleKind::Aerial, {1.3, 1.5})};
+        team.observe(b, {}, v, 0.0);
+        const std::vector<Decision> d = team.decide(b, v, 0.0);
+        EXPECT_EQ(d[0].action, Action::Follow);
+        EXPECT_LT(d[0].plan->target.x, 1.3);  // the UAV was not moving yet: no claim
+        EXPECT_EQ(d[1].action, Action::Follow);
+        EXPECT_LT(d[1].plan->target.x, 2.0);  // the UAV's target lies at the left end
+        const double t = CoordinatorParams{}.ugv.replan_period_s;
+        v = {along(VehicleKind::Ground, d[0].trajectory, 0.0, t),
+             along(VehicleKind::Aerial, d[1].trajectory, 0.0, std::min(t, d[1].trajectory.duration() - 1e-6))};
+        const std::vector<Decision> again = team.decide(b, v, t);
+        EXPECT_TRUE(again[0].plan);
+        return again[0].plan ? again[0].plan->target.x : 0.0;
+    };
+    EXPECT_GT(ugv_target_x(2.0), 6.5);
+    EXPECT_LT(ugv_target_x(0.0), 1.3);
+}
+
+TEST(Coordinator, UavKeepsFlyingToTheSameGlobalTarget) {
+    // Only the far end is unknown: no primitive gains, the global selector picks the far
+    // frontier; a periodic replan picking it again keeps the trajectory flown.
+    const BeliefMap b = strip(0.0, 8.0);
+    Coordinator team(b, {VehicleKind::Aerial}, params());
+    std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {1.0, 1.5})};
+    team.observe(b, {}, uav, 0.0);
+    const Decision first = team.decide(b, uav, 0.0)[0];
+    ASSERT_EQ(first.action, Action::Follow);
+    EXPECT_EQ(first.plan->selector, Selector::Global);
+    const double t = CoordinatorParams{}.uav.replan_period_s;
+    ASSERT_LT(t, first.trajectory.duration());
+    uav = {along(VehicleKind::Aerial, first.trajectory, 0.0, t)};
+    const Decision again = team.decide(b, uav, t)[0];
+    ASSERT_TRUE(again.plan);
+    EXPECT_EQ(again.plan->selector, Selector::Global);
+    EXPECT_EQ(again.plan->outcome, Outcome::Kept);
+    EXPECT_EQ(again.action, Action::Keep);
+}
+
+TEST(Coordinator, AFailedPlanIsRetriedOnlyAfterTheRetryDelay) {
+    // Everything known: no target for the UAV.
+    BeliefMap b = strip(0.0, 10.0);
+    Coordinator team(b, {VehicleKind::Aerial}, params());
+    const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {5.0, 1.5})};
+    team.observe(b, {}, uav, 0.0);
+    const Decision first = team.decide(b, uav, 0.0)[0];
+    ASSERT_TRUE(first.plan);
+    EXPECT_EQ(first.plan->outcome, Outcome::Failed);
+    EXPECT_EQ(first.plan->failure, PlanFailure::NoTarget);
+    EXPECT_EQ(first.action, Action::Keep);
+    EXPECT_FALSE(team.decide(b, uav, Coordinator::kRetryAfterFailure - 0.1)[0].plan);
+    EXPECT_TRUE(team.decide(b, uav, Coordinator::kRetryAfterFailure)[0].plan);
+}
+
+TEST(Coordinator, ExhaustedOnlyAfterEveryVehicleRestedLongEnough) {
+    const BeliefMap b = strip(0.0, 10.0);
+    Coordinator team(b, {VehicleKind::Ground, VehicleKind::Aerial}, params());
+    const std::vector<VehicleState> rest{at_rest(VehicleKind::Ground, {5.0, 1.5}), at_rest(VehicleKind::Aerial, {5.0, 1.5})};
+    team.observe(b, {}, rest, 2.0);
+    EXPECT_FALSE(team.exhausted(2.0 + Coordinator::kGiveUpAfter - 0.1));
+    EXPECT_TRUE(team.exhausted(2.0 + Coordinator::kGiveUpAfter + 0.1));
+    // One vehicle moving resets the clock.
+    const PiecewisePolynomial hover({PolynomialPiece{5.0, Eigen::VectorXd::Constant(1, 5.0), Eigen::VectorXd::Constant(1, 1.5)}});
+    std::vector<VehicleState> moving = rest;
+    moving[1].trajectory = &hover;
+    team.observe(b, {}, moving, 20.0);
+    EXPECT_FALSE(team.exhausted(20.0 + Coordinator::kGiveUpAfter + 0.1));
+}
+
+TEST(Coordinator, TwoVehiclesOfOneKindAreRefused) {
+    const BeliefMap b = strip(0.0, 10.0);
+    EXPECT_ANY_THROW(Coordinator(b, {VehicleKind::Ground, VehicleKind::Ground}, params()));
+}
+
+}  // namespace coex
