@@ -28,6 +28,17 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief) {
                   "may fly over unknown cells; generated worlds always are");
 }
 
+SimConfig scene_config(const std::string& path, const Scene& scene) {
+    SimConfig c = path.empty() ? SimConfig{} : load_sim_config(path);
+    if (scene.world) c = c.for_world(scene.world->name());
+    validate(c, path.empty() ? "default configuration" : path);
+    return c;
+}
+
+void add_config_option(CLI::App* cmd, std::string& path) {
+    cmd->add_option("--config", path, "YAML parameters of the vehicles (default: the paper's, configs/paper.yaml), as `run` takes them");
+}
+
 Scene load_scene(const SceneOptions& o) {
     if (!(o.map_options.planning_resolution_m > 0.0)) throw InputError("--resolution", 0, "must be positive");
     Scene scene;

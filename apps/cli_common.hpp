@@ -6,9 +6,11 @@
 #include <optional>
 #include <string>
 
+
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/source_grid.hpp"
 #include "coexplore/map/world.hpp"
+#include "coexplore/sim/sim_config.hpp"
 
 namespace coex::cli {
 
@@ -34,6 +36,12 @@ struct Scene {
 };
 
 Scene load_scene(const SceneOptions& o);
+
+/// --config FILE (empty: the defaults, configs/paper.yaml), adapted to the scene's world
+/// (SimConfig::for_world) and validated.
+SimConfig scene_config(const std::string& path, const Scene& scene);
+/// Adds --config to a planning command.
+void add_config_option(CLI::App* cmd, std::string& path);
 
 /// "X,Y" in metres; throws InputError naming the option.
 Vec2 parse_xy(const std::string& text, const std::string& option);

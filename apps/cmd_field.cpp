@@ -12,6 +12,7 @@
 #include "coexplore/report/map_render.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
 #include "coexplore/sim/sim_config.hpp"
+#include "coexplore/team/planner_params.hpp"
 #include "coexplore/ugv/field_bench.hpp"
 #include "coexplore/ugv/ugv_planner.hpp"
 #include "coexplore/util/error.hpp"
@@ -107,33 +108,38 @@ nlohmann::json ugv_plan_json(const UgvPlan& plan) {
 void register_field(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string ugv, order = "spreading", solver = "auto", json, png;
-        double radius_m = SimConfig{}.ugv.planning_radius_m();  // the simulator's default
+        std::string ugv, order = "spreading", solver, json, png, config;
+        double radius_m = 0;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("field", "harmonic field, descent path and corridor of the UGV planner");
+    add_config_option(cmd, o->config);
     add_scene_options(cmd, o->scene, true);
     cmd->add_option("--ugv", o->ugv, "UGV position X,Y [m]")->required();
-    cmd->add_option("--radius", o->radius_m, "obstacle inflation [m]: the UGV's radius plus its safety margin, as the simulator plans")
-        ->capture_default_str();
+    cmd->add_option("--radius", o->radius_m, "obstacle inflation [m] (default: the configuration's ugv.radius_m + ugv.safety_margin_m, as `run` plans)");
     cmd->add_option("--order", o->order, "SOR update order: rowwise or spreading")->capture_default_str();
-    cmd->add_option("--solver", o->solver, "auto (multigrid where it resolves the field, else direct), direct (sparse LDL'), multigrid (a multigrid correction, then SOR) or sor (SOR alone)")->capture_default_str();
+    cmd->add_option("--solver", o->solver, "auto (multigrid where it resolves the field, else direct), direct (sparse LDL'), multigrid (a multigrid correction, then SOR) or sor (SOR alone); default: the configuration's ugv.field_solver");
     cmd->add_option("--json", o->json, "output JSON")->required();
     cmd->add_option("--png", o->png, "picture of the field, path and corridor");
-    cmd->callback([o] {
+    cmd->callback([o, cmd] {
         Scene scene = load_scene(o->scene);
+        const SimConfig config = scene_config(o->config, scene);
         const Vec2 ugv = parse_xy(o->ugv, "--ugv");
         check_pose(scene, ugv, "--ugv");
-        UgvPlannerParams params;
-        if (!(o->radius_m >= 0.0)) throw InputError("--radius", 0, "expected a non-negative radius in metres");
-        params.radius_m = o->radius_m;
-        params.order = parse_order(o->order);
-        try {
-            params.solver = parse_field_solver(o->solver);
-        } catch (const InputError& e) {
-            throw InputError("--solver", 0, e.what());
+        UgvPlannerParams params = ugv_planner_params(config.ugv);
+        if (cmd->count("--radius")) {
+            if (!(o->radius_m >= 0.0)) throw InputError("--radius", 0, "expected a non-negative radius in metres");
+            params.radius_m = o->radius_m;
         }
-        if (scene.world) scene.belief.integrate(LaserScanner().scan(*scene.world, ugv), Observer::Ugv);
+        params.order = parse_order(o->order);
+        if (cmd->count("--solver")) try {
+                params.solver = parse_field_solver(o->solver);
+            } catch (const InputError& e) {
+                throw InputError("--solver", 0, e.what());
+            }
+        if (scene.world)
+            scene.belief.integrate(LaserScanner(LaserParams{config.ugv.laser_range_m, config.ugv.laser_resolution_deg}).scan(*scene.world, ugv),
+                                   Observer::Ugv);
         if (scene.belief.state(scene.geometry().index(scene.geometry().cell_at(ugv))) != CellState::Free)
             throw InputError("--ugv", 0, "the UGV must stand on a free cell of the belief map");
         FrontierMap frontiers;

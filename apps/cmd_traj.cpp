@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "coexplore/report/canvas.hpp"
 #include "coexplore/report/map_render.hpp"
+#include "coexplore/team/planner_params.hpp"
 #include "coexplore/traj/bernstein_trajectory.hpp"
 #include "coexplore/traj/minimum_jerk.hpp"
 #include "coexplore/util/atomic_file.hpp"
@@ -71,7 +72,7 @@ nlohmann::json read_json_file(const std::string& path) {
 
 void register_traj(CLI::App& app) {
     struct Opts {
-        std::string corridor, waypoints, start_vel = "0,0", json, png;
+        std::string corridor, waypoints, start_vel = "0,0", json, png, config;
         double max_speed = 0, max_accel = 0;
     };
     auto o = std::make_shared<Opts>();
@@ -80,13 +81,15 @@ void register_traj(CLI::App& app) {
     auto* waypoints = cmd->add_option("--waypoints", o->waypoints, "JSON {\"waypoints\": [[x, y], ...]} (the first is the start)");
     corridor->excludes(waypoints);
     cmd->add_option("--start-vel", o->start_vel, "start velocity VX,VY [m/s]")->capture_default_str();
-    cmd->add_option("--max-speed", o->max_speed, "speed limit [m/s] (default: UGV 1.0 for a corridor, UAV 1.4 for waypoints)");
-    cmd->add_option("--max-accel", o->max_accel, "acceleration limit [m/s^2] (default: UGV 1.0, UAV 2.0)");
+    add_config_option(cmd, o->config);
+    cmd->add_option("--max-speed", o->max_speed, "speed limit [m/s] (default: the configuration's ugv.max_speed_mps for a corridor, uav.max_speed_mps for waypoints)");
+    cmd->add_option("--max-accel", o->max_accel, "acceleration limit [m/s^2] (default: ugv.max_accel_mps2, uav.max_accel_mps2)");
     cmd->add_option("--json", o->json, "output JSON")->required();
     cmd->add_option("--png", o->png, "picture of the trajectory");
     cmd->callback([o] {
         if (o->corridor.empty() == o->waypoints.empty()) throw InputError("command line", 0, "give exactly one of --corridor and --waypoints");
         const Vec2 v0 = parse_xy(o->start_vel, "--start-vel");
+        const SimConfig config = scene_config(o->config, Scene{});
         auto limit = [](double given, double fallback, const char* name) {
             if (given == 0.0) return fallback;
             if (!(given > 0.0) || !std::isfinite(given)) throw InputError(name, 0, "must be positive");
@@ -111,7 +114,7 @@ void register_traj(CLI::App& app) {
                 boxes.push_back(box);
             }
             if (!in.contains("start") || !in.contains("goal")) throw InputError(path, 0, "expected keys 'start' and 'goal'");
-            BernsteinParams p;
+            BernsteinParams p = ugv_trajectory_params(config.ugv);  // as `run` plans for the UGV
             p.max_speed_mps = limit(o->max_speed, p.max_speed_mps, "--max-speed");
             p.max_accel_mps2 = limit(o->max_accel, p.max_accel_mps2, "--max-accel");
             const BernsteinResult r = plan_bernstein_trajectory(boxes, json_xy(in["start"], path, "start"), v0, {0, 0},
@@ -125,7 +128,7 @@ void register_traj(CLI::App& app) {
             if (!in.is_object() || !in.contains("waypoints") || !in["waypoints"].is_array() || in["waypoints"].size() < 2)
                 throw InputError(path, 0, "expected key 'waypoints': a list of at least two [x, y]");
             for (const auto& w : in["waypoints"]) wp.push_back(json_xy(w, path, "waypoint"));
-            MinimumJerkParams p;
+            MinimumJerkParams p = uav_trajectory_params(config.uav);  // as `run` plans for the UAV
             p.max_speed_mps = limit(o->max_speed, p.max_speed_mps, "--max-speed");
             p.max_accel_mps2 = limit(o->max_accel, p.max_accel_mps2, "--max-accel");
             const auto t0 = std::chrono::steady_clock::now();

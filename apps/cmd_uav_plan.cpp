@@ -5,6 +5,7 @@
 #include "coexplore/report/map_render.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/team/planner_params.hpp"
 #include "coexplore/uav/uav_planner.hpp"
 
 namespace coex::cli {
@@ -39,10 +40,11 @@ void draw_tree(const BeliefMap& belief, const FrontierMap& frontiers, const UavP
 void register_uav_plan(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string uav, vel = "0,0", ugv, json, png;
+        std::string uav, vel = "0,0", ugv, json, png, config;
     };
     auto o = std::make_shared<Opts>();
-    auto* cmd = app.add_subcommand("uav-plan", "motion-primitive tree, gain / cost scoring and global target of the UAV planner");
+    auto* cmd = app.add_subcommand("uav-plan", "motion-primitive tree, gain / cost scoring and global target of the UAV planner (the UAV alone)");
+    add_config_option(cmd, o->config);
     add_scene_options(cmd, o->scene, true);
     cmd->add_option("--uav", o->uav, "UAV position X,Y [m]")->required();
     cmd->add_option("--vel", o->vel, "UAV velocity VX,VY [m/s]")->capture_default_str();
@@ -51,16 +53,18 @@ void register_uav_plan(CLI::App& app) {
     cmd->add_option("--png", o->png, "picture of the primitive tree");
     cmd->callback([o] {
         Scene scene = load_scene(o->scene);
+        const SimConfig config = scene_config(o->config, scene);
         const Vec2 uav = parse_xy(o->uav, "--uav");
         if (!scene.geometry().contains_point(uav)) check_pose(scene, uav, "--uav");
         const Vec2 vel = parse_xy(o->vel, "--vel");
-        UavPlannerParams params;
-        params.airspace_free = scene.airspace_free;
+        // As `run` plans for the UAV alone.
+        const UavPlannerParams params = uav_planner_params(config.uav, config.team, false, scene.airspace_free);
         if (scene.world) {
             if (!o->ugv.empty()) {
                 const Vec2 ugv = parse_xy(o->ugv, "--observe-ugv");
                 check_pose(scene, ugv, "--observe-ugv");
-                scene.belief.integrate(LaserScanner().scan(*scene.world, ugv), Observer::Ugv);
+                scene.belief.integrate(LaserScanner(LaserParams{config.ugv.laser_range_m, config.ugv.laser_resolution_deg}).scan(*scene.world, ugv),
+                                       Observer::Ugv);
             }
             scene.belief.integrate(DepthCamera(params.camera).capture(*scene.world, uav), Observer::Uav);
         }

@@ -101,7 +101,11 @@ TEST(Cli, FieldAndUavPlanWriteTheirJson) {
     const Result u = run_cli("uav-plan --env fence --uav 3,3 --vel 0.5,0.1 --json " + dir.file("u.json") + " --png " + dir.file("u.png"));
     ASSERT_EQ(u.code, 0) << u.output;
     const auto uj = nlohmann::json::parse(read_file(dir.file("u.json")));
-    EXPECT_EQ(uj["primitives"], 650);
+    // 5 x 5 acceleration levels, depth 2: 25 primitives and 25 children of each one that survives
+    // trimming (run's limits: 1 s primitives at 2 m/s^2 trim most of the first level at 1.4 m/s).
+    EXPECT_GT(uj["primitives"].get<int>(), 25);
+    EXPECT_LE(uj["primitives"].get<int>(), 650);
+    EXPECT_EQ((uj["primitives"].get<int>() - 25) % 25, 0);
     EXPECT_TRUE(uj["selector"] == "primitive" || uj["selector"] == "global");
     EXPECT_GT(uj["path"].size(), 1u);
     const Result bad = run_cli("field --env maze --ugv 1,1 --order diagonal --json " + dir.file("g.json"));
@@ -136,6 +140,36 @@ TEST(Cli, FieldAndUavPlanWriteTheirJson) {
 
 namespace coex {
 
+TEST(Cli, PlanningCommandsPlanWithTheConfigurationOfRun) {
+    test::TempDir dir;
+    write_file_atomically(dir.file("c.json"),
+                          R"({"boxes": [[0, 0, 2, 0.8], [1.2, 0, 2, 2], [1.2, 1.2, 3.2, 2]], "start": [0.4, 0.4], "goal": [2.8, 1.6]})");
+    auto pieces = [&](const std::string& config) {
+        const Result r = run_cli("traj --corridor " + dir.file("c.json") + config + " --json " + dir.file("t.json"));
+        EXPECT_EQ(r.code, 0) << r.output;
+        return nlohmann::json::parse(read_file(dir.file("t.json")))["pieces"].get<int>();
+    };
+    // ugv.max_piece_duration_s: 1 s by default (pieces split as `run` plans), 0: one per box.
+    write_file_atomically(dir.file("one_per_box.yaml"), "ugv:\n  max_piece_duration_s: 0\n");
+    EXPECT_GT(pieces(""), 3);
+    EXPECT_EQ(pieces(" --config " + dir.file("one_per_box.yaml")), 3);
+    // The field's inflation and the UAV's limits come from the configuration too.
+    write_file_atomically(dir.file("other.yaml"), "ugv:\n  safety_margin_m: 0.3\nuav:\n  max_accel_mps2: 0.5\n");
+    for (const std::string& command : {std::string("field --env maze --ugv 1,1"), std::string("uav-plan --env fence --uav 3,3 --vel 0.5,0.1")}) {
+        const Result a = run_cli(command + " --json " + dir.file("a.json"));
+        const Result b = run_cli(command + " --config " + dir.file("other.yaml") + " --json " + dir.file("b.json"));
+        ASSERT_EQ(a.code, 0) << a.output;
+        ASSERT_EQ(b.code, 0) << b.output;
+        EXPECT_NE(read_file(dir.file("a.json")), read_file(dir.file("b.json"))) << command;
+    }
+    // A bad configuration names the file and the key.
+    write_file_atomically(dir.file("bad.yaml"), "uav:\n  max_accel_mps2: -1\n");
+    const Result bad = run_cli("uav-plan --env fence --uav 3,3 --config " + dir.file("bad.yaml") + " --json " + dir.file("x.json"));
+    EXPECT_EQ(bad.code, 3);
+    EXPECT_NE(bad.output.find("bad.yaml:2"), std::string::npos) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("x.json")));
+}
+
 TEST(Cli, TrajForCorridorAndWaypoints) {
     test::TempDir dir;
     write_file_atomically(dir.file("c.json"),
@@ -144,7 +178,7 @@ TEST(Cli, TrajForCorridorAndWaypoints) {
     ASSERT_EQ(c.code, 0) << c.output;
     const auto cj = nlohmann::json::parse(read_file(dir.file("t.json")));
     EXPECT_TRUE(cj["inside_corridor"].get<bool>());
-    EXPECT_EQ(cj["pieces"], 3);
+    EXPECT_GE(cj["pieces"].get<int>(), 3);  // pieces of at most ugv.max_piece_duration_s, as `run` plans
     EXPECT_LE(cj["max_speed_mps"].get<double>(), 1.0 + 1e-6);
     EXPECT_GT(cj["samples"].size(), 10u);
     write_file_atomically(dir.file("w.json"), R"({"waypoints": [[0, 0], [1, 0.5], [2, 0], [3, 1]]})");

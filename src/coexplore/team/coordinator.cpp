@@ -10,6 +10,7 @@
 #include "coexplore/sensing/surface_heights.hpp"
 #include "coexplore/team/far_from_ugv.hpp"
 #include "coexplore/team/nearest_frontier.hpp"
+#include "coexplore/team/planner_params.hpp"
 #include "coexplore/traj/minimum_jerk.hpp"
 #include "coexplore/util/error.hpp"
 #include "coexplore/util/stopwatch.hpp"
@@ -17,34 +18,6 @@
 namespace coex {
 
 namespace {
-
-UgvPlannerParams ugv_planner_params(const UgvConfig& u) {
-    UgvPlannerParams p;
-    p.radius_m = u.planning_radius_m();
-    p.solver = parse_field_solver(u.field_solver);
-    return p;
-}
-
-UavPlannerParams uav_planner_params(const CoordinatorParams& c, bool team) {
-    UavPlannerParams p;
-    p.altitude_m = c.uav.altitude_m;
-    p.max_speed_mps = c.uav.max_speed_mps;
-    p.max_accel_mps2 = c.uav.max_accel_mps2;
-    p.tau_s = c.uav.primitive_duration_s;
-    p.r_accel = c.uav.accel_weight;
-    p.rho = c.uav.time_weight;
-    p.w_a = c.uav.weight_frontier_a;
-    p.w_b = c.uav.weight_frontier_b;
-    p.w_u = c.uav.weight_unknown;
-    p.airspace_free = c.airspace_free;
-    p.camera = CameraParams{c.uav.altitude_m, c.uav.fov_x_deg, c.uav.fov_y_deg};
-    p.ugv_claim_radius_m = c.uav.ugv_claim_radius_m;
-    p.claim_unknown = true;
-    p.global_rate_factor = c.uav.global_rate_factor;
-    p.region_rate_targets = c.team.region_rate_targets && team;
-    p.unseen_obstacle_height_m = c.uav.height_aware_prediction ? c.uav.unseen_obstacle_height_m : -1.0;
-    return p;
-}
 
 // The polyline with a waypoint at least every metre of each leg: one quintic over a long straight
 // leg would peak at 1.875 times its mean speed, so the time scaling would fly it at about half
@@ -87,7 +60,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
       c_(params),
       camera_(CameraParams{params.uav.altitude_m, params.uav.fov_x_deg, params.uav.fov_y_deg}),
       ugv_planner_(ugv_planner_params(params.ugv)),
-      uav_planner_(uav_planner_params(params, has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial))),
+      uav_planner_(uav_planner_params(params.uav, params.team, has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial), params.airspace_free)),
       intent_(team_.size()) {
     for (int k = 0; k < static_cast<int>(team_.size()); ++k) {
         int& slot = team_[k] == VehicleKind::Ground ? ground_ : aerial_;
@@ -228,12 +201,8 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, int self, const Vehicl
     bool ok = false;
     if (plan.reached_frontier && plan.corridor.empty()) failure = PlanFailure::NoCorridor;
     if (plan.reached_frontier && !plan.corridor.empty()) {
-        BernsteinParams bp;
-        bp.max_speed_mps = c_.ugv.max_speed_mps;
-        bp.max_accel_mps2 = c_.ugv.max_accel_mps2;
-        bp.allocation_fraction = c_.ugv.allocation_fraction;
-        bp.max_piece_duration_s = c_.ugv.max_piece_duration_s;
-        BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv.p, ugv.v, ugv.a, plan.path.back(), bp, &ugv_ladder_);
+        BernsteinResult r =
+            plan_bernstein_trajectory(plan.corridor, ugv.p, ugv.v, ugv.a, plan.path.back(), ugv_trajectory_params(c_.ugv), &ugv_ladder_);
         ok = r.ok;
         if (ok) d.trajectory = std::move(r.trajectory);
         else failure = plan_failure(r.status, r.qp_status);
@@ -379,10 +348,7 @@ std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& 
     }
     if (route.global && waypoints.size() == 2) waypoints = every_metre(waypoints);  // a straight global route
     if (waypoints.size() < 2) return std::nullopt;
-    MinimumJerkParams mp;
-    mp.max_speed_mps = c_.uav.max_speed_mps;
-    mp.max_accel_mps2 = c_.uav.max_accel_mps2;
-    mp.allocation_fraction = c_.uav.allocation_fraction;
+    const MinimumJerkParams mp = uav_trajectory_params(c_.uav);
     auto fit = [&](const std::vector<Vec2>& w, const std::vector<double>& durations) -> std::optional<PiecewisePolynomial> {
         MinimumJerkResult r = plan_minimum_jerk(w, uav.v, uav.a, mp, durations);
         if (r.ok && uav_trajectory_flyable(belief, r.trajectory)) return std::move(r.trajectory);
