@@ -51,6 +51,18 @@ VehicleState along(VehicleKind kind, const PiecewisePolynomial& trajectory, doub
     return s;
 }
 
+// One UGV on strip(1, 6) that observed it and made its first plan from (2, 1.5) at time 0.
+struct LoneUgv {
+    BeliefMap b = strip(1.0, 6.0);
+    Coordinator team{b, {VehicleKind::Ground}, params()};
+    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
+    Decision first;
+    LoneUgv() {
+        team.observe(b, {}, ugv, 0.0);
+        first = team.decide(b, ugv, 0.0)[0];
+    }
+};
+
 }  // namespace
 
 TEST(Coordinator, UgvAtRestPlansAlongTheFieldAndFollows) {
@@ -75,11 +87,8 @@ TEST(Coordinator, UgvAtRestPlansAlongTheFieldAndFollows) {
 }
 
 TEST(Coordinator, NoReplanBeforeThePeriodWhileTheTrajectoryIsSafe) {
-    const BeliefMap b = strip(1.0, 6.0);
-    Coordinator team(b, {VehicleKind::Ground}, params());
-    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
-    team.observe(b, {}, ugv, 0.0);
-    const Decision first = team.decide(b, ugv, 0.0)[0];
+    LoneUgv s;
+    auto& [b, team, ugv, first] = s;
     ASSERT_EQ(first.action, Action::Follow);
     ugv = {along(VehicleKind::Ground, first.trajectory, 0.0, 1.0)};
     const Decision later = team.decide(b, ugv, 1.0)[0];
@@ -90,11 +99,8 @@ TEST(Coordinator, NoReplanBeforeThePeriodWhileTheTrajectoryIsSafe) {
 TEST(Coordinator, PeriodicReplanKeepsTheTrajectoryUnlessTheNewOneIsClearlyShorter) {
     // The consistency rule: at the replanning period the UGV plans again from where it is; the
     // new trajectory to the same frontier is about as long as what remains, so it is kept.
-    const BeliefMap b = strip(1.0, 6.0);
-    Coordinator team(b, {VehicleKind::Ground}, params());
-    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
-    team.observe(b, {}, ugv, 0.0);
-    const Decision first = team.decide(b, ugv, 0.0)[0];
+    LoneUgv s;
+    auto& [b, team, ugv, first] = s;
     ASSERT_EQ(first.action, Action::Follow);
     const double period = CoordinatorParams{}.ugv.replan_period_s;
     ASSERT_LT(period, first.trajectory.duration());
@@ -107,11 +113,8 @@ TEST(Coordinator, PeriodicReplanKeepsTheTrajectoryUnlessTheNewOneIsClearlyShorte
 }
 
 TEST(Coordinator, UnsafeTrajectoryWithoutANewPlanStopsTheUgv) {
-    BeliefMap b = strip(1.0, 6.0);
-    Coordinator team(b, {VehicleKind::Ground}, params());
-    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
-    team.observe(b, {}, ugv, 0.0);
-    const Decision first = team.decide(b, ugv, 0.0)[0];
+    LoneUgv s;
+    auto& [b, team, ugv, first] = s;
     ASSERT_EQ(first.action, Action::Follow);
     // A wall seen right behind the UGV, across the strip, between it and its target; and
     // another ahead of it: nothing is reachable any more.
@@ -132,11 +135,8 @@ TEST(Coordinator, UnsafeTrajectoryWithoutANewPlanStopsTheUgv) {
 TEST(Coordinator, UgvGivesUpAFrontierItStandsAtThatStaysAFrontier) {
     // The give-up rule: at rest within 0.3 m of its target, which is still a frontier (the laser
     // could not resolve it), the UGV leaves the frontier cells within 0.5 m of it to others.
-    const BeliefMap b = strip(1.0, 6.0);
-    Coordinator team(b, {VehicleKind::Ground}, params());
-    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {2.0, 1.5})};
-    team.observe(b, {}, ugv, 0.0);
-    const Decision first = team.decide(b, ugv, 0.0)[0];
+    LoneUgv s;
+    auto& [b, team, ugv, first] = s;
     ASSERT_EQ(first.action, Action::Follow);
     const Vec2 target = first.plan->target;
     const double end = first.trajectory.duration();
