@@ -29,9 +29,12 @@ void BM_BernsteinTenBoxCorridor(benchmark::State& state) {
     const std::vector<Box> boxes = staircase();
     const Box& last = boxes.back();
     const Vec2 goal = last.center();
+    BernsteinParams p;  // one piece per box, the allocation at 0.6 of the limits (as measured in the README)
+    p.allocation_fraction = 0.6;
+    p.max_piece_duration_s = 0.0;
     BernsteinResult r;
     for (auto _ : state) {
-        r = plan_bernstein_trajectory(boxes, {0.4, 0.4}, {0.2, 0.0}, {0, 0}, goal);
+        r = plan_bernstein_trajectory(boxes, {0.4, 0.4}, {0.2, 0.0}, {0, 0}, goal, p);
         benchmark::DoNotOptimize(r.trajectory.duration());
     }
     if (!r.ok) state.SkipWithError(r.failure.c_str());
@@ -45,6 +48,7 @@ void BM_BernsteinTenBoxCorridorSplitPieces(benchmark::State& state) {
     const Box& last = boxes.back();
     const Vec2 goal = last.center();
     BernsteinParams p;
+    p.allocation_fraction = 0.6;  // as measured in the README
     p.max_piece_duration_s = 1.0;
     BernsteinResult r;
     for (auto _ : state) {
@@ -60,9 +64,11 @@ BENCHMARK(BM_BernsteinTenBoxCorridorSplitPieces)->Unit(benchmark::kMillisecond);
 void BM_MinimumJerkTenWaypoints(benchmark::State& state) {
     std::vector<Vec2> wp;
     for (int k = 0; k < 10; ++k) wp.push_back({0.8 * k, (k % 3) * 0.5});
+    MinimumJerkParams mp;
+    mp.allocation_fraction = 0.7;  // as measured in the README
     MinimumJerkResult r;
     for (auto _ : state) {
-        r = plan_minimum_jerk(wp, {0.3, 0.0}, {0, 0});
+        r = plan_minimum_jerk(wp, {0.3, 0.0}, {0, 0}, mp);
         benchmark::DoNotOptimize(r.trajectory.duration());
     }
     if (!r.ok) state.SkipWithError(r.failure.c_str());

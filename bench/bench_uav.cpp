@@ -1,5 +1,6 @@
 // Full UAV plan on a 200 x 200 map mid-exploration (issue 4): primitive tree (650 primitives
-// with the defaults), gain / cost scoring, best primitive or global target.
+// with the paper's 1 m/s^2 and 0.6 s, set below as when the README's figures were measured; the
+// library's defaults are run's), gain / cost scoring, best primitive or global target.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -34,8 +35,8 @@ BeliefMap fence_belief(const World& world, bool wide) {
     return belief;
 }
 
-// global_rate_factor: 0 is the library default (the paper: the global selector runs only when
-// no primitive gains); 3 is the simulator's, where the global selector runs on every plan.
+// global_rate_factor: 0 is the paper's (the global selector runs only when no primitive gains);
+// 3 is run's (and the library default), where the global selector runs on every plan.
 // region_rate_targets: the team's global targets, which label the unknown regions on every plan.
 void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wide, bool region_rate_targets = false) {
     const World world = generate_world("fence", 1);
@@ -43,6 +44,11 @@ void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wid
     FrontierMap frontiers;
     frontiers.recompute(belief);
     UavPlannerParams params;
+    params.max_accel_mps2 = 1.0;  // the paper's primitives and weights
+    params.tau_s = 0.6;
+    params.w_u = 0.01;
+    params.r_accel = 1.0;
+    params.claim_unknown = false;
     params.airspace_free = world.airspace_free();
     params.global_rate_factor = global_rate_factor;
     params.region_rate_targets = region_rate_targets;

@@ -15,12 +15,20 @@ namespace {
 using namespace coex;
 
 // A UGV that has explored for a while: 12 replans of the field-bench loop on the random world.
+// The scene of the README's figures: inflation by the 0.3 m body alone (run plans with 0.45 m,
+// the library's default).
+UgvPlannerParams paper_radius() {
+    UgvPlannerParams p;
+    p.radius_m = 0.3;
+    return p;
+}
+
 struct MidExploration {
     World world = generate_world("random", 1);
     BeliefMap belief = BeliefMap::for_world(world);
     FrontierMap frontiers;
     LaserScanner laser;
-    UgvPlanner planner;
+    UgvPlanner planner{paper_radius()};
     Vec2 ugv = world.start();
     Observation next_scan;
     MidExploration() {
@@ -64,7 +72,7 @@ void BM_UgvWholePlan(benchmark::State& state) {
     BeliefMap belief = m.belief;
     FrontierMap frontiers = m.frontiers;
     frontiers.update(belief, belief.integrate(m.next_scan, Observer::Ugv));
-    UgvPlanner planner;
+    UgvPlanner planner{paper_radius()};
     for (auto _ : state) {
         planner = m.planner;  // the warm state before this scan (assignment keeps the buffers, as in a run)
         const auto t0 = std::chrono::steady_clock::now();

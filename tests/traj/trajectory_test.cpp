@@ -272,6 +272,7 @@ TEST(MinimumJerk, StartVelocityAgainstTheRouteSlowsOnlyThePiecesNearTheStart) {
     std::vector<Vec2> wp;
     for (int k = 0; k <= 6; ++k) wp.push_back({1.0 * k, 0.0});
     MinimumJerkParams p;
+    p.allocation_fraction = 0.7;  // at 0.9 the last piece is scaled as well
     const std::vector<double> allocated = trapezoidal_durations(wp, p.allocation_fraction * p.max_speed_mps, p.allocation_fraction * p.max_accel_mps2);
     const MinimumJerkResult r = plan_minimum_jerk(wp, {-1.4, 0.0}, {0, 0}, p);
     ASSERT_TRUE(r.ok) << r.failure;

@@ -12,6 +12,22 @@
 
 namespace coex {
 
+namespace {
+// The paper's parameters (Sec. 3.2), for which the hand-made maps below were worked out: 1 m/s^2,
+// 0.6 s primitives, w_U = 0.01, R = I, the global selector only as the fallback, the UGV's claim
+// on frontier cells only. The library's defaults are `run`'s (uav_planner.hpp).
+UavPlannerParams paper_params() {
+    UavPlannerParams p;
+    p.max_accel_mps2 = 1.0;
+    p.tau_s = 0.6;
+    p.w_u = 0.01;
+    p.r_accel = 1.0;
+    p.global_rate_factor = 0.0;
+    p.claim_unknown = false;
+    return p;
+}
+}  // namespace
+
 TEST(DoubleIntegrator, ClosedFormTransitionIsExact) {
     Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
     a(0, 2) = a(1, 3) = 1.0;
@@ -47,7 +63,7 @@ TEST(UavPlanner, SpeedTrimmingWithThePapersExample) {
     BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
     FrontierMap f;
     f.recompute(m);
-    UavPlannerParams p;
+    UavPlannerParams p = paper_params();
     p.max_speed_mps = 0.5;
     p.airspace_free = true;
     UavPlanner planner(p);
@@ -75,7 +91,7 @@ TEST(UavPlanner, GainCountsOnAHandMadeMap) {
     f.recompute(m);
     // Frontier A: the 12 free cells 4-adjacent to the 3 x 3 block.
     EXPECT_EQ(f.count(FrontierType::A), 12);
-    UavPlannerParams p;
+    UavPlannerParams p = paper_params();
     UavPlanner planner(p);
     double total = 0;
     for (int i = 0; i < g.size(); ++i) total += planner.cell_gain(m, f, i);
@@ -101,7 +117,7 @@ TEST(UavPlanner, CellsLeftToTheUgvAndFrontiersNextToHopelessCellsGiveNoGain) {
     FrontierMap f;
     f.recompute(m);
     for (int i : f.cells()) left_to_ugv[i] = 1;
-    UavPlannerParams p;
+    UavPlannerParams p = paper_params();
     p.airspace_free = true;
     UavPlanner planner(p);
     const UavState uav{{4.1, 5.1}, {0, 0}};
@@ -125,7 +141,7 @@ TEST(UavPlanner, NoDoubleCountingAlongAPath) {
     BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});
     FrontierMap f;
     f.recompute(m);
-    UavPlannerParams p;
+    UavPlannerParams p = paper_params();
     p.airspace_free = true;
     UavPlanner planner(p);
     const UavState start{{10, 10}, {0, 0}};
@@ -169,7 +185,7 @@ TEST(UavPlanner, GainWeightsScaleTheGainOfEveryCell) {
     const GridGeometry& g = m.geometry();
     FrontierMap f;
     f.recompute(m);
-    UavPlannerParams p;
+    UavPlannerParams p = paper_params();
     p.airspace_free = true;
     UavPlanner planner(p);
     const UavState uav{{4.1, 5.1}, {0, 0}};
@@ -226,7 +242,7 @@ TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
     FrontierMap f;
     f.recompute(m);
     const UavState uav{{2, 2}, {0, 0}};
-    UavPlannerParams p;
+    UavPlannerParams p = paper_params();
     p.w_u = 0.15;
     UavPlanner paper(p);
     const UavPlan local = paper.plan(m, f, uav);
@@ -258,7 +274,7 @@ TEST(UavPlanner, RegionRateTargetsPreferALargeRegionToANearPocket) {
     FrontierMap f;
     f.recompute(m);
     const UavState uav{{2, 2}, {0, 0}};
-    UavPlannerParams p;
+    UavPlannerParams p = paper_params();
     p.w_u = 0.15;
     const UavPlan paper = UavPlanner(p).plan(m, f, uav);
     ASSERT_TRUE(paper.ok) << to_string(paper.failure);

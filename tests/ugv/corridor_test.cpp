@@ -126,7 +126,10 @@ TEST(Bernstein, StartAtTheSpeedLimitStillAcceleratingByARoundingErrorIsFeasible)
     // by that state, so they must not be bounded.
     const double vmax = 1.0 / std::sqrt(2.0);
     const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 8, 1}, {7, 0, 12, 1}, {11, 0, 16, 1}, {15, 0, 20, 1}};
-    const BernsteinResult r = plan_bernstein_trajectory(boxes, {1, 0.5}, {vmax - 2e-6, 0}, {6e-5, 0}, {18, 0.5});
+    BernsteinParams p;  // one piece per box, the allocation at 0.6 of the limits: feasible at once
+    p.allocation_fraction = 0.6;
+    p.max_piece_duration_s = 0.0;
+    const BernsteinResult r = plan_bernstein_trajectory(boxes, {1, 0.5}, {vmax - 2e-6, 0}, {6e-5, 0}, {18, 0.5}, p);
     ASSERT_TRUE(r.ok) << r.failure;
     EXPECT_EQ(r.retries, 0);
 }

@@ -1,7 +1,16 @@
 #pragma once
 // The parameters of the vehicles and of the team's rules (the `ugv`, `uav` and `team` sections
-// of the YAML configuration, sim/sim_config.hpp; configs/paper.yaml holds the defaults).
+// of the YAML configuration, sim/sim_config.hpp; configs/paper.yaml lists the defaults). A value
+// the planners take is declared once, as the default of the planner's own parameters (which are
+// therefore `run`'s defaults too); the keys' units, ranges and descriptions are declared once in
+// sim/sim_config.cpp, from which the loader, the validation and `coexplore params` come.
 #include <string>
+
+#include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/traj/bernstein_trajectory.hpp"
+#include "coexplore/traj/minimum_jerk.hpp"
+#include "coexplore/uav/uav_planner.hpp"
 
 namespace coex {
 
@@ -9,14 +18,14 @@ namespace coex {
 struct UgvConfig {
     double radius_m = 0.3;
     double safety_margin_m = 0.15;
-    double max_speed_mps = 1.0;
-    double max_accel_mps2 = 1.0;
-    double laser_range_m = 6.0;
-    double laser_resolution_deg = 0.5;
+    double max_speed_mps = BernsteinParams{}.max_speed_mps;
+    double max_accel_mps2 = BernsteinParams{}.max_accel_mps2;
+    double laser_range_m = LaserParams{}.range_m;
+    double laser_resolution_deg = LaserParams{}.angular_resolution_deg;
     double replan_period_s = 2.0;
     double uav_claim_radius_m = 2.0;  ///< frontier-A cells this close to the UAV's target are left to the UAV
-    double allocation_fraction = 0.9;  ///< trajectory time allocation: trapezoid at this fraction of the limits
-    double max_piece_duration_s = 1.0;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
+    double allocation_fraction = BernsteinParams{}.allocation_fraction;  ///< trajectory time allocation: trapezoid at this fraction of the limits
+    double max_piece_duration_s = BernsteinParams{}.max_piece_duration_s;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
     /// How the field is solved (UgvPlannerParams::solver): auto (multigrid where it resolves the field, the direct solve elsewhere), direct (sparse LDL' in double or long
     /// double, DirectField), multigrid (multigrid-corrected SOR) or sor (SOR alone).
     std::string field_solver = "auto";
@@ -26,23 +35,22 @@ struct UgvConfig {
 
 /// One aerial vehicle: its altitude, limits, camera and Eq. UAV_info_gain / cost weights.
 struct UavConfig {
-    double altitude_m = 2.0;
-    double max_speed_mps = 1.4;
-    double max_accel_mps2 = 2.0;
-    double fov_x_deg = 60.0;
-    double fov_y_deg = 60.0;
+    double altitude_m = UavPlannerParams{}.altitude_m;
+    double max_speed_mps = UavPlannerParams{}.max_speed_mps;
+    double max_accel_mps2 = UavPlannerParams{}.max_accel_mps2;
+    double fov_x_deg = CameraParams{}.fov_x_deg;
+    double fov_y_deg = CameraParams{}.fov_y_deg;
     double replan_period_s = 1.0;
-    double primitive_duration_s = 1.0;
-    double accel_weight = 0.05;  ///< R = r I of Eq. cost
-    double time_weight = 1.0;    ///< rho of Eq. cost
-    double ugv_claim_radius_m = 3.0;
-    /// Eq. UAV_info_gain weights. The paper's w_U is 0.01; 0.15 gives faster teams and a faster
-    /// UAV alone on all four environments over seeds 1-6 (README, "Results").
-    double weight_frontier_a = 0.1, weight_frontier_b = 0.89, weight_unknown = 0.15;
-    double allocation_fraction = 0.9;  ///< minimum-jerk time allocation: trapezoid at this fraction of the limits
+    double primitive_duration_s = UavPlannerParams{}.tau_s;
+    double accel_weight = UavPlannerParams{}.r_accel;  ///< R = r I of Eq. cost
+    double time_weight = UavPlannerParams{}.rho;       ///< rho of Eq. cost
+    double ugv_claim_radius_m = UavPlannerParams{}.ugv_claim_radius_m;
+    /// Eq. UAV_info_gain weights (UavPlannerParams::w_a, w_b, w_u).
+    double weight_frontier_a = UavPlannerParams{}.w_a, weight_frontier_b = UavPlannerParams{}.w_b, weight_unknown = UavPlannerParams{}.w_u;
+    double allocation_fraction = MinimumJerkParams{}.allocation_fraction;  ///< minimum-jerk time allocation: trapezoid at this fraction of the limits
     /// A global target replaces the best primitive when it gains this many times more per
     /// second (UavPlannerParams::global_rate_factor; 0: the paper's fallback-only rule).
-    double global_rate_factor = 3.0;
+    double global_rate_factor = UavPlannerParams{}.global_rate_factor;
     /// Predict what a pose sees with the cells' expected surface heights (an obstacle top
     /// close below the camera is seen in a narrow strip only; UavPlannerParams::
     /// unseen_obstacle_height_m), also for giving up on cells as hopeless. false: the flat

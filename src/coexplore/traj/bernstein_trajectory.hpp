@@ -27,7 +27,7 @@ struct BernsteinParams {
     int degree = 6;
     double max_speed_mps = 1.0;   ///< Euclidean limit; control points are bounded per axis by a share of it
     double max_accel_mps2 = 1.0;  ///< same
-    double allocation_fraction = 0.6;  ///< trapezoidal profile at this fraction of the limits
+    double allocation_fraction = 0.9;  ///< trapezoidal profile at this fraction of the limits
     double time_stretch = 1.5;    ///< factor applied to all durations when the QP is infeasible
     int max_retries = 6;          ///< stretch levels; each also tries the first piece at 1/2 and 1/4
     /// Bisection steps between the last infeasible and the first feasible stretch level (in
@@ -39,7 +39,7 @@ struct BernsteinParams {
     double min_axis_angle_deg = 30.0;
     /// > 0: longer pieces are split into pieces of at most this duration in the same box (a
     /// larger QP, but cruising between the ramps fits the hull limits); 0: one piece per box.
-    double max_piece_duration_s = 0.0;
+    double max_piece_duration_s = 1.0;
     /// QpSettings::stall_iterations of the QPs: most allocations that fail are infeasible (an
     /// end at rest or a turn out of reach in the time given) and the stall test ends them after
     /// about 10 interior-point iterations instead of 30 to 80 (same trajectories; 0: off).

@@ -17,7 +17,7 @@ namespace coex {
 struct MinimumJerkParams {
     double max_speed_mps = 1.4;
     double max_accel_mps2 = 2.0;
-    double allocation_fraction = 0.7;
+    double allocation_fraction = 0.9;
     int max_scalings = 12;
     int samples_per_piece = 16;  ///< feasibility check resolution
 };

@@ -16,23 +16,25 @@ namespace coex {
 
 struct UavPlannerParams {
     int accel_levels = 5;          ///< levels per axis, evenly spread over [-max_accel, max_accel]
-    double max_accel_mps2 = 1.0;
-    double tau_s = 0.6;            ///< duration of one primitive
-    int depth = 2;                 ///< 5 x 5 levels, depth 2: 25 + 625 = 650 primitives
+    double max_accel_mps2 = 2.0;
+    double tau_s = 1.0;            ///< duration of one primitive (the paper: 0.6 s)
+    int depth = 2;                 ///< 5 x 5 levels, depth 2: at most 25 + 625 = 650 primitives
     double max_speed_mps = 1.4;    ///< per axis
     double altitude_m = 2.0;
     double no_fly_margin_m = 0.2;  ///< obstacles taller than altitude - margin are no-fly
     bool airspace_free = false;    ///< fly over unknown cells (declared free airspace)
-    double w_a = 0.1, w_b = 0.89, w_u = 0.01;  ///< Eq. UAV_info_gain weights
-    double r_accel = 1.0;          ///< R = r I in Eq. cost
+    /// Eq. UAV_info_gain weights. The paper's w_U is 0.01; 0.15 gives faster teams and a faster
+    /// UAV alone on all four environments over seeds 1-6 (docs/experiments.md).
+    double w_a = 0.1, w_b = 0.89, w_u = 0.15;
+    double r_accel = 0.05;         ///< R = r I in Eq. cost
     double rho = 1.0;              ///< time weight in Eq. cost
     int camera_samples = 2;        ///< camera poses sampled per primitive
     double ugv_claim_radius_m = 3.0;
     /// > 0: the global target also replaces the best primitive when its gain per second of
     /// flight at full speed exceeds this many times the primitive's score (0: the paper, global
     /// only when no primitive scores above zero).
-    double global_rate_factor = 0.0;
-    bool claim_unknown = false;  ///< the claim also covers unknown cells (the UGV's laser will see them)
+    double global_rate_factor = 3.0;
+    bool claim_unknown = true;   ///< the claim also covers unknown cells (the UGV's laser will see them)
     /// Where the global target goes, once global_rate_factor says to leave the primitives: true,
     /// to the unknown region (UnknownRegions) the UAV would clear at the highest rate, its gain
     /// over the flight to its best frontier cell plus the sweep of its area at the footprint's

@@ -38,7 +38,7 @@ enum class UgvFailure {
 const char* to_string(UgvFailure f);
 
 struct UgvPlannerParams {
-    double radius_m = 0.3;  ///< UGV radius: obstacles are inflated by it
+    double radius_m = 0.45;  ///< obstacles are inflated by it: the UGV's radius (0.3 m) plus its safety margin (0.15 m), as `run` plans
     FieldParams field;      ///< of the SOR solvers
     UpdateOrder order = UpdateOrder::Spreading;  ///< of the SOR solvers
     FieldSolver solver = FieldSolver::Auto;
