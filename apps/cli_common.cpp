@@ -36,7 +36,7 @@ SimConfig scene_config(const std::string& path, const Scene& scene) {
 }
 
 void add_config_option(CLI::App* cmd, std::string& path) {
-    cmd->add_option("--config", path, "YAML parameters of the vehicles (default: the paper's, configs/paper.yaml), as `run` takes them");
+    cmd->add_option("--config", path, "YAML parameters of the vehicles (default: configs/paper.yaml; every key: coexplore params), as `run` takes them");
 }
 
 Scene load_scene(const SceneOptions& o) {

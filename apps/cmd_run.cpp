@@ -39,7 +39,7 @@ void register_run(CLI::App& app) {
     add_scene_options(cmd, o->scene, false);
     cmd->add_option("--mode", o->mode, "collab, ugv or uav")->capture_default_str();
     cmd->add_option("--planner", o->planner, "paper or nearest (frontier baseline)")->capture_default_str();
-    cmd->add_option("--config", o->config, "YAML parameters (default: the paper's, see configs/paper.yaml)");
+    cmd->add_option("--config", o->config, "YAML parameters (default: configs/paper.yaml; every key: coexplore params)");
     cmd->add_option("--ugv-start", o->ugv_start,
                     "UGV start X,Y [m] (default: the map file's start:, else the free cell with room for the UGV nearest the "
                     "lower-left corner in the largest region it can drive in; generated worlds: their own start)");

@@ -14,5 +14,6 @@ void register_uav_plan(CLI::App& app);
 void register_traj(CLI::App& app);
 void register_run(CLI::App& app);
 void register_paper(CLI::App& app);
+void register_params(CLI::App& app);
 
 }  // namespace coex::cli

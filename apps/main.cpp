@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     coex::cli::register_traj(app);
     coex::cli::register_run(app);
     coex::cli::register_paper(app);
+    coex::cli::register_params(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -5,6 +5,7 @@
 #include "coexplore/util/yaml_file.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <vector>
 #include <map>
@@ -16,64 +17,92 @@ namespace coex {
 
 namespace {
 
+// One key of the configuration, declared once: where its value lives (its default is the
+// struct's), its range, and what it means.
 struct Field {
-    double* value;
-    double min;          // inclusive lower bound
-    bool strict;         // min is exclusive
-    double max;          // inclusive upper bound
+    double* value = nullptr;
+    double min = 0;        // inclusive lower bound
+    bool strict = false;   // min is exclusive
+    double max = 0;        // inclusive upper bound
     bool* flag = nullptr;  // a true / false key instead of a number
     std::string* text = nullptr;  // a word key instead of a number, one of choices
     std::vector<std::string> choices = {};
+    std::string doc;
 };
+
+Field number(double* v, double min, bool strict, double max, std::string doc) {
+    Field f;
+    f.value = v;
+    f.min = min;
+    f.strict = strict;
+    f.max = max;
+    f.doc = std::move(doc);
+    return f;
+}
+
+Field flag(bool* b, std::string doc) {
+    Field f;
+    f.flag = b;
+    f.doc = std::move(doc);
+    return f;
+}
+
+Field word(std::string* t, std::vector<std::string> choices, std::string doc) {
+    Field f;
+    f.text = t;
+    f.choices = std::move(choices);
+    f.doc = std::move(doc);
+    return f;
+}
 
 std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
     constexpr double inf = 1e300;
     return {
         {"sim",
-         {{"time_step_s", {&c.sim.time_step_s, 0, true, 10}},
-          {"sensor_rate_hz", {&c.sim.sensor_rate_hz, 0, true, 1000}},
-          {"time_limit_s", {&c.sim.time_limit_s, 0, true, 1e7}},
-          {"stop_progress", {&c.sim.stop_progress, 0, true, 1}}}},
+         {{"time_step_s", number(&c.sim.time_step_s, 0, true, 10, "fixed simulation step")},
+          {"sensor_rate_hz", number(&c.sim.sensor_rate_hz, 0, true, 1000, "laser and camera frame rate (the team decides at every frame)")},
+          {"time_limit_s", number(&c.sim.time_limit_s, 0, true, 1e7, "a run stops here at the latest")},
+          {"stop_progress", number(&c.sim.stop_progress, 0, true, 1, "a run also stops once this fraction of the explorable cells is observed")}}},
         {"ugv",
-         {{"radius_m", {&c.ugv.radius_m, 0, true, 10}},
-          {"safety_margin_m", {&c.ugv.safety_margin_m, 0, false, 10}},
-          {"max_speed_mps", {&c.ugv.max_speed_mps, 0, true, 100}},
-          {"max_accel_mps2", {&c.ugv.max_accel_mps2, 0, true, 100}},
-          {"laser_range_m", {&c.ugv.laser_range_m, 0, true, 1000}},
-          {"laser_resolution_deg", {&c.ugv.laser_resolution_deg, 0, true, 90}},
-          {"replan_period_s", {&c.ugv.replan_period_s, 0, true, inf}},
-          {"uav_claim_radius_m", {&c.ugv.uav_claim_radius_m, 0, false, 1000}},
-          {"allocation_fraction", {&c.ugv.allocation_fraction, 0, true, 1}},
-          {"max_piece_duration_s", {&c.ugv.max_piece_duration_s, 0, false, 1e6}},
-          {"field_solver", {nullptr, 0, false, 0, nullptr, &c.ugv.field_solver, {"auto", "direct", "multigrid", "sor"}}}}},
+         {{"radius_m", number(&c.ugv.radius_m, 0, true, 10, "body radius (collision check)")},
+          {"safety_margin_m", number(&c.ugv.safety_margin_m, 0, false, 10, "added to the radius for planning: the inflation of the configuration space")},
+          {"max_speed_mps", number(&c.ugv.max_speed_mps, 0, true, 100, "speed limit (Euclidean)")},
+          {"max_accel_mps2", number(&c.ugv.max_accel_mps2, 0, true, 100, "acceleration limit (Euclidean)")},
+          {"laser_range_m", number(&c.ugv.laser_range_m, 0, true, 1000, "range of the 360-degree laser")},
+          {"laser_resolution_deg", number(&c.ugv.laser_resolution_deg, 0, true, 90, "angle between laser rays")},
+          {"replan_period_s", number(&c.ugv.replan_period_s, 0, true, inf, "regular replanning; also on arrival, a lost target or an unsafe trajectory")},
+          {"uav_claim_radius_m", number(&c.ugv.uav_claim_radius_m, 0, false, 1000, "frontier-A cells this close to the UAV's target are left to the UAV (0: off)")},
+          {"allocation_fraction", number(&c.ugv.allocation_fraction, 0, true, 1, "Bernstein time allocation: a trapezoid at this fraction of the limits")},
+          {"max_piece_duration_s", number(&c.ugv.max_piece_duration_s, 0, false, 1e6, "Bernstein pieces longer than this are split (0: one piece per corridor box)")},
+          {"field_solver", word(&c.ugv.field_solver, {"auto", "direct", "multigrid", "sor"}, "how the harmonic field is solved: auto (multigrid where it resolves the field, else direct), direct (sparse LDL'), multigrid, sor")}}},
         {"uav",
-         {{"altitude_m", {&c.uav.altitude_m, 0, true, 1000}},
-          {"max_speed_mps", {&c.uav.max_speed_mps, 0, true, 100}},
-          {"max_accel_mps2", {&c.uav.max_accel_mps2, 0, true, 100}},
-          {"fov_x_deg", {&c.uav.fov_x_deg, 0, true, 179}},
-          {"fov_y_deg", {&c.uav.fov_y_deg, 0, true, 179}},
-          {"replan_period_s", {&c.uav.replan_period_s, 0, true, inf}},
-          {"primitive_duration_s", {&c.uav.primitive_duration_s, 0, true, 100}},
-          {"accel_weight", {&c.uav.accel_weight, 0, false, 1e6}},
-          {"time_weight", {&c.uav.time_weight, 0, true, 1e6}},
-          {"ugv_claim_radius_m", {&c.uav.ugv_claim_radius_m, 0, false, 1000}},
-          {"weight_frontier_a", {&c.uav.weight_frontier_a, 0, false, 1e6}},
-          {"weight_frontier_b", {&c.uav.weight_frontier_b, 0, false, 1e6}},
-          {"weight_unknown", {&c.uav.weight_unknown, 0, false, 1e6}},
-          {"allocation_fraction", {&c.uav.allocation_fraction, 0, true, 1}},
-          {"global_rate_factor", {&c.uav.global_rate_factor, 0, false, 1e6}},
-          {"height_aware_prediction", {nullptr, 0, false, 0, &c.uav.height_aware_prediction}},
-          {"unseen_obstacle_height_m", {&c.uav.unseen_obstacle_height_m, 0, false, 1000}}}},
+         {{"altitude_m", number(&c.uav.altitude_m, 0, true, 1000, "flight altitude; obstacles taller than it less 0.2 m are no-fly")},
+          {"max_speed_mps", number(&c.uav.max_speed_mps, 0, true, 100, "speed limit (per axis for primitives)")},
+          {"max_accel_mps2", number(&c.uav.max_accel_mps2, 0, true, 100, "acceleration limit; the primitives' levels span plus and minus it")},
+          {"fov_x_deg", number(&c.uav.fov_x_deg, 0, true, 179, "camera field of view across x")},
+          {"fov_y_deg", number(&c.uav.fov_y_deg, 0, true, 179, "camera field of view across y")},
+          {"replan_period_s", number(&c.uav.replan_period_s, 0, true, inf, "regular replanning (also during a flight to a global target)")},
+          {"primitive_duration_s", number(&c.uav.primitive_duration_s, 0, true, 100, "tau of one motion primitive (depth 2: a horizon of twice this)")},
+          {"accel_weight", number(&c.uav.accel_weight, 0, false, 1e6, "r of R = r I in Eq. cost")},
+          {"time_weight", number(&c.uav.time_weight, 0, true, 1e6, "rho in Eq. cost")},
+          {"ugv_claim_radius_m", number(&c.uav.ugv_claim_radius_m, 0, false, 1000, "frontier-A and unknown cells this close to the UGV's target give the UAV no gain")},
+          {"weight_frontier_a", number(&c.uav.weight_frontier_a, 0, false, 1e6, "Eq. UAV_info_gain: weight of a frontier-A cell (free next to unknown)")},
+          {"weight_frontier_b", number(&c.uav.weight_frontier_b, 0, false, 1e6, "Eq. UAV_info_gain: weight of a frontier-B cell (obstacle top next to unknown)")},
+          {"weight_unknown", number(&c.uav.weight_unknown, 0, false, 1e6, "Eq. UAV_info_gain: weight of an unknown cell (the paper: 0.01)")},
+          {"allocation_fraction", number(&c.uav.allocation_fraction, 0, true, 1, "minimum-jerk time allocation: a trapezoid at this fraction of the limits")},
+          {"global_rate_factor", number(&c.uav.global_rate_factor, 0, false, 1e6, "the global target also wins when it gains this many times more per second than the best primitive (0: the paper, only as the fallback)")},
+          {"height_aware_prediction", flag(&c.uav.height_aware_prediction, "predict what a pose sees with the cells' expected surface heights (also for giving up on cells as hopeless)")},
+          {"unseen_obstacle_height_m", number(&c.uav.unseen_obstacle_height_m, 0, false, 1000, "expected height of an obstacle only the laser has seen (with height_aware_prediction)")}}},
         {"team",
-         {{"ground_frontiers_to_ugv", {nullptr, 0, false, 0, &c.team.ground_frontiers_to_ugv}},
-          {"region_rate_targets", {nullptr, 0, false, 0, &c.team.region_rate_targets}},
-          {"laser_preview_m", {&c.team.laser_preview_m, 0, false, 1000}},
-          {"laser_preview_unknown_m", {&c.team.laser_preview_unknown_m, 0, false, 1000}},
-          {"far_from_ugv_gain", {&c.team.far_from_ugv_gain, 0, false, 1000}},
-          {"far_from_ugv_distance_m", {&c.team.far_from_ugv_distance_m, 0, true, 1e6}}}},
+         {{"ground_frontiers_to_ugv", flag(&c.team.ground_frontiers_to_ugv, "the paper's split: frontier-A cells the UGV can drive to give the UAV no gain")},
+          {"region_rate_targets", flag(&c.team.region_rate_targets, "the UAV's global target: the unknown region it would clear fastest, not the best footprint per metre")},
+          {"laser_preview_m", number(&c.team.laser_preview_m, 0, false, 1000, "the UAV leaves to the UGV what its laser is expected to see along the next this many metres of its trajectory (0: off)")},
+          {"laser_preview_unknown_m", number(&c.team.laser_preview_unknown_m, 0, false, 1000, "the preview's rays stop after this much unknown space")},
+          {"far_from_ugv_gain", number(&c.team.far_from_ugv_gain, 0, false, 1000, "the UAV's gains weigh 1 + this x min(d / far_from_ugv_distance_m, 1), d the UGV's driving distance (0: off)")},
+          {"far_from_ugv_distance_m", number(&c.team.far_from_ugv_distance_m, 0, true, 1e6, "the driving distance at which that weight saturates")}}},
         {"outdoor",
-         {{"ugv_max_speed_mps", {&c.outdoor.ugv_max_speed_mps, 0, true, 100}},
-          {"camera_footprint_m", {&c.outdoor.camera_footprint_m, 0, true, 1000}}}},
+         {{"ugv_max_speed_mps", number(&c.outdoor.ugv_max_speed_mps, 0, true, 100, "the UGV's speed limit on the outdoor site (Sec. 6.1)")},
+          {"camera_footprint_m", number(&c.outdoor.camera_footprint_m, 0, true, 1000, "the camera footprint's side on the outdoor site (sets the field of view there)")}}},
     };
 }
 
@@ -92,7 +121,52 @@ std::string choices_text(const Field& f) {
 
 bool in_range(const Field& f, double v) { return std::isfinite(v) && (f.strict ? v > f.min : v >= f.min) && v <= f.max; }
 
+std::string number_text(double v) {
+    if (v >= 1e299) return "inf";
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+}
+
+std::string unit_of(const std::string& key) {
+    const std::pair<const char*, const char*> suffixes[] = {{"_mps2", "m/s^2"}, {"_mps", "m/s"}, {"_deg", "deg"}, {"_hz", "Hz"}, {"_m", "m"}, {"_s", "s"}};
+    for (const auto& [suffix, unit] : suffixes) {
+        const std::string s = suffix;
+        if (key.size() > s.size() && key.compare(key.size() - s.size(), s.size(), s) == 0) return unit;
+    }
+    return "-";
+}
+
 }  // namespace
+
+std::vector<ConfigKey> config_reference(const SimConfig& values) {
+    SimConfig c = values;
+    const auto table = fields(c);
+    std::vector<ConfigKey> out;
+    for (const char* section : {"sim", "ugv", "uav", "team", "outdoor"})
+        for (const auto& [key, f] : table.at(section)) {
+            ConfigKey k{std::string(section) + "." + key, unit_of(key), "", "", f.doc};
+            if (f.flag) {
+                k.default_value = *f.flag ? "true" : "false";
+                k.range = "true or false";
+            } else if (f.text) {
+                k.default_value = *f.text;
+                k.range = choices_text(f);
+            } else {
+                k.default_value = number_text(*f.value);
+                k.range = (f.strict ? "> " : ">= ") + number_text(f.min) + (f.max >= 1e299 ? "" : " and <= " + number_text(f.max));
+            }
+            out.push_back(std::move(k));
+        }
+    return out;
+}
+
+std::string config_reference_markdown() {
+    std::string s = "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
+    for (const ConfigKey& k : config_reference())
+        s += "| `" + k.key + "` | " + k.unit + " | " + k.default_value + " | " + k.range + " | " + k.doc + " |\n";
+    return s;
+}
 
 void validate(const SimConfig& config, const std::string& source) {
     SimConfig copy = config;
