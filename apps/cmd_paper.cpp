@@ -209,8 +209,10 @@ void register_paper(CLI::App& app) {
                         for (double x : v) sum += x;
                         return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
                     };
-                    if (r->uav.active && !r->uav.planning.ms.empty()) ms_uav.push_back(mean(r->uav.planning.ms));
-                    if (r->ugv.active && !r->ugv.planning.ms.empty()) ms_ugv.push_back(mean(r->ugv.planning.ms));
+                    const VehicleLog* uav_log = r->first(VehicleKind::Aerial);
+                    const VehicleLog* ugv_log = r->first(VehicleKind::Ground);
+                    if (uav_log && !uav_log->planning.ms.empty()) ms_uav.push_back(mean(uav_log->planning.ms));
+                    if (ugv_log && !ugv_log->planning.ms.empty()) ms_ugv.push_back(mean(ugv_log->planning.ms));
                 }
             }
             eta_by_seed << "- " << env << ":";

@@ -24,6 +24,9 @@ std::string fixed2(double v) {
 }
 }  // namespace
 
+// More would be a swarm, which this coordinator (one planner per vehicle) is not made for.
+constexpr int kMaxOfAKind = 16;
+
 SimConfig load_config_option(const std::string& path) {
     return path.empty() ? SimConfig{} : load_sim_config(path);
 }
@@ -31,8 +34,10 @@ SimConfig load_config_option(const std::string& path) {
 void register_run(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string mode = "collab", planner = "paper", config, out, record_ugv_calls, ugv_start, uav_start;
+        std::string mode = "collab", planner = "paper", config, out, record_ugv_calls;
+        std::vector<std::string> ugv_starts, uav_starts;
         double time_limit = 0;
+        int ugvs = 1, uavs = 1;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("run", "simulate an exploration: UGV alone, UAV alone or the team");
@@ -40,10 +45,16 @@ void register_run(CLI::App& app) {
     cmd->add_option("--mode", o->mode, "collab, ugv or uav")->capture_default_str();
     cmd->add_option("--planner", o->planner, "paper or nearest (frontier baseline)")->capture_default_str();
     cmd->add_option("--config", o->config, "YAML parameters (default: configs/paper.yaml; every key: coexplore params)");
-    cmd->add_option("--ugv-start", o->ugv_start,
-                    "UGV start X,Y [m] (default: the map file's start:, else the free cell with room for the UGV nearest the "
-                    "lower-left corner in the largest region it can drive in; generated worlds: their own start)");
-    cmd->add_option("--uav-start", o->uav_start, "UAV start X,Y [m] (default: the UGV's start)");
+    cmd->add_option("--ugvs", o->ugvs, "UGVs in the team (mode ugv or collab)")->capture_default_str();
+    cmd->add_option("--uavs", o->uavs, "UAVs in the team (mode uav or collab); the k-th flies k x team.uav_altitude_step_m higher")
+        ->capture_default_str();
+    cmd->add_option("--ugv-start", o->ugv_starts,
+                    "UGV start X,Y [m], once per UGV in order (default: the map file's start:, else the free cell with room for the UGV "
+                    "nearest the lower-left corner in the largest region it can drive in; generated worlds: their own start; further UGVs "
+                    "beside the first)")
+        ->take_all();
+    cmd->add_option("--uav-start", o->uav_starts, "UAV start X,Y [m], once per UAV in order (default: where the UGV of its number starts, else the first's)")
+        ->take_all();
     cmd->add_option("--time-limit", o->time_limit, "simulated seconds at most (overrides sim.time_limit_s)");
     cmd->add_option("--out", o->out, "output folder")->required();
     cmd->add_option("--record-ugv-calls", o->record_ugv_calls,
@@ -63,10 +74,14 @@ void register_run(CLI::App& app) {
         options.planner = planner;
         options.config = config.for_world(world.name());
         validate(options.config, o->config.empty() ? "default configuration" : o->config);
-        if (!o->ugv_start.empty()) options.ugv_start = parse_xy(o->ugv_start, "--ugv-start");
-        if (!o->uav_start.empty()) options.uav_start = parse_xy(o->uav_start, "--uav-start");
-        if (!options.ugv_start && scene.start_from_file) options.ugv_start = scene.start_from_file;
-        if (!options.ugv_start && !o->scene.map.empty()) {
+        if (!(o->ugvs >= 0 && o->ugvs <= kMaxOfAKind)) throw InputError("--ugvs", 0, "expected 0 to " + std::to_string(kMaxOfAKind));
+        if (!(o->uavs >= 0 && o->uavs <= kMaxOfAKind)) throw InputError("--uavs", 0, "expected 0 to " + std::to_string(kMaxOfAKind));
+        options.ugvs = o->ugvs;
+        options.uavs = o->uavs;
+        for (const std::string& s : o->ugv_starts) options.ugv_starts.push_back(parse_xy(s, "--ugv-start"));
+        for (const std::string& s : o->uav_starts) options.uav_starts.push_back(parse_xy(s, "--uav-start"));
+        if (options.ugv_starts.empty() && scene.start_from_file) options.ugv_starts.push_back(*scene.start_from_file);
+        if (options.ugv_starts.empty() && !o->scene.map.empty()) {
             // A map file without a start: choose one with room for the UGV's planning radius and
             // say where, since the map's own corner may be a pocket the UGV cannot leave.
             // Without the UGV, any free cell of the largest free region will do for the UAV.
@@ -75,7 +90,7 @@ void register_run(CLI::App& app) {
             if (!s)
                 throw InputError(o->scene.map, 0, "no free cell with " + fixed2(clearance) +
                                                       " m of room for the UGV (radius plus safety margin): nowhere to start (give --ugv-start)");
-            options.ugv_start = s->position;
+            options.ugv_starts.push_back(s->position);
             std::cerr << "coexplore: start " << fixed2(s->position.x) << "," << fixed2(s->position.y) << ": the free cell"
                       << (clearance > 0 ? " with " + fixed2(clearance) + " m of room" : std::string()) << " nearest the lower-left corner, in the largest of "
                       << s->regions << (clearance > 0 ? " regions the UGV can drive in (" : " free regions (") << s->region_cells << " cells)\n";

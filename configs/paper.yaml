@@ -55,6 +55,9 @@ team:
   far_from_ugv_gain: 1.0   # the UAV's gains weigh 1 + this x min(d / far_from_ugv_distance_m, 1), d the
                            # UGV's driving distance to the cell; obstacle tops weigh 1 (0: off; README)
   far_from_ugv_distance_m: 8.0  # ... the distance at which the weight saturates
+  same_kind_claim_radius_m: 3.0  # several vehicles of a kind: each leaves to the others what lies this close
+                           # to their targets (UGVs: frontier cells; UAVs: gains)
+  uav_altitude_step_m: 0.5 # several UAVs: the k-th (from 0) flies k times this above uav.altitude_m
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5
   camera_footprint_m: 2.0

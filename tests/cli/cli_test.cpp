@@ -140,6 +140,27 @@ TEST(Cli, FieldAndUavPlanWriteTheirJson) {
 
 namespace coex {
 
+TEST(Cli, RunTakesATeamAndItsStarts) {
+    test::TempDir dir;
+    const Result r = run_cli("run --env maze --ugvs 2 --uavs 1 --ugv-start 1,1 --ugv-start 2.15,1.05 --time-limit 5 --out " + dir.file("t"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(dir.file("t/summary.json")));
+    EXPECT_EQ(j["team"]["ugvs"], 2);
+    EXPECT_EQ(j["team"]["uavs"], 1);
+    EXPECT_DOUBLE_EQ(j["start"]["ugv2"][0].get<double>(), 2.15);
+    EXPECT_DOUBLE_EQ(j["start"]["uav"][0].get<double>(), 1.0);  // the UAV starts with the first UGV
+    EXPECT_TRUE(j["planning_ms"].contains("ugv1"));
+    EXPECT_NE(read_file(dir.file("t/plans.csv")).find(",ugv2,"), std::string::npos);
+    const Result bad = run_cli("run --env maze --ugvs -1 --out " + dir.file("x"));
+    EXPECT_EQ(bad.code, 3);
+    EXPECT_NE(bad.output.find("--ugvs"), std::string::npos) << bad.output;
+    const Result none = run_cli("run --env maze --ugvs 0 --uavs 0 --out " + dir.file("x"));
+    EXPECT_EQ(none.code, 3) << none.output;
+    const Result inside = run_cli("run --env maze --ugvs 2 --ugv-start 1,1 --ugv-start 1.2,1 --out " + dir.file("x"));
+    EXPECT_EQ(inside.code, 3) << inside.output;  // the bodies overlap
+    EXPECT_FALSE(std::filesystem::exists(dir.file("x")));
+}
+
 TEST(Cli, PlanningCommandsPlanWithTheConfigurationOfRun) {
     test::TempDir dir;
     write_file_atomically(dir.file("c.json"),

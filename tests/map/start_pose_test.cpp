@@ -1,4 +1,4 @@
-// choose_start on hand-made worlds.
+// choose_start and spread_starts on hand-made worlds.
 #include <gtest/gtest.h>
 
 #include "coexplore/map/inflation.hpp"
@@ -64,6 +64,28 @@ TEST(StartPose, UnknownCellsOfTheMapAreNoRoom) {
     EXPECT_GE(world.geometry().cell_at(s->position).x, 15);  // 3 cells from the unknown strip
     EXPECT_TRUE(disk_free(world, s->position, 0.3));
     EXPECT_FALSE(disk_free(world, {1.25, 1.55}, 0.3));  // the cell next to the strip
+}
+
+// A team's starts: the first as given, the others in its region, each with room for the body
+// and spacing apart, nearest first; fewer when the region has no room for more.
+TEST(StartPose, SpreadStartsKeepTheirSpacingInsideTheFirstsRegion) {
+    World world = open_world(60, 30);
+    wall(world, 30, 0, 30, 29);  // two rooms: x < 30 and x > 30
+    const Vec2 first{1.0, 1.0};
+    const std::vector<Vec2> starts = spread_starts(world, first, 4, 0.45, 1.1);
+    ASSERT_EQ(starts.size(), 4u);
+    EXPECT_EQ(starts[0].x, first.x);
+    EXPECT_EQ(starts[0].y, first.y);
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+        if (i > 0) {
+            EXPECT_TRUE(disk_free(world, starts[i], 0.45)) << i;
+        }
+        EXPECT_LT(starts[i].x, 3.0) << i;  // the first's room, near it
+        for (std::size_t j = 0; j < i; ++j) EXPECT_GE(std::hypot(starts[i].x - starts[j].x, starts[i].y - starts[j].y), 1.1) << i << " " << j;
+    }
+    // A 1.2 m x 1.2 m room holds one start with 0.45 m of room: no second one.
+    World small = open_world(12, 12);
+    EXPECT_EQ(spread_starts(small, {0.6, 0.6}, 3, 0.45, 1.1).size(), 1u);
 }
 
 }  // namespace coex

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../test_support.hpp"
 #include "coexplore/map/world_generators.hpp"
 #include "coexplore/report/run_report.hpp"
@@ -29,8 +31,9 @@ TEST(Simulator, TeamExploresTheOutdoorSiteWithoutCollision) {
     const RunResult r = run("outdoor", TeamMode::Collab, 200);
     ASSERT_TRUE(r.t95_s.has_value()) << "final progress " << r.final_progress << ", " << to_string(r.end_reason);
     EXPECT_TRUE(r.collisions.empty());
-    EXPECT_GT(r.ugv.path_length_m, 1.0);
-    EXPECT_GT(r.uav.path_length_m, 1.0);
+    ASSERT_EQ(r.vehicles.size(), 2u);
+    EXPECT_GT(r.first(VehicleKind::Ground)->path_length_m, 1.0);
+    EXPECT_GT(r.first(VehicleKind::Aerial)->path_length_m, 1.0);
     // Progress never decreases and is split between the vehicles.
     for (std::size_t k = 1; k < r.progress.size(); ++k) ASSERT_GE(r.progress[k].total, r.progress[k - 1].total);
     const ProgressSample& last = r.progress.back();
@@ -66,15 +69,47 @@ TEST(Simulator, LaserPreviewAndFarFromUgvWeightsChangeTheTeamOnly) {
 
 TEST(Simulator, ModesUseOnlyTheirVehicles) {
     const RunResult ugv = run("random", TeamMode::UgvOnly, 20);
-    EXPECT_TRUE(ugv.ugv.active);
-    EXPECT_FALSE(ugv.uav.active);
+    EXPECT_EQ(ugv.count(VehicleKind::Ground), 1);
+    EXPECT_EQ(ugv.count(VehicleKind::Aerial), 0);
     EXPECT_DOUBLE_EQ(ugv.progress.back().uav, 0.0);
     const RunResult uav = run("random", TeamMode::UavOnly, 20);
-    EXPECT_FALSE(uav.ugv.active);
+    EXPECT_EQ(uav.count(VehicleKind::Ground), 0);
+    EXPECT_EQ(uav.count(VehicleKind::Aerial), 1);
     EXPECT_DOUBLE_EQ(uav.progress.back().ugv, 0.0);
     const RunResult nearest = run("random", TeamMode::Collab, 20, PlannerKind::Nearest);
     EXPECT_GT(nearest.final_progress, 0.05);
     EXPECT_TRUE(nearest.collisions.empty());
+}
+
+TEST(Simulator, TeamsOfSeveralVehiclesNameEachAndNeverCollide) {
+    RunOptions o;
+    o.ugvs = 2;
+    o.uavs = 2;
+    o.config = SimConfig{}.for_world("maze");
+    o.config.sim.time_limit_s = 40;
+    const RunResult r = run_exploration(generate_world("maze", 1), o);
+    ASSERT_EQ(r.vehicles.size(), 4u);
+    EXPECT_EQ(r.vehicles[0].name, "ugv1");
+    EXPECT_EQ(r.vehicles[1].name, "ugv2");
+    EXPECT_EQ(r.vehicles[2].name, "uav1");
+    EXPECT_EQ(r.vehicles[3].name, "uav2");
+    EXPECT_TRUE(r.collisions.empty());
+    const double apart = 2 * o.config.ugv.planning_radius_m() + 0.2;
+    EXPECT_GE(std::hypot(r.vehicles[0].start.x - r.vehicles[1].start.x, r.vehicles[0].start.y - r.vehicles[1].start.y), apart - 1e-9);
+    std::vector<int> plans(4, 0);
+    for (const PlanEvent& e : r.plans) ++plans.at(static_cast<std::size_t>(e.vehicle_index));
+    for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_GT(plans[k], 0) << r.vehicles[k].name;
+        EXPECT_GT(r.vehicles[k].path_length_m, 0.5) << r.vehicles[k].name;
+    }
+    // The two UGVs keep apart at every recorded pose (0.1 s), by their bodies at least.
+    const std::vector<Vec2>& a = r.vehicles[0].track;
+    const std::vector<Vec2>& b = r.vehicles[1].track;
+    for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) ASSERT_GE(std::hypot(a[k].x - b[k].x, a[k].y - b[k].y), 2 * o.config.ugv.radius_m) << k;
+    // The team explores more in 40 s than one UGV and one UAV.
+    RunOptions pair = o;
+    pair.ugvs = pair.uavs = 1;
+    EXPECT_GT(r.final_progress, run_exploration(generate_world("maze", 1), pair).final_progress);
 }
 
 TEST(Simulator, CollisionCheckSeesTheBody) {

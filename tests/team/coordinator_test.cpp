@@ -236,9 +236,66 @@ TEST(Coordinator, ExhaustedOnlyAfterEveryVehicleRestedLongEnough) {
     EXPECT_FALSE(team.exhausted(20.0 + Coordinator::kGiveUpAfter + 0.1));
 }
 
-TEST(Coordinator, TwoVehiclesOfOneKindAreRefused) {
-    const BeliefMap b = strip(0.0, 10.0);
-    EXPECT_ANY_THROW(Coordinator(b, {VehicleKind::Ground, VehicleKind::Ground}, params()));
+TEST(Coordinator, TwoUgvsHeadForDifferentEnds) {
+    // Two UGVs in the middle of a strip open at both ends, the first nearer the left end: it
+    // plans first and goes left; the second, whose nearest end is also the left one, leaves the
+    // frontier near the first's target to it (team.same_kind_claim_radius_m) and goes right.
+    const BeliefMap b = strip(1.0, 9.0);
+    Coordinator team(b, {VehicleKind::Ground, VehicleKind::Ground}, params());
+    std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {3.0, 1.5}), at_rest(VehicleKind::Ground, {4.5, 1.5})};
+    team.observe(b, {}, v, 0.0);
+    const std::vector<Decision> d = team.decide(b, v, 0.0);
+    ASSERT_EQ(d[0].action, Action::Follow);
+    ASSERT_EQ(d[1].action, Action::Follow);
+    EXPECT_LT(d[0].plan->target.x, 1.3);
+    EXPECT_GT(d[1].plan->target.x, 8.5);
+    EXPECT_EQ(d[1].plan->vehicle_index, 1);
+}
+
+TEST(Coordinator, AUgvPlansAroundAnotherOne) {
+    // The second UGV stands near one wall of the strip between the first and the only open end:
+    // its planning disk leaves a gap by the other wall, and the first's path passes it at the
+    // sum of their planning radii at least.
+    const BeliefMap b = strip(0.0, 8.0);
+    Coordinator team(b, {VehicleKind::Ground, VehicleKind::Ground}, params());
+    const Vec2 blocker{4.0, 0.8};
+    std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {1.5, 1.5}), at_rest(VehicleKind::Ground, blocker)};
+    team.observe(b, {}, v, 0.0);
+    const Decision d = team.decide(b, v, 0.0)[0];
+    ASSERT_EQ(d.action, Action::Follow);
+    const double apart = 2 * CoordinatorParams{}.ugv.planning_radius_m();
+    double closest = 1e9;
+    for (double s = 0; s <= d.trajectory.duration(); s += 0.02) {
+        const Vec2 p = d.trajectory.evaluate(s);
+        closest = std::min(closest, std::hypot(p.x - blocker.x, p.y - blocker.y));
+    }
+    EXPECT_GT(closest, apart - 0.1);  // one cell of the grid's rounding
+    EXPECT_GT(d.plan->target.x, 7.5);
+}
+
+TEST(Coordinator, UavsLeaveEachOthersTargetsAlone) {
+    // Two UAVs side by side over the far end: the second leaves the gain within
+    // team.same_kind_claim_radius_m of the first's target to it (the first plans first).
+    auto second_target = [](double radius_m) {
+        const BeliefMap b = strip(0.0, 5.0);
+        CoordinatorParams p = params();
+        p.team.same_kind_claim_radius_m = radius_m;
+        Coordinator team(b, {VehicleKind::Aerial, VehicleKind::Aerial}, p);
+        std::vector<VehicleState> v{at_rest(VehicleKind::Aerial, {4.0, 1.0}), at_rest(VehicleKind::Aerial, {4.0, 2.0})};
+        team.observe(b, {}, v, 0.0);
+        const std::vector<Decision> d = team.decide(b, v, 0.0);
+        EXPECT_EQ(d[0].action, Action::Follow);
+        // The second plans again once the first flies (the claim needs its target).
+        v = {along(VehicleKind::Aerial, d[0].trajectory, 0.0, 0.0), v[1]};
+        const Decision again = team.decide(b, v, Coordinator::kRetryAfterFailure + 1.0)[1];
+        EXPECT_TRUE(again.plan);
+        return std::make_pair(d[0].plan->target, again.plan ? again.plan->target : Vec2{});
+    };
+    const auto [first_with, second_with] = second_target(3.0);
+    const auto [first_without, second_without] = second_target(0.0);
+    EXPECT_GT(std::hypot(second_with.x - first_with.x, second_with.y - first_with.y), 3.0 - 0.5);
+    EXPECT_LT(std::hypot(second_without.x - first_without.x, second_without.y - first_without.y),
+              std::hypot(second_with.x - first_with.x, second_with.y - first_with.y));
 }
 
 }  // namespace coex

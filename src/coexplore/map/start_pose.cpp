@@ -1,6 +1,8 @@
 #include "coexplore/map/start_pose.hpp"
 
+#include <cmath>
 #include <limits>
+#include <queue>
 
 #include "coexplore/map/inflation.hpp"
 
@@ -59,6 +61,41 @@ std::optional<StartChoice> choose_start(const World& world, double clearance_m) 
         if (d2 < best_d2) best_d2 = d2, best = i;
     }
     return StartChoice{g.center(best), best_size, regions};
+}
+
+std::vector<Vec2> spread_starts(const World& world, Vec2 first, int count, double clearance_m, double spacing_m) {
+    const GridGeometry& g = world.geometry();
+    std::vector<Vec2> out;
+    if (count <= 0) return out;
+    out.push_back(first);
+    const Cell fc = g.cell_at(first);
+    if (!g.contains(fc)) return out;
+    std::vector<std::uint8_t> traversable = inflate(g, blocked_cells(world), clearance_m);
+    for (std::uint8_t& c : traversable) c = !c;
+    // Breadth-first from the first start over traversable cells: the nearest cells first.
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(g.size()), 0);
+    std::queue<int> queue;
+    queue.push(g.index(fc));
+    seen[g.index(fc)] = 1;
+    while (!queue.empty() && static_cast<int>(out.size()) < count) {
+        const int i = queue.front();
+        queue.pop();
+        const Vec2 p = g.center(i);
+        bool apart = traversable[i] != 0;
+        for (const Vec2& q : out) apart = apart && std::hypot(p.x - q.x, p.y - q.y) >= spacing_m;
+        if (apart) out.push_back(p);
+        const Cell c = g.cell_of_index(i);
+        for (int k = 0; k < 4; ++k) {
+            const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
+            if (!g.contains(nx, ny)) continue;
+            const int j = g.index(nx, ny);
+            if (!seen[j] && (traversable[j] || j == g.index(fc))) {
+                seen[j] = 1;
+                queue.push(j);
+            }
+        }
+    }
+    return out;
 }
 
 }  // namespace coex

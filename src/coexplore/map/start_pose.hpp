@@ -3,6 +3,7 @@
 // the map's lower-left corner, inside the largest region the UGV can drive in. The first free
 // cell of the file (the old rule) is often a pocket of a few cells that the UGV cannot leave.
 #include <optional>
+#include <vector>
 
 #include "coexplore/map/world.hpp"
 
@@ -21,5 +22,11 @@ struct StartChoice {
 /// the lower-left corner of the map (ties: lowest y, then x). Nothing when no cell is
 /// traversable.
 std::optional<StartChoice> choose_start(const World& world, double clearance_m);
+
+/// Starts for a team of `count` round vehicles beside `first` (which comes first): cells with
+/// room for clearance_m whose centres lie at least spacing_m from every start chosen before,
+/// taken in the order of their 4-connected grid distance from `first` (ties: index order), so
+/// that all lie in its region and near it. Fewer than `count` when the region holds fewer.
+std::vector<Vec2> spread_starts(const World& world, Vec2 first, int count, double clearance_m, double spacing_m);
 
 }  // namespace coex

@@ -1,5 +1,7 @@
 #include "coexplore/report/map_render.hpp"
 
+#include <iterator>
+
 #include <algorithm>
 
 namespace coex {
@@ -11,6 +13,13 @@ Rgb obstacle_shade(double height_m) {
     return {v, v, v + 0.03};
 }
 }  // namespace
+
+Rgb vehicle_colour(VehicleKind kind, int k) {
+    static constexpr Rgb kUgvs[] = {colours::kUgv, {0.05, 0.60, 0.85}, {0.35, 0.10, 0.75}, {0.05, 0.45, 0.45}};
+    static constexpr Rgb kUavs[] = {colours::kUav, {0.95, 0.50, 0.05}, {0.80, 0.10, 0.60}, {0.55, 0.25, 0.05}};
+    const int n = static_cast<int>(std::size(kUgvs));
+    return (kind == VehicleKind::Ground ? kUgvs : kUavs)[((k % n) + n) % n];
+}
 
 int default_pixels_per_cell(const GridGeometry& g) { return std::clamp(800 / std::max(g.width, g.height), 1, 16); }
 

@@ -4,6 +4,7 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/world.hpp"
 #include "coexplore/report/canvas.hpp"
+#include "coexplore/team/plan_event.hpp"
 
 namespace coex {
 
@@ -14,6 +15,10 @@ inline constexpr Rgb kUgv{0.10, 0.25, 0.85};        // blue
 inline constexpr Rgb kUav{0.85, 0.10, 0.10};        // red
 inline constexpr Rgb kCorridor{0.10, 0.65, 0.20};   // green
 }  // namespace colours
+
+/// The k-th vehicle of a kind (from 0): UGVs blue, UAVs red (k = 0: colours::kUgv, kUav), then
+/// other shades of each.
+Rgb vehicle_colour(VehicleKind kind, int k);
 
 /// Obstacles grey, darker for taller; free white; outside the explorable area pale blue-grey.
 void paint_world(Canvas& canvas, const World& world, double alpha = 1.0);

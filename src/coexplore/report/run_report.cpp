@@ -23,10 +23,17 @@ nlohmann::json timing_stats(const std::vector<double>& ms) {
 
 nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind planner, std::uint64_t seed) {
     nlohmann::json collisions = nlohmann::json::array();
-    for (const Collision& c : r.collisions) collisions.push_back({{"t_s", c.t_s}, {"vehicle", to_string(c.vehicle)}, {"position", {c.position.x, c.position.y}}});
+    for (const Collision& c : r.collisions)
+        collisions.push_back({{"t_s", c.t_s},
+                              {"vehicle", r.vehicles[c.vehicle].name},
+                              {"with", c.other < 0 ? std::string("obstacle") : r.vehicles[c.other].name},
+                              {"position", {c.position.x, c.position.y}}});
     nlohmann::json planning = nlohmann::json::object(), length = nlohmann::json::object(), events = nlohmann::json::object();
-    for (const auto& [name, log] : {std::pair<const char*, const VehicleLog*>{"ugv", &r.ugv}, {"uav", &r.uav}}) {
-        if (!log->active) continue;
+    nlohmann::json start = nlohmann::json::object();
+    for (const VehicleLog& v : r.vehicles) {
+        const VehicleLog* log = &v;
+        const std::string& name = v.name;
+        start[name] = {v.start.x, v.start.y};
         planning[name] = timing_stats(log->planning.ms);
         length[name] = log->path_length_m;
         nlohmann::json reasons = nlohmann::json::object();
@@ -44,7 +51,8 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"final_progress", r.final_progress},
             {"sim_time_s", r.sim_time_s},
             {"end_reason", to_string(r.end_reason)},
-            {"start", {{"ugv", {r.ugv_start.x, r.ugv_start.y}}, {"uav", {r.uav_start.x, r.uav_start.y}}}},
+            {"team", {{"ugvs", r.count(VehicleKind::Ground)}, {"uavs", r.count(VehicleKind::Aerial)}}},
+            {"start", start},
             {"collisions", r.collisions.size()},
             {"collision_events", collisions},
             {"planning_ms", planning},
@@ -61,8 +69,20 @@ void draw_trajectories(const World& world, const RunResult& r, const std::string
         if (r.final_belief.state(i) == CellState::Unknown) canvas.cell(i, {0.85, 0.85, 0.88});
     paint_world(canvas, world, 0.25);
     paint_belief(canvas, r.final_belief);
-    if (r.ugv.active) canvas.polyline(r.ugv.track, colours::kUgv, 2.5);
-    if (r.uav.active) canvas.polyline(r.uav.track, colours::kUav, 2.0, 0.85);
+    // One colour per vehicle (UGVs blues, UAVs reds), a legend under the title when there are more than two.
+    int ugv_k = 0, uav_k = 0;
+    double legend_x = 30;
+    for (const VehicleLog& v : r.vehicles) {
+        const bool ground = v.kind == VehicleKind::Ground;
+        const int k = ground ? ugv_k++ : uav_k++;
+        const Rgb c = vehicle_colour(v.kind, k);
+        canvas.polyline(v.track, c, ground ? 2.5 : 2.0, ground ? 1.0 : 0.85);
+        if (r.vehicles.size() > 2) {
+            canvas.circle(v.start, 0.15, c, 1.0, true);
+            canvas.text(legend_x, 40, v.name, 13, c);
+            legend_x += 12.0 * static_cast<double>(v.name.size()) + 10;
+        }
+    }
     canvas.circle(world.start(), 0.25, {0, 0, 0}, 1.0, true);
     canvas.text(30, 20, title, 15);
     canvas.write_png(png);
@@ -81,7 +101,7 @@ void write_run_outputs(const std::string& dir, const World& world, const RunResu
     std::ostringstream plans;
     plans << "time_s,vehicle,x,y,selector,outcome,target_x,target_y,duration_s,ms,failure\n";
     for (const PlanEvent& e : r.plans)
-        plans << e.t_s << "," << to_string(e.vehicle) << "," << e.position.x << "," << e.position.y << "," << to_string(e.selector) << ","
+        plans << e.t_s << "," << r.vehicles[e.vehicle_index].name << "," << e.position.x << "," << e.position.y << "," << to_string(e.selector) << ","
               << to_string(e.outcome) << "," << e.target.x << "," << e.target.y << "," << e.duration_s << "," << e.ms << ",\"" << to_string(e.failure)
               << "\"\n";
     write_file_atomically(dir + "/plans.csv", plans.str());
@@ -89,7 +109,7 @@ void write_run_outputs(const std::string& dir, const World& world, const RunResu
     title.precision(4);
     title << r.world << " " << to_string(mode) << " (" << to_string(planner) << "): T95 = ";
     if (r.t95_s) title << *r.t95_s << " s"; else title << "not reached";
-    title << ", UGV blue, UAV red";
+    title << (r.vehicles.size() > 2 ? ", UGVs blue, UAVs red" : ", UGV blue, UAV red");
     draw_trajectories(world, r, dir + "/trajectories.png", title.str());
     const GridGeometry& g = world.geometry();
     Canvas canvas(g, default_pixels_per_cell(g));

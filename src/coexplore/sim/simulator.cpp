@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/map/start_pose.hpp"
+#include "coexplore/team/planner_params.hpp"
 #include "coexplore/team/coordinator.hpp"
 #include "coexplore/util/error.hpp"
 
@@ -91,32 +94,13 @@ bool uav_collides(const World& w, Vec2 p, double altitude) {
 class Exploration {
 public:
     Exploration(const World& world, const RunOptions& o)
-        : world_(world),
-          o_(o),
-          c_(o.config),
-          belief_(BeliefMap::for_world(world)),
-          laser_(LaserParams{c_.ugv.laser_range_m, c_.ugv.laser_resolution_deg}),
-          camera_(CameraParams{c_.uav.altitude_m, c_.uav.fov_x_deg, c_.uav.fov_y_deg}),
-          counted_(static_cast<std::size_t>(world.geometry().size()), 0) {
+        : world_(world), o_(o), c_(o.config), belief_(BeliefMap::for_world(world)), counted_(static_cast<std::size_t>(world.geometry().size()), 0) {
         validate(c_, "configuration");
         explorable_ = world.explorable_count();
         result_.world = world.name();
-        result_.ugv.active = o.mode != TeamMode::UavOnly;
-        result_.uav.active = o.mode != TeamMode::UgvOnly;
-        ugv_.p = o.ugv_start.value_or(world.start());
-        uav_.p = o.uav_start.value_or(ugv_.p);
-        auto xy = [](Vec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; };
-        if (result_.ugv.active && ugv_collides(world, ugv_.p, c_.ugv.radius_m))
-            throw InputError(o.ugv_start ? "--ugv-start" : "world", 0,
-                             "the UGV's start " + xy(ugv_.p) + " leaves no room for its body (radius " + std::to_string(c_.ugv.radius_m) +
-                                 " m): an obstacle, an unknown cell of the map or the map's edge is too close");
-        if (result_.uav.active && uav_collides(world, uav_.p, c_.uav.altitude_m))
-            throw InputError(o.uav_start ? "--uav-start" : "world", 0,
-                             "the UAV's start " + xy(uav_.p) + " is outside the map or in an obstacle taller than its altitude");
-        result_.ugv_start = ugv_.p;
-        result_.uav_start = uav_.p;
-        if (result_.ugv.active) team_.push_back({VehicleKind::Ground, &ugv_, &result_.ugv});
-        if (result_.uav.active) team_.push_back({VehicleKind::Aerial, &uav_, &result_.uav});
+        const int ugvs = o.mode == TeamMode::UavOnly ? 0 : o.ugvs, uavs = o.mode == TeamMode::UgvOnly ? 0 : o.uavs;
+        if (ugvs < 0 || uavs < 0 || ugvs + uavs < 1) throw InputError("--ugvs/--uavs", 0, "the team needs at least one vehicle");
+        place_team(ugvs, uavs);
         std::vector<VehicleKind> kinds;
         for (const Member& m : team_) kinds.push_back(m.kind);
         coordinator_.emplace(belief_, kinds, CoordinatorParams{c_.ugv, c_.uav, c_.team, o.planner, world.airspace_free(), o.record_ugv_calls});
@@ -157,15 +141,65 @@ public:
 private:
     struct Member {
         VehicleKind kind;
-        MovingVehicle* vehicle;
-        VehicleLog* log;
+        MovingVehicle vehicle;
+        double radius_m = 0;    // UGV: body radius
+        double altitude_m = 0;  // UAV: its flight altitude
+        std::optional<DepthCamera> camera;
         bool in_contact = false;  // touching an obstacle at the last step
     };
+
+    // The team in the coordinator's order (UGVs, then UAVs), at its starts.
+    void place_team(int ugvs, int uavs) {
+        auto xy = [](Vec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; };
+        std::vector<Vec2> ugv_starts = o_.ugv_starts, uav_starts = o_.uav_starts;
+        const Vec2 first = ugv_starts.empty() ? world_.start() : ugv_starts.front();
+        if (static_cast<int>(ugv_starts.size()) < ugvs) {
+            const std::vector<Vec2> spread = spread_starts(world_, first, ugvs, c_.ugv.planning_radius_m(), 2 * c_.ugv.planning_radius_m() + 0.2);
+            for (std::size_t k = ugv_starts.size(); k < spread.size(); ++k) ugv_starts.push_back(spread[k]);
+            if (static_cast<int>(ugv_starts.size()) < ugvs)
+                throw InputError("world", 0, "no room for " + std::to_string(ugvs) + " UGVs beside the start " + xy(first));
+        }
+        for (int k = 0; k < ugvs; ++k) {
+            const Vec2 p = ugv_starts[k];
+            if (ugv_collides(world_, p, c_.ugv.radius_m))
+                throw InputError(o_.ugv_starts.size() > static_cast<std::size_t>(k) ? "--ugv-start" : "world", 0,
+                                 "the UGV's start " + xy(p) + " leaves no room for its body (radius " + std::to_string(c_.ugv.radius_m) +
+                                     " m): an obstacle, an unknown cell of the map or the map's edge is too close");
+            for (int j = 0; j < k; ++j)
+                if (std::hypot(p.x - ugv_starts[j].x, p.y - ugv_starts[j].y) < 2 * c_.ugv.radius_m)
+                    throw InputError("--ugv-start", 0, "the UGVs' starts " + xy(ugv_starts[j]) + " and " + xy(p) + " are closer than their bodies allow (" +
+                                                          std::to_string(2 * c_.ugv.radius_m) + " m)");
+            add(VehicleKind::Ground, k, ugvs, p);
+        }
+        for (int k = 0; k < uavs; ++k) {
+            const Vec2 p = k < static_cast<int>(uav_starts.size()) ? uav_starts[k] : (k < ugvs ? ugv_starts[k] : first);
+            if (uav_collides(world_, p, aerial_config(c_.uav, c_.team, k).altitude_m))
+                throw InputError(o_.uav_starts.size() > static_cast<std::size_t>(k) ? "--uav-start" : "world", 0,
+                                 "the UAV's start " + xy(p) + " is outside the map or in an obstacle taller than its altitude");
+            add(VehicleKind::Aerial, k, uavs, p);
+        }
+    }
+
+    void add(VehicleKind kind, int k, int of_kind, Vec2 start) {
+        Member m{kind, {}, c_.ugv.radius_m, 0.0, std::nullopt};
+        m.vehicle.p = start;
+        if (kind == VehicleKind::Aerial) {
+            const UavConfig u = aerial_config(c_.uav, c_.team, k);
+            m.altitude_m = u.altitude_m;
+            m.camera.emplace(CameraParams{u.altitude_m, u.fov_x_deg, u.fov_y_deg});
+        }
+        team_.push_back(std::move(m));
+        VehicleLog log;
+        log.kind = kind;
+        log.name = std::string(to_string(kind)) + (of_kind > 1 ? std::to_string(k + 1) : "");
+        log.start = start;
+        result_.vehicles.push_back(log);
+    }
 
     std::vector<VehicleState> states() const {
         std::vector<VehicleState> out;
         for (const Member& m : team_) {
-            const MovingVehicle& v = *m.vehicle;
+            const MovingVehicle& v = m.vehicle;
             out.push_back({m.kind, v.p, v.v, v.a, v.moving ? &v.trajectory : nullptr, v.trajectory_start_s});
         }
         return out;
@@ -191,8 +225,10 @@ private:
 
     void sense(double now) {
         changed_.clear();
-        if (result_.ugv.active) integrate(laser_.scan(world_, ugv_.p), Observer::Ugv);
-        if (result_.uav.active) integrate(camera_.capture(world_, uav_.p), Observer::Uav);
+        for (const Member& m : team_)
+            if (m.kind == VehicleKind::Ground) integrate(laser_.scan(world_, m.vehicle.p), Observer::Ugv);
+        for (const Member& m : team_)
+            if (m.kind == VehicleKind::Aerial) integrate(m.camera->capture(world_, m.vehicle.p), Observer::Uav);
         coordinator_->observe(belief_, changed_, states(), now);
         result_.progress.push_back({now, known_ / explorable_, known_ugv_ / explorable_, known_uav_ / explorable_});
     }
@@ -200,8 +236,8 @@ private:
     void apply(std::vector<Decision> decisions, double now) {
         for (std::size_t k = 0; k < decisions.size(); ++k) {
             Decision& d = decisions[k];
-            MovingVehicle& vehicle = *team_[k].vehicle;
-            VehicleLog& log = *team_[k].log;
+            MovingVehicle& vehicle = team_[k].vehicle;
+            VehicleLog& log = result_.vehicles[k];
             if (d.plan) {
                 const PlanEvent& e = *d.plan;
                 result_.plans.push_back(e);
@@ -220,29 +256,40 @@ private:
         }
     }
 
-    // Advances every vehicle to time `next` and checks where it is against the ground truth.
+    // Advances every vehicle to time `next` and checks where it is against the ground truth, and
+    // each pair of UGVs against each other (closer than the sum of their radii).
     void move(double next, bool track) {
-        for (Member& m : team_) {
-            MovingVehicle& vehicle = *m.vehicle;
+        for (std::size_t k = 0; k < team_.size(); ++k) {
+            Member& m = team_[k];
+            MovingVehicle& vehicle = m.vehicle;
             const Vec2 before = vehicle.p;
             vehicle.advance(next);
-            m.log->path_length_m += std::hypot(vehicle.p.x - before.x, vehicle.p.y - before.y);
-            const bool contact = m.kind == VehicleKind::Ground ? ugv_collides(world_, vehicle.p, c_.ugv.radius_m)
-                                                                : uav_collides(world_, vehicle.p, c_.uav.altitude_m);
-            if (contact && !m.in_contact) result_.collisions.push_back({next, m.kind, vehicle.p});
+            result_.vehicles[k].path_length_m += std::hypot(vehicle.p.x - before.x, vehicle.p.y - before.y);
+            const bool contact = m.kind == VehicleKind::Ground ? ugv_collides(world_, vehicle.p, m.radius_m) : uav_collides(world_, vehicle.p, m.altitude_m);
+            if (contact && !m.in_contact) result_.collisions.push_back({next, static_cast<int>(k), -1, vehicle.p});
             m.in_contact = contact;
-            if (track) m.log->track.push_back(vehicle.p);
+            if (track) result_.vehicles[k].track.push_back(vehicle.p);
         }
+        for (std::size_t i = 0; i < team_.size(); ++i)
+            for (std::size_t j = i + 1; j < team_.size(); ++j) {
+                if (team_[i].kind != VehicleKind::Ground || team_[j].kind != VehicleKind::Ground) continue;
+                const Vec2 a = team_[i].vehicle.p, b = team_[j].vehicle.p;
+                const bool contact = std::hypot(a.x - b.x, a.y - b.y) < team_[i].radius_m + team_[j].radius_m;
+                const std::size_t key = i * team_.size() + j;
+                const bool was = pair_contact_.count(key) != 0;
+                if (contact && !was) result_.collisions.push_back({next, static_cast<int>(i), static_cast<int>(j), a});
+                if (contact) pair_contact_.insert(key);
+                else pair_contact_.erase(key);
+            }
     }
 
     const World& world_;
     const RunOptions& o_;
     SimConfig c_;
     BeliefMap belief_;
-    LaserScanner laser_;
-    DepthCamera camera_;
-    MovingVehicle ugv_, uav_;
-    std::vector<Member> team_;  // the active vehicles, in the coordinator's order
+    LaserScanner laser_{LaserParams{c_.ugv.laser_range_m, c_.ugv.laser_resolution_deg}};
+    std::vector<Member> team_;  // the coordinator's order: the UGVs, then the UAVs
+    std::set<std::size_t> pair_contact_;  // pairs of UGVs in contact at the last step
     std::optional<Coordinator> coordinator_;
     std::vector<std::uint8_t> counted_;
     std::vector<int> changed_;
@@ -251,6 +298,16 @@ private:
 };
 
 }  // namespace
+
+const VehicleLog* RunResult::first(VehicleKind kind) const {
+    for (const VehicleLog& v : vehicles)
+        if (v.kind == kind) return &v;
+    return nullptr;
+}
+
+int RunResult::count(VehicleKind kind) const {
+    return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(), [&](const VehicleLog& v) { return v.kind == kind; }));
+}
 
 RunResult run_exploration(const World& world, const RunOptions& options) { return Exploration(world, options).run(); }
 

@@ -36,17 +36,22 @@ struct RunOptions {
     TeamMode mode = TeamMode::Collab;
     PlannerKind planner = PlannerKind::Paper;
     SimConfig config;  ///< already adapted to the world (SimConfig::for_world)
+    /// The team: this many UGVs and UAVs (mode ugv leaves out the UAVs, mode uav the UGVs).
+    int ugvs = 1, uavs = 1;
     /// Called at every sensor frame with the simulated time and the progress (for a progress bar).
     std::function<void(double, double)> on_progress;
     /// When set, every UGV planning call of the paper's planner is recorded here (its belief,
-    /// state and left-out cells), for the benchmark of real calls (ugv/ugv_call_log.hpp).
+    /// state and left-out cells), for the benchmark of real calls (ugv/ugv_call_log.hpp); the
+    /// first UGV's.
     UgvCallWriter* record_ugv_calls = nullptr;
-    /// Start positions [m]; by default the world's start (World::start()), and the UAV's the UGV's.
-    std::optional<Vec2> ugv_start, uav_start;
+    /// Start positions [m], the first UGV's first. By default the first UGV starts at the
+    /// world's start (World::start()) and the others beside it (spread_starts: 2 planning radii
+    /// and 0.2 m apart); the k-th UAV where the k-th UGV starts, or with the first.
+    std::vector<Vec2> ugv_starts, uav_starts;
 };
 
 struct ProgressSample {
-    double t_s = 0, total = 0, ugv = 0, uav = 0;  ///< fractions of the explorable cells
+    double t_s = 0, total = 0, ugv = 0, uav = 0;  ///< fractions of the explorable cells (by the kind that saw them first)
 };
 
 struct PlanningTimes {
@@ -54,7 +59,9 @@ struct PlanningTimes {
 };
 
 struct VehicleLog {
-    bool active = false;
+    std::string name;  ///< "ugv" / "uav" with one of a kind, else "ugv1", "ugv2", ...
+    VehicleKind kind = VehicleKind::Ground;
+    Vec2 start{};
     std::vector<Vec2> track;  ///< positions every 0.1 s of simulated time
     double path_length_m = 0;
     PlanningTimes planning;
@@ -66,7 +73,8 @@ struct VehicleLog {
 
 struct Collision {
     double t_s = 0;
-    VehicleKind vehicle = VehicleKind::Ground;
+    int vehicle = 0;  ///< index into RunResult::vehicles
+    int other = -1;   ///< the other vehicle (two UGVs closer than their radii), -1 for an obstacle
     Vec2 position{};
 };
 
@@ -76,14 +84,17 @@ struct RunResult {
     double final_progress = 0;
     double sim_time_s = 0;
     EndReason end_reason = EndReason::TimeLimit;
-    Vec2 ugv_start, uav_start;  ///< where the vehicles started [m]
+    std::vector<VehicleLog> vehicles;  ///< the UGVs, then the UAVs (the coordinator's order)
     std::vector<Collision> collisions;
-    VehicleLog ugv, uav;
     double field_iterations_mean = 0;     ///< SOR sweeps per UGV field solve
     double field_cg_iterations_mean = 0;  ///< multigrid CG iterations before them
     std::vector<ProgressSample> progress;
-    std::vector<PlanEvent> plans;  ///< every planning call of both vehicles, in time order
+    std::vector<PlanEvent> plans;  ///< every planning call of every vehicle, in time order
     BeliefMap final_belief;
+
+    /// The first vehicle of a kind; null when the team has none.
+    const VehicleLog* first(VehicleKind kind) const;
+    int count(VehicleKind kind) const;
 };
 
 RunResult run_exploration(const World& world, const RunOptions& options);

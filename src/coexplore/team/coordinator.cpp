@@ -56,16 +56,16 @@ bool has(const std::vector<VehicleKind>& team, VehicleKind kind) { return std::f
 }  // namespace
 
 Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team, const CoordinatorParams& params)
-    : team_(std::move(team)),
-      c_(params),
-      camera_(CameraParams{params.uav.altitude_m, params.uav.fov_x_deg, params.uav.fov_y_deg}),
-      ugv_planner_(ugv_planner_params(params.ugv)),
-      uav_planner_(uav_planner_params(params.uav, params.team, has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial), params.airspace_free)),
-      intent_(team_.size()) {
+    : team_(std::move(team)), c_(params), intent_(team_.size()) {
+    const bool both_kinds = has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial);
     for (int k = 0; k < static_cast<int>(team_.size()); ++k) {
-        int& slot = team_[k] == VehicleKind::Ground ? ground_ : aerial_;
-        require(slot < 0, "Coordinator: teams of more than one vehicle of a kind are not supported yet");
-        slot = k;
+        if (team_[k] == VehicleKind::Ground) {
+            ground_.push_back(Ground{k, UgvPlanner(ugv_planner_params(c_.ugv)), {}, {}});
+        } else {
+            const UavConfig u = aerial_config(c_.uav, c_.team, static_cast<int>(aerial_.size()));
+            aerial_.push_back(Aerial{k, u, UavPlanner(uav_planner_params(u, c_.team, both_kinds, c_.airspace_free)),
+                                     DepthCamera(CameraParams{u.altitude_m, u.fov_x_deg, u.fov_y_deg})});
+        }
     }
     const auto n = static_cast<std::size_t>(belief.geometry().size());
     camera_misses_.assign(n, 0);
@@ -74,23 +74,39 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     frontiers_.recompute(belief);
 }
 
+const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, const std::vector<VehicleState>& vehicles) const {
+    if (ground_.size() < 2) return belief;
+    // The other UGVs' planning disks are obstacles: inflated by this UGV's planning radius, the
+    // two keep the sum of their planning radii apart.
+    m.view = belief;
+    const GridGeometry& g = belief.geometry();
+    const std::vector<Cell> disk = disk_offsets(c_.ugv.planning_radius_m(), g.resolution_m);
+    for (const Ground& other : ground_) {
+        if (other.index == m.index) continue;
+        const Cell c = g.cell_at(vehicles[other.index].p);
+        for (const Cell& d : disk)
+            if (g.contains(c.x + d.x, c.y + d.y)) m.view.set(g.index(c.x + d.x, c.y + d.y), CellState::Occupied);
+    }
+    return m.view;
+}
+
 void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles, double now) {
     require(vehicles.size() == team_.size(), "Coordinator::observe: one state per vehicle of the team");
-    if (aerial_ >= 0) {
+    const GridGeometry& g = belief.geometry();
+    for (const Aerial& m : aerial_) {
         // Unknown cells that stayed unknown under the camera's footprint were occluded (with
         // height_aware_prediction: only where their expected surface was in view).
-        const GridGeometry& g = belief.geometry();
-        const Vec2 p = vehicles[aerial_].p;
-        const auto unseen = static_cast<float>(c_.uav.unseen_obstacle_height_m);
-        camera_.footprint_cells(g, p, footprint_);
+        const Vec2 p = vehicles[m.index].p;
+        const auto unseen = static_cast<float>(m.config.unseen_obstacle_height_m);
+        m.camera.footprint_cells(g, p, footprint_);
         for (int i : footprint_) {
             if (belief.state(i) != CellState::Unknown) continue;
-            if (c_.uav.height_aware_prediction && !camera_.predicted_in_view(p, g.center(i), expected_surface_height(belief, i, unseen))) continue;
+            if (m.config.height_aware_prediction && !m.camera.predicted_in_view(p, g.center(i), expected_surface_height(belief, i, unseen))) continue;
             if (++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
         }
     }
     frontiers_.update(belief, changed);
-    if (ground_ >= 0) ugv_planner_.update_configuration_space(belief);
+    for (Ground& m : ground_) m.planner.update_configuration_space(planning_view(m, belief, vehicles));
     const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
     if (!all_idle) stalled_since_ = -1;
     else if (stalled_since_ < 0) stalled_since_ = now;
@@ -102,11 +118,10 @@ std::vector<Decision> Coordinator::decide(const BeliefMap& belief, const std::ve
     require(vehicles.size() == team_.size(), "Coordinator::decide: one state per vehicle of the team");
     std::vector<Decision> out(vehicles.size());
     std::vector<VehicleState> state = vehicles;  // with the decisions made so far applied
+    std::size_t next_ground = 0, next_aerial = 0;
     for (int k = 0; k < static_cast<int>(state.size()); ++k) {
         require(state[k].kind == team_[k], "Coordinator::decide: the vehicles' kinds differ from the team's");
-        const VehicleState* ugv = ground_ >= 0 ? &state[ground_] : nullptr;
-        const VehicleState* uav = aerial_ >= 0 ? &state[aerial_] : nullptr;
-        out[k] = team_[k] == VehicleKind::Ground ? decide_ugv(belief, k, state[k], uav, now) : decide_uav(belief, k, state[k], ugv, now);
+        out[k] = team_[k] == VehicleKind::Ground ? decide_ugv(belief, ground_[next_ground++], state, now) : decide_uav(belief, aerial_[next_aerial++], state, now);
         if (out[k].action == Action::Follow) {
             state[k].trajectory = &out[k].trajectory;
             state[k].trajectory_start_s = now;
@@ -120,7 +135,7 @@ std::vector<Decision> Coordinator::decide(const BeliefMap& belief, const std::ve
 
 // --- UGV -------------------------------------------------------------------------------------
 
-bool Coordinator::ugv_trajectory_safe(const BeliefMap& belief, const VehicleState& ugv, double now) const {
+bool Coordinator::ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const {
     if (!ugv.moving()) return true;
     const GridGeometry& g = belief.geometry();
     // The cell the trajectory starts in is exempt: a UGV that finds itself within the safety
@@ -129,7 +144,7 @@ bool Coordinator::ugv_trajectory_safe(const BeliefMap& belief, const VehicleStat
     for (double s = now - ugv.trajectory_start_s; s < ugv.trajectory->duration(); s += 0.1) {
         const Cell c = g.cell_at(ugv.trajectory->evaluate(s));
         if (c == start) continue;
-        if (!g.contains(c) || !ugv_planner_.traversable(g.index(c))) return false;
+        if (!g.contains(c) || !m.planner.traversable(g.index(c))) return false;
     }
     return true;
 }
@@ -145,23 +160,30 @@ void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleS
     me.has_target = false;
 }
 
-UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, const VehicleState& ugv, const VehicleState* uav, double now) {
+UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now) {
     const GridGeometry& g = belief.geometry();
-    // The UAV's claim: frontier-A cells near where it is flying to are left to it (its camera
-    // will resolve them first), unless that leaves the UGV without a frontier.
+    const VehicleState& ugv = state[m.index];
+    // The claims: frontier-A cells near where a UAV is flying to are left to it (its camera will
+    // resolve them first), and those near another UGV's target to that UGV, unless that leaves
+    // this UGV without a frontier.
     const std::vector<std::uint8_t>* ignored = &ugv_ignored_;
-    if (uav && uav->moving() && c_.ugv.uav_claim_radius_m > 0) {
-        ugv_claimed_ = ugv_ignored_;
-        const Vec2 claim = intent_[aerial_].target;
-        for (int i : frontiers_.cells())
-            if (distance(g.center(i), claim) <= c_.ugv.uav_claim_radius_m) ugv_claimed_[i] = 1;
+    auto claim = [&](Vec2 target, double radius_m) {
+        if (radius_m <= 0) return;
+        if (ignored != &ugv_claimed_) ugv_claimed_ = ugv_ignored_;
         ignored = &ugv_claimed_;
-    }
-    if (c_.record_ugv_calls)
+        for (int i : frontiers_.cells())
+            if (distance(g.center(i), target) <= radius_m) ugv_claimed_[i] = 1;
+    };
+    for (const Aerial& a : aerial_)
+        if (state[a.index].moving()) claim(intent_[a.index].target, c_.ugv.uav_claim_radius_m);
+    for (const Ground& o : ground_)
+        if (o.index != m.index && state[o.index].moving()) claim(intent_[o.index].target, c_.team.same_kind_claim_radius_m);
+    if (c_.record_ugv_calls && m.index == ground_.front().index)
         c_.record_ugv_calls->add(now, ugv.p, ugv.v, ugv.a, belief, ugv_ignored_, ignored != &ugv_ignored_ ? ignored : nullptr);
+    const BeliefMap& view = ground_.size() < 2 ? belief : m.view;
     UgvPlan plan;
     auto solve = [&](const std::vector<std::uint8_t>* leave_out) {
-        plan = ugv_planner_.plan(belief, frontiers_, ugv.p, leave_out);
+        plan = m.planner.plan(view, frontiers_, ugv.p, leave_out);
         field_iterations_ += plan.stats.field.iterations;
         field_cg_iterations_ += plan.stats.field.multigrid_iterations;
         ++field_solves_;
@@ -171,14 +193,15 @@ UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, const VehicleState&
     return plan;
 }
 
-Decision Coordinator::decide_ugv(const BeliefMap& belief, int self, const VehicleState& ugv, const VehicleState* uav, double now) {
+Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now) {
     const GridGeometry& g = belief.geometry();
-    Intent& me = intent_[self];
+    const VehicleState& ugv = state[m.index];
+    Intent& me = intent_[m.index];
     give_up_reached_target(belief, ugv, me);
     // Replan triggers: an unsafe trajectory (an obstacle seen on it), a lost target (no longer a
     // frontier), at rest, or the replanning period.
     const bool target_lost = ugv.moving() && frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A;
-    const bool unsafe = !ugv_trajectory_safe(belief, ugv, now);
+    const bool unsafe = !ugv_trajectory_safe(belief, m, ugv, now);
     const bool periodic = now - me.last_plan_s >= c_.ugv.replan_period_s;
     if (!(unsafe || target_lost || !ugv.moving() || periodic)) return {};
     if (!ugv.moving() && now < me.next_attempt_s) return {};
@@ -187,13 +210,13 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, int self, const Vehicl
     UgvPlan plan;
     PlanFailure failure = PlanFailure::None;
     if (c_.planner == PlannerKind::Paper) {
-        plan = ugv_field_plan(belief, ugv, uav, now);
+        plan = ugv_field_plan(belief, m, state, now);
         failure = plan_failure(plan.failure);
     } else {
         const std::vector<int> cells = nearest_frontier_path(
-            g, g.index(g.cell_at(ugv.p)), [&](int i) { return ugv_planner_.traversable(i); },
-            [&](int i) { return frontiers_.type(i) == FrontierType::A && !ugv_ignored_[i] && ugv_planner_.traversable(i); });
-        if (!cells.empty()) plan = ugv_planner_.plan_along(cells, ugv.p);
+            g, g.index(g.cell_at(ugv.p)), [&](int i) { return m.planner.traversable(i); },
+            [&](int i) { return frontiers_.type(i) == FrontierType::A && !ugv_ignored_[i] && m.planner.traversable(i); });
+        if (!cells.empty()) plan = m.planner.plan_along(cells, ugv.p);
         failure = cells.empty() ? PlanFailure::NoFrontierPath : plan_failure(plan.failure);
     }
     me.last_plan_s = now;
@@ -201,13 +224,12 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, int self, const Vehicl
     bool ok = false;
     if (plan.reached_frontier && plan.corridor.empty()) failure = PlanFailure::NoCorridor;
     if (plan.reached_frontier && !plan.corridor.empty()) {
-        BernsteinResult r =
-            plan_bernstein_trajectory(plan.corridor, ugv.p, ugv.v, ugv.a, plan.path.back(), ugv_trajectory_params(c_.ugv), &ugv_ladder_);
+        BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv.p, ugv.v, ugv.a, plan.path.back(), ugv_trajectory_params(c_.ugv), &m.ladder);
         ok = r.ok;
         if (ok) d.trajectory = std::move(r.trajectory);
         else failure = plan_failure(r.status, r.qp_status);
     }
-    d.plan = PlanEvent{now, VehicleKind::Ground, self, ugv.p, c_.planner == PlannerKind::Paper ? Selector::Field : Selector::Nearest,
+    d.plan = PlanEvent{now, VehicleKind::Ground, m.index, ugv.p, c_.planner == PlannerKind::Paper ? Selector::Field : Selector::Nearest,
                        Outcome::Failed, plan.target, ok ? d.trajectory.duration() : 0.0, ms_since(t0), ok ? PlanFailure::None : failure};
     if (!ok) {
         me.next_attempt_s = now + kRetryAfterFailure;
@@ -246,51 +268,86 @@ std::vector<Vec2> Coordinator::ugv_preview_poses(const VehicleState& ugv, double
     return poses;
 }
 
-const std::vector<std::uint8_t>* Coordinator::cells_left_to_ugv(const BeliefMap& belief, const VehicleState& ugv, double now) {
-    // team.ground_frontiers_to_ugv, the paper's division of labour: ground frontiers the UGV can
-    // drive to are the UGV's; the UAV takes obstacle tops, unknown space and the frontiers
-    // beyond its reach. And the laser preview: what the UGV's laser will see soon.
-    const bool preview = c_.team.laser_preview_m > 0;
-    if (!c_.team.ground_frontiers_to_ugv && !preview) return nullptr;
+const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state,
+                                                                    double now) {
+    // Cells whose gain the UAV leaves to others:
+    // - team.ground_frontiers_to_ugv, the paper's division of labour: ground frontiers a UGV can
+    //   drive to are the UGVs'; the UAV takes obstacle tops, unknown space and the frontiers
+    //   beyond their reach;
+    // - the laser preview: what a UGV's laser will see soon;
+    // - the UGVs' claims around their targets (mark_ugv_claim), and the other UAVs' around theirs.
     const GridGeometry& g = belief.geometry();
-    uav_left_to_ugv_.assign(static_cast<std::size_t>(g.size()), 0);
-    if (c_.team.ground_frontiers_to_ugv) {
-        const Cell uc = g.cell_at(ugv.p);
+    const bool preview = c_.team.laser_preview_m > 0;
+    bool any = false;
+    left_to_others_.assign(static_cast<std::size_t>(g.size()), 0);
+    if (!ground_.empty() && c_.team.ground_frontiers_to_ugv) {
+        any = true;
         std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
-        for (int i = 0; i < g.size(); ++i) drivable[i] = ugv_planner_.traversable(i) ? 1 : 0;
-        if (g.contains(uc)) {
+        for (const Ground& u : ground_) {
+            const Cell uc = g.cell_at(state[u.index].p);
+            if (!g.contains(uc)) continue;
+            for (int i = 0; i < g.size(); ++i) drivable[i] = u.planner.traversable(i) ? 1 : 0;
             drivable[g.index(uc)] = 1;
-            uav_left_to_ugv_ = flood_fill(g, drivable, g.index(uc));
+            const std::vector<std::uint8_t> reach = flood_fill(g, drivable, g.index(uc));
+            for (int i = 0; i < g.size(); ++i) left_to_others_[i] |= reach[i];
         }
-        // Cells the UGV has given up on (it arrived and its laser could not resolve them) go
+        // Cells the UGVs have given up on (one arrived and its laser could not resolve them) go
         // back to the UAV, else no one would take them.
         for (int i = 0; i < g.size(); ++i)
-            if (frontiers_.type(i) != FrontierType::A || ugv_ignored_[i]) uav_left_to_ugv_[i] = 0;
+            if (frontiers_.type(i) != FrontierType::A || ugv_ignored_[i]) left_to_others_[i] = 0;
     }
-    if (preview)
-        preview_laser_view(belief, ugv_preview_poses(ugv, now), LaserPreviewParams{c_.ugv.laser_range_m, kPreviewRays, c_.team.laser_preview_unknown_m},
-                           uav_left_to_ugv_);
-    return &uav_left_to_ugv_;
+    if (!ground_.empty() && preview) {
+        any = true;
+        std::vector<Vec2> poses;
+        for (const Ground& u : ground_)
+            for (const Vec2& p : ugv_preview_poses(state[u.index], now)) poses.push_back(p);
+        preview_laser_view(belief, poses, LaserPreviewParams{c_.ugv.laser_range_m, kPreviewRays, c_.team.laser_preview_unknown_m}, left_to_others_);
+    }
+    for (const Ground& u : ground_)
+        if (state[u.index].moving()) {
+            any = true;
+            mark_ugv_claim(belief, frontiers_, intent_[u.index].target, m.config.ugv_claim_radius_m, true, left_to_others_);
+        }
+    const double r = c_.team.same_kind_claim_radius_m;
+    for (const Aerial& o : aerial_) {
+        if (o.index == m.index || !state[o.index].moving() || r <= 0) continue;
+        any = true;
+        const Vec2 t = intent_[o.index].target;
+        const Cell lo = g.cell_at({t.x - r, t.y - r}), hi = g.cell_at({t.x + r, t.y + r});
+        for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
+            for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x)
+                if (distance(g.center(Cell{x, y}), t) <= r) left_to_others_[g.index(x, y)] = 1;
+    }
+    return any ? &left_to_others_ : nullptr;
 }
 
-const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const VehicleState& ugv) {
+const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state) {
+    // Each cell weighs by its driving distance from the nearest UGV (the weight grows with it).
     const GridGeometry& g = belief.geometry();
-    if (c_.team.far_from_ugv_gain <= 0 || !g.contains(g.cell_at(ugv.p))) return nullptr;
-    uav_drivable_.assign(static_cast<std::size_t>(g.size()), 0);
-    for (int i = 0; i < g.size(); ++i) {
-        const CellState st = belief.state(i);
-        uav_drivable_[i] = st == CellState::Unknown || (st == CellState::Free && ugv_planner_.traversable(i));
+    if (c_.team.far_from_ugv_gain <= 0) return nullptr;
+    bool any = false;
+    for (const Ground& u : ground_) {
+        const Cell uc = g.cell_at(state[u.index].p);
+        if (!g.contains(uc)) continue;
+        drivable_.assign(static_cast<std::size_t>(g.size()), 0);
+        for (int i = 0; i < g.size(); ++i) {
+            const CellState st = belief.state(i);
+            drivable_[i] = st == CellState::Unknown || (st == CellState::Free && u.planner.traversable(i));
+        }
+        far_from_ugv_weights(g, g.index(uc), drivable_, frontiers_, FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m},
+                             any ? weights_k_ : far_weights_);
+        if (any)
+            for (int i = 0; i < g.size(); ++i) far_weights_[i] = std::min(far_weights_[i], weights_k_[i]);
+        any = true;
     }
-    far_from_ugv_weights(g, g.index(g.cell_at(ugv.p)), uav_drivable_, frontiers_,
-                         FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m}, far_weights_);
-    return &far_weights_;
+    return any ? &far_weights_ : nullptr;
 }
 
-Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, const VehicleState& uav, const VehicleState* ugv, double now) {
-    const Vec2* claim = ugv && ugv->moving() ? &intent_[ground_].target : nullptr;
-    const std::vector<std::uint8_t>* left_to_ugv = ugv ? cells_left_to_ugv(belief, *ugv, now) : nullptr;
-    const std::vector<float>* gain_weights = ugv ? far_from_ugv_gains(belief, *ugv) : nullptr;
-    const UavPlan plan = uav_planner_.plan(belief, frontiers_, UavState{uav.p, uav.v}, claim, &hopeless_, left_to_ugv, gain_weights);
+Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now) {
+    const VehicleState& uav = state[m.index];
+    const std::vector<std::uint8_t>* left = cells_left_to_others(belief, m, state, now);
+    const std::vector<float>* gain_weights = far_from_ugv_gains(belief, state);
+    const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, left, gain_weights);
     UavRoute route;
     for (const TimedWaypoint& w : plan.path) route.waypoints.push_back(w.p);
     route.global = plan.selector == UavSelector::Global;
@@ -302,7 +359,7 @@ Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, cons
     const Vec2 v_end = plan.tree[plan.best].end.v;
     const double speed = std::hypot(v_end.x, v_end.y);
     if (speed > 0.05) {
-        const double brake = 0.5 * c_.uav.max_accel_mps2, d = speed * speed / (2 * brake);
+        const double brake = 0.5 * m.config.max_accel_mps2, d = speed * speed / (2 * brake);
         const Vec2 last = route.waypoints.back();
         route.waypoints.push_back({last.x + v_end.x / speed * d, last.y + v_end.y / speed * d});
         route.durations.push_back(2 * d / speed);
@@ -311,10 +368,10 @@ Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, cons
     return route;
 }
 
-Coordinator::UavRoute Coordinator::uav_nearest_route(const BeliefMap& belief, const VehicleState& uav) const {
+Coordinator::UavRoute Coordinator::uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const {
     const GridGeometry& g = belief.geometry();
     const std::vector<int> cells = nearest_frontier_path(
-        g, g.index(g.cell_at(uav.p)), [&](int i) { return uav_planner_.flyable(belief, i); },
+        g, g.index(g.cell_at(uav.p)), [&](int i) { return m.planner.flyable(belief, i); },
         [&](int i) { return frontiers_.type(i) != FrontierType::None; });
     UavRoute route;
     for (int i : cells) route.waypoints.push_back(g.center(i));
@@ -323,16 +380,16 @@ Coordinator::UavRoute Coordinator::uav_nearest_route(const BeliefMap& belief, co
     return route;
 }
 
-bool Coordinator::uav_trajectory_flyable(const BeliefMap& belief, const PiecewisePolynomial& t) const {
+bool Coordinator::uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const {
     const GridGeometry& g = belief.geometry();
     for (double s = 0; s <= t.duration(); s += 0.05) {
         const Cell c = g.cell_at(t.evaluate(s));
-        if (!g.contains(c) || !uav_planner_.flyable(belief, g.index(c))) return false;
+        if (!g.contains(c) || !m.planner.flyable(belief, g.index(c))) return false;
     }
     return true;
 }
 
-std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& belief, const VehicleState& uav, UavRoute& route) const {
+std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const {
     // Keep one waypoint about every metre of a long grid route (min-jerk through every cell
     // centre would be needlessly slow); the primitive path is kept as it is. Where the smooth
     // curve through the thinned route cuts a corner into no-fly cells (a narrow passage between
@@ -348,10 +405,10 @@ std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& 
     }
     if (route.global && waypoints.size() == 2) waypoints = every_metre(waypoints);  // a straight global route
     if (waypoints.size() < 2) return std::nullopt;
-    const MinimumJerkParams mp = uav_trajectory_params(c_.uav);
+    const MinimumJerkParams mp = uav_trajectory_params(m.config);
     auto fit = [&](const std::vector<Vec2>& w, const std::vector<double>& durations) -> std::optional<PiecewisePolynomial> {
         MinimumJerkResult r = plan_minimum_jerk(w, uav.v, uav.a, mp, durations);
-        if (r.ok && uav_trajectory_flyable(belief, r.trajectory)) return std::move(r.trajectory);
+        if (r.ok && uav_trajectory_flyable(belief, m, r.trajectory)) return std::move(r.trajectory);
         return std::nullopt;
     };
     if (auto t = fit(waypoints, route.durations)) return t;
@@ -374,7 +431,7 @@ std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& 
     if (grid_route.size() < 2) return std::nullopt;
     const GridGeometry& g = belief.geometry();
     const std::vector<Vec2> taut = shortcut_path(
-        grid_route, [&](Vec2 a, Vec2 b) { return segment_clear(g, a, b, [&](int k) { return uav_planner_.flyable(belief, k); }); });
+        grid_route, [&](Vec2 a, Vec2 b) { return segment_clear(g, a, b, [&](int k) { return m.planner.flyable(belief, k); }); });
     for (const std::vector<Vec2>& legs : {every_metre(taut), every_metre({taut[0], taut[1]})})
         if (auto t = fit(legs, {})) {
             waypoints = legs;
@@ -383,22 +440,23 @@ std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& 
     return std::nullopt;
 }
 
-Decision Coordinator::decide_uav(const BeliefMap& belief, int self, const VehicleState& uav, const VehicleState* ugv, double now) {
-    Intent& me = intent_[self];
+Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now) {
+    const VehicleState& uav = state[m.index];
+    Intent& me = intent_[m.index];
     // Periodic replanning also during a flight to a global target: the UGV's laser may resolve
     // the target first, or gain may show up on the way.
     const bool periodic = now - me.last_plan_s >= c_.uav.replan_period_s;
     if (uav.moving() && !periodic) return {};
     if (!uav.moving() && now < me.next_attempt_s) return {};
     const auto t0 = std::chrono::steady_clock::now();
-    UavRoute route = c_.planner == PlannerKind::Paper ? uav_paper_route(belief, uav, ugv, now) : uav_nearest_route(belief, uav);
-    std::optional<PiecewisePolynomial> trajectory = uav_trajectory(belief, uav, route);
+    UavRoute route = c_.planner == PlannerKind::Paper ? uav_paper_route(belief, m, state, now) : uav_nearest_route(belief, m, uav);
+    std::optional<PiecewisePolynomial> trajectory = uav_trajectory(belief, m, uav, route);
     me.last_plan_s = now;
     const std::vector<Vec2>& waypoints = route.waypoints;
     const PlanFailure failure = waypoints.size() < 2 ? PlanFailure::NoTarget : PlanFailure::NotFlyable;
     const Selector selector = c_.planner == PlannerKind::Paper ? (route.global ? Selector::Global : Selector::Primitive) : Selector::Nearest;
     Decision d;
-    d.plan = PlanEvent{now,          VehicleKind::Aerial, self, uav.p, selector, Outcome::Failed, waypoints.empty() ? uav.p : waypoints.back(),
+    d.plan = PlanEvent{now,          VehicleKind::Aerial, m.index, uav.p, selector, Outcome::Failed, waypoints.empty() ? uav.p : waypoints.back(),
                        trajectory ? trajectory->duration() : 0.0, ms_since(t0), trajectory ? PlanFailure::None : failure};
     if (!trajectory) {
         me.next_attempt_s = now + kRetryAfterFailure;

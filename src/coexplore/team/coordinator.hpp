@@ -13,7 +13,11 @@
 // primitives and global targets over obstacle tops and unknown space) and ours beyond it (the
 // claims around each other's targets, the laser preview, the far-from-UGV weights, the cells
 // given up on, the replan triggers and the consistency rules; README, "Team exploration").
-// Teams so far: at most one ground and one aerial vehicle.
+// Teams: any number of ground and aerial vehicles. Among vehicles of one kind each leaves to the
+// others what lies near their targets (team.same_kind_claim_radius_m); a UGV plans around the
+// other UGVs (their planning disks are obstacles of its configuration space); the UAVs fly at
+// altitudes team.uav_altitude_step_m apart. With one vehicle of each kind the rules are the
+// paper's team of one UGV and one UAV, decision for decision.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -81,15 +85,16 @@ public:
     /// Rays of the laser preview (team.laser_preview_m): 1.5 degrees apart.
     static constexpr int kPreviewRays = 240;
 
-    /// team: the kinds of the vehicles, in the order observe() and decide() take their states
-    /// (at most one of each kind). belief: the shared map at the start.
+    /// team: the kinds of the vehicles, in the order observe() and decide() take their states.
+    /// belief: the shared map at the start.
     Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team, const CoordinatorParams& params);
 
     /// After a sensor frame: the belief with the frame's observations and the cells that
     /// changed (BeliefMap::integrate), the vehicles as they are now.
     void observe(const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles, double now);
     /// What each vehicle does now, in the order of the team. The vehicles plan in that order,
-    /// each seeing the decisions of the ones before it.
+    /// each seeing the decisions of the ones before it. Call observe() first, with the same
+    /// vehicles.
     std::vector<Decision> decide(const BeliefMap& belief, const std::vector<VehicleState>& vehicles, double now);
     /// Every vehicle has been at rest for more than kGiveUpAfter (each keeps failing to plan).
     bool exhausted(double now) const;
@@ -112,6 +117,18 @@ private:
         bool has_target = false;
         bool global_target = false;  // UAV: heading to a target of the global selector
     };
+    struct Ground {
+        int index = 0;  // in the team
+        UgvPlanner planner;
+        BernsteinWarmStart ladder;  // its last feasible stretch level
+        BeliefMap view;             // the belief with the other UGVs' planning disks occupied (teams of several)
+    };
+    struct Aerial {
+        int index = 0;
+        UavConfig config;  // its own altitude (aerial_config)
+        UavPlanner planner;
+        DepthCamera camera;
+    };
     // A route for the UAV before its trajectory is fitted.
     struct UavRoute {
         std::vector<Vec2> waypoints;
@@ -119,37 +136,36 @@ private:
         bool global = false, has_braking = false;
     };
 
-    Decision decide_ugv(const BeliefMap& belief, int self, const VehicleState& ugv, const VehicleState* uav, double now);
-    UgvPlan ugv_field_plan(const BeliefMap& belief, const VehicleState& ugv, const VehicleState* uav, double now);
-    bool ugv_trajectory_safe(const BeliefMap& belief, const VehicleState& ugv, double now) const;
+    const BeliefMap& planning_view(Ground& m, const BeliefMap& belief, const std::vector<VehicleState>& vehicles) const;
+
+    Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
+    UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
+    bool ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const;
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
-    Decision decide_uav(const BeliefMap& belief, int self, const VehicleState& uav, const VehicleState* ugv, double now);
-    UavRoute uav_paper_route(const BeliefMap& belief, const VehicleState& uav, const VehicleState* ugv, double now);
-    UavRoute uav_nearest_route(const BeliefMap& belief, const VehicleState& uav) const;
-    const std::vector<std::uint8_t>* cells_left_to_ugv(const BeliefMap& belief, const VehicleState& ugv, double now);
-    const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const VehicleState& ugv);
-    std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const VehicleState& uav, UavRoute& route) const;
-    bool uav_trajectory_flyable(const BeliefMap& belief, const PiecewisePolynomial& t) const;
+    Decision decide_uav(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now);
+    UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now);
+    UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
+    const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now);
+    const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
+    std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const;
+    bool uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
     std::vector<Vec2> ugv_preview_poses(const VehicleState& ugv, double now) const;
 
     std::vector<VehicleKind> team_;
-    int ground_ = -1, aerial_ = -1;  // their places in the team
     CoordinatorParams c_;
     FrontierMap frontiers_;
-    DepthCamera camera_;
-    UgvPlanner ugv_planner_;
-    BernsteinWarmStart ugv_ladder_;  // the UGV's last feasible stretch level
-    UavPlanner uav_planner_;
+    std::vector<Ground> ground_;
+    std::vector<Aerial> aerial_;
     std::vector<Intent> intent_;
     std::vector<int> footprint_;
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
-    std::vector<std::uint8_t> ugv_claimed_;      // ugv_ignored_ plus the UAV's claim, per plan
-    std::vector<std::uint8_t> uav_drivable_;     // where the UGV may drive, unknown cells included, per UAV plan
-    std::vector<float> far_weights_;             // far_from_ugv_weights, per UAV plan
-    std::vector<std::uint8_t> uav_left_to_ugv_;  // frontier-A cells the UGV can drive to and its laser preview, per UAV plan
+    std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan
+    std::vector<std::uint8_t> drivable_;        // per UAV plan: where a UGV may drive (unknown cells included)
+    std::vector<float> far_weights_, weights_k_;  // far_from_ugv_weights, per UAV plan (the nearest UGV's)
+    std::vector<std::uint8_t> left_to_others_;  // per UAV plan: cells whose gain is left to others
     double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;
     double stalled_since_ = -1;
 };

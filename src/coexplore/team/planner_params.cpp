@@ -39,6 +39,12 @@ UavPlannerParams uav_planner_params(const UavConfig& uav, const TeamConfig& team
     return p;
 }
 
+UavConfig aerial_config(const UavConfig& uav, const TeamConfig& team, int k) {
+    UavConfig c = uav;
+    c.altitude_m += k * team.uav_altitude_step_m;
+    return c;
+}
+
 MinimumJerkParams uav_trajectory_params(const UavConfig& uav) {
     MinimumJerkParams p;
     p.max_speed_mps = uav.max_speed_mps;

@@ -17,6 +17,9 @@ BernsteinParams ugv_trajectory_params(const UgvConfig& ugv);
 /// The primitive planner. in_team: the team's rules apply (team.region_rate_targets).
 /// airspace_free: the UAV may fly over unknown cells.
 UavPlannerParams uav_planner_params(const UavConfig& uav, const TeamConfig& team, bool in_team, bool airspace_free);
+/// The configuration of the k-th aerial vehicle of a team (from 0): uav.altitude_m raised by
+/// k x team.uav_altitude_step_m, so that no two fly at one altitude.
+UavConfig aerial_config(const UavConfig& uav, const TeamConfig& team, int k);
 /// The UAV's minimum-jerk trajectory: its limits and allocation fraction.
 MinimumJerkParams uav_trajectory_params(const UavConfig& uav);
 

@@ -74,6 +74,12 @@ struct TeamConfig {
     /// d the UGV's driving distance to the cell (far_from_ugv_weights); obstacle tops weigh 1.
     double far_from_ugv_gain = 1.0;
     double far_from_ugv_distance_m = 8.0;
+    /// Teams with several vehicles of a kind: a vehicle leaves to the others of its kind what lies
+    /// within this of their targets (a UGV the frontier cells, a UAV every cell's gain).
+    double same_kind_claim_radius_m = 3.0;
+    /// Teams with several UAVs: the k-th (from 0) flies this much above uav.altitude_m, so that
+    /// no two share an altitude.
+    double uav_altitude_step_m = 0.5;
 };
 
 }  // namespace coex

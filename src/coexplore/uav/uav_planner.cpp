@@ -30,6 +30,26 @@ const char* to_string(UavFailure f) {
     return "unknown";
 }
 
+void mark_ugv_claim(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 target, double radius_m, bool claim_unknown,
+                    std::vector<std::uint8_t>& flags) {
+    const GridGeometry& g = belief.geometry();
+    require(flags.size() == static_cast<std::size_t>(g.size()), "mark_ugv_claim: one flag per cell expected");
+    const double r2 = radius_m * radius_m;
+    for (int i : frontiers.cells()) {
+        const Vec2 c = g.center(i);
+        const double dx = c.x - target.x, dy = c.y - target.y;
+        if (frontiers.type(i) == FrontierType::A && dx * dx + dy * dy <= r2) flags[i] = 1;
+    }
+    if (!claim_unknown) return;
+    const Cell lo = g.cell_at({target.x - radius_m, target.y - radius_m}), hi = g.cell_at({target.x + radius_m, target.y + radius_m});
+    for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
+        for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x) {
+            const Vec2 c = g.center(Cell{x, y});
+            const double dx = c.x - target.x, dy = c.y - target.y;
+            if (dx * dx + dy * dy <= r2 && belief.state(g.index(x, y)) == CellState::Unknown) flags[g.index(x, y)] = 1;
+        }
+}
+
 UavPlanner::UavPlanner(UavPlannerParams params) : params_(params), camera_(params.camera) {
     require(params.accel_levels >= 2 && params.depth >= 1 && params.tau_s > 0 && params.max_speed_mps > 0 &&
                 params.max_accel_mps2 > 0 && params.camera_samples >= 1,
@@ -178,22 +198,10 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         }
     }
     if (ugv_target) {
-        const double r2 = params_.ugv_claim_radius_m * params_.ugv_claim_radius_m;
-        for (int i : frontiers.cells()) {
-            const Vec2 c = g.center(i);
-            const double dx = c.x - ugv_target->x, dy = c.y - ugv_target->y;
-            if (frontiers.type(i) == FrontierType::A && dx * dx + dy * dy <= r2) gain_[i] = 0.0;
-        }
-        if (params_.claim_unknown) {
-            const Cell lo = g.cell_at({ugv_target->x - params_.ugv_claim_radius_m, ugv_target->y - params_.ugv_claim_radius_m});
-            const Cell hi = g.cell_at({ugv_target->x + params_.ugv_claim_radius_m, ugv_target->y + params_.ugv_claim_radius_m});
-            for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
-                for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x) {
-                    const Vec2 c = g.center(Cell{x, y});
-                    const double dx = c.x - ugv_target->x, dy = c.y - ugv_target->y;
-                    if (dx * dx + dy * dy <= r2 && belief.state(g.index(x, y)) == CellState::Unknown) gain_[g.index(x, y)] = 0.0;
-                }
-        }
+        claim_.assign(static_cast<std::size_t>(g.size()), 0);
+        mark_ugv_claim(belief, frontiers, *ugv_target, params_.ugv_claim_radius_m, params_.claim_unknown, claim_);
+        for (int i = 0; i < g.size(); ++i)
+            if (claim_[i]) gain_[i] = 0.0;
     }
     if (left_to_ugv)
         for (int i = 0; i < g.size(); ++i)
