@@ -11,6 +11,7 @@ namespace coex::cli {
 void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief) {
     auto* env = cmd->add_option("--env", o.env, "generated environment: maze, fence, random, outdoor");
     cmd->add_option("--seed", o.seed, "seed of the generated environment");
+    add_size_option(cmd, o.size);
     auto* map = cmd->add_option("--map", o.map, "map file: ROS map_server .yaml or MovingAI .map");
     env->excludes(map);
     if (allow_belief) {
@@ -28,6 +29,16 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief) {
                   "may fly over unknown cells; generated worlds always are");
 }
 
+WorldSize parse_world_size(const std::string& text) {
+    if (text.empty()) return {};
+    const Vec2 v = parse_xy(text, "--size");
+    return {v.x, v.y};
+}
+
+void add_size_option(CLI::App* cmd, std::string& size) {
+    cmd->add_option("--size", size, "W,H [m] of a generated world (default: the paper's, 20,20; outdoor 17,8), with the same density of obstacles");
+}
+
 SimConfig scene_config(const std::string& path, const Scene& scene) {
     SimConfig c = path.empty() ? SimConfig{} : load_sim_config(path);
     if (scene.world) c = c.for_world(scene.world->name());
@@ -43,7 +54,7 @@ Scene load_scene(const SceneOptions& o) {
     if (!(o.map_options.planning_resolution_m > 0.0)) throw InputError("--resolution", 0, "must be positive");
     Scene scene;
     if (!o.env.empty()) {
-        scene.world = generate_world(o.env, o.seed);
+        scene.world = generate_world(o.env, o.seed, parse_world_size(o.size));
     } else if (!o.map.empty()) {
         const SourceGrid source = load_source_grid(o.map, o.map_options);
         scene.start_from_file = source.start;

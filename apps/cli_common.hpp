@@ -10,6 +10,7 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/source_grid.hpp"
 #include "coexplore/map/world.hpp"
+#include "coexplore/map/world_generators.hpp"
 #include "coexplore/sim/sim_config.hpp"
 
 namespace coex::cli {
@@ -18,6 +19,7 @@ namespace coex::cli {
 struct SceneOptions {
     std::string env;
     std::uint64_t seed = 1;
+    std::string size;  ///< --size W,H [m] of a generated world (empty: the paper's)
     std::string map;
     std::string belief;
     MapOptions map_options;
@@ -45,6 +47,10 @@ void add_config_option(CLI::App* cmd, std::string& path);
 
 /// "X,Y" in metres; throws InputError naming the option.
 Vec2 parse_xy(const std::string& text, const std::string& option);
+/// --size W,H (empty: the paper's size).
+WorldSize parse_world_size(const std::string& text);
+/// Adds --size to a command that generates worlds.
+void add_size_option(CLI::App* cmd, std::string& size);
 
 /// Throws InputError when p is outside the map or inside an obstacle of the world (or an
 /// occupied / outside cell of the belief map when there is no world).

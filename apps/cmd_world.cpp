@@ -9,7 +9,7 @@ namespace coex::cli {
 
 void register_world(CLI::App& app) {
     struct Opts {
-        std::string env, out, png;
+        std::string env, out, png, size;
         std::uint64_t seed = 1;
     };
     auto o = std::make_shared<Opts>();
@@ -18,8 +18,9 @@ void register_world(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
     cmd->add_option("--out", o->out, "output prefix: writes PREFIX.yaml, PREFIX.pgm, PREFIX.height.pgm")->required();
     cmd->add_option("--png", o->png, "picture of the world");
+    add_size_option(cmd, o->size);
     cmd->callback([o] {
-        const World world = generate_world(o->env, o->seed);
+        const World world = generate_world(o->env, o->seed, parse_world_size(o->size));
         save_ros_map(world, o->out);
         if (!o->png.empty()) {
             Canvas canvas(world.geometry(), default_pixels_per_cell(world.geometry()));

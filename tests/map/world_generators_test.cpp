@@ -72,6 +72,28 @@ TEST_P(Generators, SeedsOneToTwelveAreUnrelatedWorlds) {
         }
 }
 
+// --size: another size keeps the density of obstacles and the clearance; the paper's size given
+// explicitly is the default world, bit for bit.
+TEST_P(Generators, OtherSizesKeepTheDensityAndTheClearance) {
+    const std::string env = GetParam();
+    const WorldSize paper = paper_size(env);
+    double density_paper = 0;
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const World w = generate_world(env, seed), same = generate_world(env, seed, paper);
+        ASSERT_EQ(w.geometry().size(), same.geometry().size());
+        for (int i = 0; i < w.geometry().size(); ++i) ASSERT_EQ(w.height_m(i), same.height_m(i)) << env << " seed " << seed;
+        density_paper += static_cast<double>(w.obstacle_count()) / w.geometry().size() / 3;
+    }
+    const World big = generate_world(env, 1, {2 * paper.width_m, 2 * paper.height_m});
+    EXPECT_DOUBLE_EQ(big.geometry().width_m(), 2 * paper.width_m);
+    EXPECT_DOUBLE_EQ(big.geometry().height_m(), 2 * paper.height_m);
+    World copy = big;
+    EXPECT_EQ(fill_unreachable_free_space(copy, kGeneratedWorldClearance), 0) << env;
+    EXPECT_NEAR(static_cast<double>(big.obstacle_count()) / big.geometry().size() / density_paper, 1.0, 0.25) << env;
+    EXPECT_THROW((void)generate_world(env, 1, {2.0, 20.0}), InputError);
+    EXPECT_THROW((void)generate_world(env, 1, {20.0, 1e9}), InputError);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllEnvironments, Generators, ::testing::Values("maze", "fence", "random", "outdoor"));
 
 TEST(Generators, UnknownNameIsAnInputError) { EXPECT_THROW((void)generate_world("moon", 1), InputError); }
