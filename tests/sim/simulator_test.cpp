@@ -23,6 +23,7 @@ RunResult run(const std::string& env, TeamMode mode, double limit, PlannerKind p
 // The summary without its timing fields.
 nlohmann::json untimed(nlohmann::json j) {
     j.erase("planning_ms");
+    j.erase("decision_ms");
     return j;
 }
 }  // namespace

@@ -1,6 +1,6 @@
 #include "coexplore/report/map_render.hpp"
 
-#include <iterator>
+#include <array>
 
 #include <algorithm>
 
@@ -15,10 +15,10 @@ Rgb obstacle_shade(double height_m) {
 }  // namespace
 
 Rgb vehicle_colour(VehicleKind kind, int k) {
-    static constexpr Rgb kUgvs[] = {colours::kUgv, {0.05, 0.60, 0.85}, {0.35, 0.10, 0.75}, {0.05, 0.45, 0.45}};
-    static constexpr Rgb kUavs[] = {colours::kUav, {0.95, 0.50, 0.05}, {0.80, 0.10, 0.60}, {0.55, 0.25, 0.05}};
-    const int n = static_cast<int>(std::size(kUgvs));
-    return (kind == VehicleKind::Ground ? kUgvs : kUavs)[((k % n) + n) % n];
+    static const std::array<Rgb, 4> ugvs{colours::kUgv, Rgb{0.05, 0.60, 0.85}, Rgb{0.35, 0.10, 0.75}, Rgb{0.05, 0.45, 0.45}};
+    static const std::array<Rgb, 4> uavs{colours::kUav, Rgb{0.95, 0.50, 0.05}, Rgb{0.80, 0.10, 0.60}, Rgb{0.55, 0.25, 0.05}};
+    const std::size_t j = static_cast<std::size_t>(k < 0 ? 0 : k) % ugvs.size();
+    return kind == VehicleKind::Ground ? ugvs[j] : uavs[j];
 }
 
 int default_pixels_per_cell(const GridGeometry& g) { return std::clamp(800 / std::max(g.width, g.height), 1, 16); }

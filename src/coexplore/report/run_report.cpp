@@ -56,6 +56,7 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"collisions", r.collisions.size()},
             {"collision_events", collisions},
             {"planning_ms", planning},
+            {"decision_ms", timing_stats(r.decision_ms)},
             {"path_length_m", length},
             {"planner_events", events},
             {"field_iterations_mean", r.field_iterations_mean},

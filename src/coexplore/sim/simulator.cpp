@@ -1,6 +1,7 @@
 #include "coexplore/sim/simulator.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -10,6 +11,7 @@
 #include "coexplore/team/planner_params.hpp"
 #include "coexplore/team/coordinator.hpp"
 #include "coexplore/util/error.hpp"
+#include "coexplore/util/stopwatch.hpp"
 
 namespace coex {
 
@@ -122,7 +124,10 @@ public:
                     result_.end_reason = *end;
                     break;
                 }
-                apply(coordinator_->decide(belief_, states(), t), t);
+                const auto t0 = std::chrono::steady_clock::now();
+                std::vector<Decision> decisions = coordinator_->decide(belief_, states(), t);
+                result_.decision_ms.push_back(ms_since(t0));
+                apply(std::move(decisions), t);
             }
             if (t >= c_.sim.time_limit_s - 1e-9) {
                 result_.end_reason = EndReason::TimeLimit;
