@@ -5,11 +5,12 @@
 #include <cmath>
 #include <set>
 
+#include "coexplore/map/start_pose.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
-#include "coexplore/map/start_pose.hpp"
-#include "coexplore/team/planner_params.hpp"
+#include "coexplore/sim/moving_vehicle.hpp"
 #include "coexplore/team/coordinator.hpp"
+#include "coexplore/team/planner_params.hpp"
 #include "coexplore/util/error.hpp"
 #include "coexplore/util/stopwatch.hpp"
 
@@ -35,37 +36,6 @@ const char* to_string(EndReason r) {
 }
 
 namespace {
-
-// A vehicle moving along its current trajectory; at rest where it has none.
-struct MovingVehicle {
-    Vec2 p{}, v{}, a{};
-    PiecewisePolynomial trajectory;
-    bool moving = false;
-    double trajectory_start_s = 0;
-
-    void follow(PiecewisePolynomial t, double now) {
-        trajectory = std::move(t);
-        trajectory_start_s = now;
-        moving = true;
-    }
-    void advance(double now) {
-        if (!moving) return;
-        const double s = now - trajectory_start_s;
-        if (s >= trajectory.duration()) {
-            p = trajectory.evaluate(trajectory.duration());
-            v = a = {};
-            moving = false;
-            return;
-        }
-        p = trajectory.evaluate(s);
-        v = trajectory.evaluate(s, 1);
-        a = trajectory.evaluate(s, 2);
-    }
-    void stop() {
-        moving = false;
-        v = a = {};
-    }
-};
 
 // The body disk of radius r against the obstacle cells of the ground truth (and the border).
 bool ugv_collides(const World& w, Vec2 p, double r) {
