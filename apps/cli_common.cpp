@@ -39,8 +39,10 @@ void add_size_option(CLI::App* cmd, std::string& size) {
     cmd->add_option("--size", size, "W,H [m] of a generated world (default: the paper's, 20,20; outdoor 17,8), with the same density of obstacles");
 }
 
+SimConfig load_config_option(const std::string& path) { return path.empty() ? SimConfig{} : load_sim_config(path); }
+
 SimConfig scene_config(const std::string& path, const Scene& scene) {
-    SimConfig c = path.empty() ? SimConfig{} : load_sim_config(path);
+    SimConfig c = load_config_option(path);
     if (scene.world) c = c.for_world(scene.world->name());
     validate(c, path.empty() ? "default configuration" : path);
     return c;

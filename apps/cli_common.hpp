@@ -39,6 +39,8 @@ struct Scene {
 
 Scene load_scene(const SceneOptions& o);
 
+/// --config FILE as loaded (empty: the defaults, configs/paper.yaml), not yet adapted to a world.
+SimConfig load_config_option(const std::string& path);
 /// --config FILE (empty: the defaults, configs/paper.yaml), adapted to the scene's world
 /// (SimConfig::for_world) and validated.
 SimConfig scene_config(const std::string& path, const Scene& scene);

@@ -25,8 +25,6 @@
 
 namespace coex::cli {
 
-SimConfig load_config_option(const std::string& path);
-
 namespace {
 
 struct PaperRow {  // the published figures (shared/reference README)

@@ -27,10 +27,6 @@ std::string fixed2(double v) {
 // More would be a swarm, which this coordinator (one planner per vehicle) is not made for.
 constexpr int kMaxOfAKind = 16;
 
-SimConfig load_config_option(const std::string& path) {
-    return path.empty() ? SimConfig{} : load_sim_config(path);
-}
-
 void register_run(CLI::App& app) {
     struct Opts {
         SceneOptions scene;

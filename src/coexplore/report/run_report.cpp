@@ -31,17 +31,15 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
     nlohmann::json planning = nlohmann::json::object(), length = nlohmann::json::object(), events = nlohmann::json::object();
     nlohmann::json start = nlohmann::json::object();
     for (const VehicleLog& v : r.vehicles) {
-        const VehicleLog* log = &v;
-        const std::string& name = v.name;
-        start[name] = {v.start.x, v.start.y};
-        planning[name] = timing_stats(log->planning.ms);
-        length[name] = log->path_length_m;
+        start[v.name] = {v.start.x, v.start.y};
+        planning[v.name] = timing_stats(v.planning.ms);
+        length[v.name] = v.path_length_m;
         nlohmann::json reasons = nlohmann::json::object();
-        for (const auto& [failure, count] : log->failure_reasons) reasons[to_string(failure)] = count;
-        events[name] = {{"replans", log->replans},
-                        {"plan_failures", log->plan_failures},
-                        {"emergency_stops", log->emergency_stops},
-                        {"failure_reasons", reasons}};
+        for (const auto& [failure, count] : v.failure_reasons) reasons[to_string(failure)] = count;
+        events[v.name] = {{"replans", v.replans},
+                          {"plan_failures", v.plan_failures},
+                          {"emergency_stops", v.emergency_stops},
+                          {"failure_reasons", reasons}};
     }
     return {{"mode", to_string(mode)},
             {"planner", to_string(planner)},

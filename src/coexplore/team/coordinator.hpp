@@ -102,8 +102,6 @@ public:
     const FrontierMap& frontiers() const { return frontiers_; }
     /// Frontier-A cells the UGV has given up on: it stood at them and they stayed frontiers.
     const std::vector<std::uint8_t>& ugv_ignored() const { return ugv_ignored_; }
-    /// Unknown cells the camera has failed to observe kHopelessAfter times.
-    const std::vector<std::uint8_t>& hopeless() const { return hopeless_; }
     /// Mean SOR sweeps and multigrid CG iterations per UGV field solve (0 before any).
     double field_iterations_mean() const { return field_solves_ > 0 ? field_iterations_ / field_solves_ : 0.0; }
     double field_cg_iterations_mean() const { return field_solves_ > 0 ? field_cg_iterations_ / field_solves_ : 0.0; }
