@@ -58,6 +58,40 @@ TEST(Laser, DoesNotSeeThroughWalls) {
     EXPECT_GT(wall_seen, 50);
 }
 
+bool same_observation(const Observation& a, const Observation& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k)
+        if (a[k].index != b[k].index || a[k].state != b[k].state || a[k].height_m != b[k].height_m) return false;
+    return true;
+}
+
+TEST(Laser, RangesGiveBackTheScanCellForCell) {
+    // The scan as a LaserScan carries it (float ranges, a return flag) observes exactly the
+    // cells of the scan, in its order: walls, an edge of the explorable area, the map's border,
+    // and poses on cell corners and edges, where the rays graze cells.
+    World w = open_world(120);
+    const GridGeometry& g = w.geometry();
+    for (int y = 20; y < 100; ++y) w.set_obstacle(g.index(70, y), 1.0);
+    for (int x = 10; x < 40; ++x) w.set_outside(g.index(x, 90));
+    for (int k = 0; k < 30; ++k) w.set_obstacle(g.index(20 + 3 * k % 50, 15 + 7 * k % 60), 0.5);
+    LaserScanner laser, mapper;
+    int poses = 0, returns = 0, free_rays = 0;
+    for (const Vec2 p : {Vec2{6.013, 6.021}, Vec2{5.05, 3.05}, Vec2{6.85, 6.1}, Vec2{0.35, 11.65}, Vec2{3.3, 8.7}, Vec2{1.0, 1.0}}) {
+        ASSERT_TRUE(w.is_free(g.index(g.cell_at(p)))) << p.x << ", " << p.y;
+        ++poses;
+        const Observation direct = laser.scan(w, p);
+        const LaserRanges r = laser.ranges(w, p);
+        ASSERT_EQ(static_cast<int>(r.range_m.size()), laser.rays());
+        EXPECT_TRUE(same_observation(mapper.observe_ranges(g, p, r), direct)) << "at " << p.x << ", " << p.y;
+        returns += static_cast<int>(std::count(r.obstacle.begin(), r.obstacle.end(), 1));
+        free_rays += static_cast<int>(std::count_if(r.range_m.begin(), r.range_m.end(), [](float v) { return std::isinf(v); }));
+    }
+    EXPECT_EQ(poses, 6);
+    EXPECT_GT(returns, 100);
+    EXPECT_GT(free_rays, 100);
+    EXPECT_THROW(mapper.observe_ranges(g, {6, 6}, LaserRanges{{1.0f}, {0}}), InputError);
+}
+
 TEST(LaserPreview, RaysStopAtKnownObstaclesAndAfterTheirShareOfUnknownSpace) {
     // Known free for x < 12 m, a wall at x = 12.0..12.1 m for y < 8 m, unknown beyond x = 12 m.
     BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});

@@ -1,4 +1,5 @@
 #include "coexplore/sim/simulator.hpp"
+#include "coexplore/sim/team_simulation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Grid indexing shared by every map: cell (ix, iy) covers
+// Grid indexing shared by every map (C++17-clean, like every header the ROS nodes include): cell (ix, iy) covers
 // [origin_x + ix*res, origin_x + (ix+1)*res) x [origin_y + iy*res, ...); iy = 0 is the smallest y.
 #include <cmath>
 #include <cstdint>
@@ -14,13 +14,15 @@ namespace coex {
 struct Vec2 {
     double x = 0.0;
     double y = 0.0;
-    friend bool operator==(const Vec2&, const Vec2&) = default;
+    friend bool operator==(const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }
+    friend bool operator!=(const Vec2& a, const Vec2& b) { return !(a == b); }
 };
 
 struct Cell {
     int x = 0;
     int y = 0;
-    friend bool operator==(const Cell&, const Cell&) = default;
+    friend bool operator==(const Cell& a, const Cell& b) { return a.x == b.x && a.y == b.y; }
+    friend bool operator!=(const Cell& a, const Cell& b) { return !(a == b); }
 };
 
 struct GridGeometry {
@@ -48,7 +50,11 @@ struct GridGeometry {
     bool contains_point(Vec2 p) const { return contains(cell_at(p)); }
     double width_m() const { return width * resolution_m; }
     double height_m() const { return height * resolution_m; }
-    friend bool operator==(const GridGeometry&, const GridGeometry&) = default;
+    friend bool operator==(const GridGeometry& a, const GridGeometry& b) {
+        return a.width == b.width && a.height == b.height && a.resolution_m == b.resolution_m && a.origin_x_m == b.origin_x_m &&
+               a.origin_y_m == b.origin_y_m;
+    }
+    friend bool operator!=(const GridGeometry& a, const GridGeometry& b) { return !(a == b); }
 };
 
 /// The largest grid any loader accepts, an image in a file or a planning grid: 2^25 cells (for

@@ -42,7 +42,11 @@ public:
     /// Obstacle cells without any free 8-neighbour: no laser can ever observe them.
     int hidden_obstacle_count() const;
 
-    bool operator==(const World& other) const = default;
+    bool operator==(const World& o) const {
+        return geometry_ == o.geometry_ && obstacle_ == o.obstacle_ && height_m_ == o.height_m_ && explorable_ == o.explorable_ &&
+               airspace_free_ == o.airspace_free_ && name_ == o.name_ && start_ == o.start_;
+    }
+    bool operator!=(const World& o) const { return !(*this == o); }
 
 private:
     int checked(int i) const {

@@ -85,19 +85,26 @@ std::vector<Vec2> shortcut_path(const std::vector<Vec2>& raw, Visible&& visible)
 
 /// One laser ray from p at `angle` [rad]: its cells in order up to `range_m`, measured to the
 /// cell centre (so that a full turn of rays covers the disk of the range); a cell outside the
-/// grid ends it. Calls visit(index) for each and stops when it returns false. Shared by
-/// LaserScanner (over the ground truth) and preview_laser_view (over the belief map).
+/// grid ends it. Calls visit(index, entry_m), entry_m the distance along the ray at which it
+/// enters the cell, and stops when visit returns false.
 template <typename Visit>
-void walk_laser_ray(const GridGeometry& g, Vec2 p, double angle, double range_m, Visit&& visit) {
+void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, double angle, double range_m, Visit&& visit) {
     const Vec2 end{p.x + range_m * std::cos(angle), p.y + range_m * std::sin(angle)};
     const double range2 = (range_m + 1e-9) * (range_m + 1e-9);
-    traverse_segment(g, p, end, [&](Cell c, double) {
+    traverse_segment(g, p, end, [&](Cell c, double t) {
         if (!g.contains(c)) return false;
         const Vec2 centre = g.center(c);
         const double dx = centre.x - p.x, dy = centre.y - p.y;
         if (dx * dx + dy * dy > range2) return false;
-        return visit(g.index(c));
+        return visit(g.index(c), t * range_m);
     });
+}
+
+/// The same walk calling visit(index). Shared by LaserScanner (over the ground truth) and
+/// preview_laser_view (over the belief map).
+template <typename Visit>
+void walk_laser_ray(const GridGeometry& g, Vec2 p, double angle, double range_m, Visit&& visit) {
+    walk_laser_ray_entries(g, p, angle, range_m, [&](int i, double) { return visit(i); });
 }
 
 }  // namespace coex

@@ -15,12 +15,32 @@ struct LaserParams {
     double angular_resolution_deg = 0.5;
 };
 
+/// A scan as ranges, the form of a sensor_msgs/LaserScan: ray k at angle 2 pi k / rays() from +x.
+/// range_m[k] = +inf: every cell of the ray up to the range was observed free. Finite: the cells
+/// the ray enters before range_m[k] were observed, the last one an obstacle when obstacle[k]
+/// (else the ray ended there without a return, at the edge of the explorable area). Each finite
+/// range lies strictly inside its last cell, as a float, so that observe_ranges() gives back
+/// the cells of scan() exactly; NaN when no float does (a ray that grazes its last cell by less
+/// than a float's precision), and observe_ranges() skips that ray.
+struct LaserRanges {
+    std::vector<float> range_m;
+    std::vector<std::uint8_t> obstacle;
+};
+
 class LaserScanner {
 public:
     explicit LaserScanner(LaserParams params = {});
     const LaserParams& params() const { return params_; }
     /// One scan from position p [m]; each cell appears once in the result.
     Observation scan(const World& world, Vec2 p);
+    /// Rays per turn: 360 / angular resolution, rounded.
+    int rays() const;
+    /// The same scan as ranges (LaserRanges).
+    LaserRanges ranges(const World& world, Vec2 p) const;
+    /// What a scan of ranges from p observed on a grid: observe_ranges(g, p, ranges(w, p)) ==
+    /// scan(w, p), cell for cell and in the same order. Throws InputError when the ranges are
+    /// not rays() long.
+    Observation observe_ranges(const GridGeometry& g, Vec2 p, const LaserRanges& r);
 
 private:
     LaserParams params_;

@@ -13,6 +13,7 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/world.hpp"
 #include "coexplore/sim/sim_config.hpp"
+#include "coexplore/team/coordinator.hpp"
 #include "coexplore/team/plan_event.hpp"
 #include "coexplore/ugv/ugv_call_log.hpp"
 
@@ -32,6 +33,9 @@ enum class EndReason {
 };
 const char* to_string(EndReason r);  ///< the words of summary.json
 
+struct RunResult;
+struct FrameRecord;
+
 struct RunOptions {
     TeamMode mode = TeamMode::Collab;
     PlannerKind planner = PlannerKind::Paper;
@@ -40,6 +44,9 @@ struct RunOptions {
     int ugvs = 1, uavs = 1;
     /// Called at every sensor frame with the simulated time and the progress (for a progress bar).
     std::function<void(double, double)> on_progress;
+    /// Called at every sensor frame that the team decides, after the decisions and before the
+    /// vehicles move (the vehicles' states are those the decisions were made from).
+    std::function<void(const FrameRecord&)> on_frame;
     /// When set, every UGV planning call of the paper's planner is recorded here (its belief,
     /// state and left-out cells), for the benchmark of real calls (ugv/ugv_call_log.hpp); the
     /// first UGV's.
@@ -98,10 +105,16 @@ struct RunResult {
     int count(VehicleKind kind) const;
 };
 
-RunResult run_exploration(const World& world, const RunOptions& options);
+/// One sensor frame of a run as the team decided it, for recorders (the ROS bag of `run --bag`).
+struct FrameRecord {
+    double t_s = 0;
+    const BeliefMap& belief;             ///< with the frame's observations
+    const FrontierMap& frontiers;        ///< the coordinator's, after them
+    const std::vector<VehicleState>& vehicles;  ///< the states the decisions were made from
+    const std::vector<Decision>& decisions;     ///< one per vehicle, before they are applied
+    const RunResult& result;                    ///< the run so far (vehicle names, collisions, progress)
+};
 
-/// Whether a round body of radius r at p overlaps an obstacle or outside cell of the ground
-/// truth, or leaves the map (the simulator's collision check for the UGV).
-bool ugv_body_collides(const World& world, Vec2 p, double radius_m);
+RunResult run_exploration(const World& world, const RunOptions& options);
 
 }  // namespace coex
