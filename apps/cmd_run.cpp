@@ -12,7 +12,11 @@
 #include "coexplore/map/start_pose.hpp"
 #include "coexplore/report/run_report.hpp"
 #include "coexplore/sim/simulator.hpp"
+#include "coexplore/team/planner_params.hpp"
 #include "coexplore/util/error.hpp"
+#if COEX_HAVE_ROS
+#include "coexplore_ros/run_bag.hpp"
+#endif
 
 namespace coex::cli {
 
@@ -30,7 +34,7 @@ constexpr int kMaxOfAKind = 16;
 void register_run(CLI::App& app) {
     struct Opts {
         SceneOptions scene;
-        std::string mode = "collab", planner = "paper", config, out, record_ugv_calls;
+        std::string mode = "collab", planner = "paper", config, out, record_ugv_calls, bag;
         std::vector<std::string> ugv_starts, uav_starts;
         double time_limit = 0;
         int ugvs = 1, uavs = 1;
@@ -55,6 +59,8 @@ void register_run(CLI::App& app) {
     cmd->add_option("--out", o->out, "output folder")->required();
     cmd->add_option("--record-ugv-calls", o->record_ugv_calls,
                     "write every UGV planning call (belief, state, left-out cells) to this file, for bench_ugv_calls");
+    cmd->add_option("--bag", o->bag,
+                    "also write the run as a ROS 1 bag (belief, tf, odometry, trajectories, frontiers) for rosbag play / RViz / Foxglove");
     cmd->callback([o] {
         const TeamMode mode = parse_team_mode(o->mode);
         const PlannerKind planner = parse_planner_kind(o->planner);
@@ -109,7 +115,23 @@ void register_run(CLI::App& app) {
                                                              u.max_piece_duration_s});
             options.record_ugv_calls = &*recorder;
         }
+#if COEX_HAVE_ROS
+        std::optional<ros1::RunBag> bag;
+        if (!o->bag.empty()) {
+            std::vector<double> z;
+            const int ugvs = mode == TeamMode::UavOnly ? 0 : options.ugvs, uavs = mode == TeamMode::UgvOnly ? 0 : options.uavs;
+            for (int k = 0; k < ugvs; ++k) z.push_back(0.0);
+            for (int k = 0; k < uavs; ++k) z.push_back(aerial_config(options.config.uav, options.config.team, k).altitude_m);
+            bag.emplace(o->bag, z, options.config.sim.time_step_s);
+            options.on_frame = [&bag](const FrameRecord& f) { bag->frame(f); };
+        }
+#else
+        if (!o->bag.empty()) throw InputError("--bag", 0, "this coexplore was built without ROS 1 (scripts/setup.sh installs it; then rebuild)");
+#endif
         const RunResult r = run_exploration(world, options);
+#if COEX_HAVE_ROS
+        if (bag) bag->close();
+#endif
         if (recorder) recorder->save(o->record_ugv_calls);
         if (options.on_progress) std::fprintf(stderr, "\n");
         write_run_outputs(o->out, world, r, mode, planner, o->scene.env.empty() ? 0 : o->scene.seed);

@@ -140,6 +140,8 @@ const std::vector<int>& TeamSimulation::sense(double now) {
 
 void TeamSimulation::follow(int k, PiecewisePolynomial t, double now) { team_[k].vehicle.follow(std::move(t), now); }
 
+void TeamSimulation::follow(int k, SampledTrajectory t) { team_[k].vehicle.follow(std::move(t)); }
+
 void TeamSimulation::stop(int k) {
     MovingVehicle& vehicle = team_[k].vehicle;
     if (vehicle.moving) ++result_.vehicles[k].emergency_stops;

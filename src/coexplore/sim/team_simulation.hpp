@@ -52,6 +52,8 @@ public:
     /// Vehicle k follows t from now on / stops where it is (counted as an emergency stop when it
     /// was moving).
     void follow(int k, PiecewisePolynomial t, double now);
+    /// Vehicle k follows the samples of a trajectory (as they cross a middleware).
+    void follow(int k, SampledTrajectory t);
     void stop(int k);
     /// A planning call of vehicle k, for its log and the run's plans.
     void record_plan(int k, const PlanEvent& e);

@@ -1,0 +1,82 @@
+#include "coexplore_ros/node_params.hpp"
+
+#include "coexplore/map/source_grid.hpp"
+#include "coexplore/map/start_pose.hpp"
+#include "coexplore/map/world_generators.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex::ros1 {
+
+NodeParams read_params(const ros::NodeHandle& nh) {
+    NodeParams p;
+    nh.param("env", p.env, p.env);
+    nh.param("seed", p.seed, p.seed);
+    nh.param("size_w", p.size_w_m, p.size_w_m);
+    nh.param("size_h", p.size_h_m, p.size_h_m);
+    nh.param("map", p.map, p.map);
+    nh.param("map_resolution", p.map_resolution_m, p.map_resolution_m);
+    nh.param("airspace_free", p.airspace_free, p.airspace_free);
+    nh.param("config", p.config, p.config);
+    nh.param("mode", p.mode, p.mode);
+    nh.param("ugvs", p.ugvs, p.ugvs);
+    nh.param("uavs", p.uavs, p.uavs);
+    nh.param("lockstep", p.lockstep, p.lockstep);
+    nh.param("time_limit", p.time_limit_s, p.time_limit_s);
+    nh.param("planner", p.planner, p.planner);
+    if (!p.env.empty() && !p.map.empty()) throw InputError("~env/~map", 0, "give at most one of ~env and ~map");
+    if (p.seed < 0) throw InputError("~seed", 0, "must not be negative");
+    if (p.ugvs < 0 || p.ugvs > 16 || p.uavs < 0 || p.uavs > 16) throw InputError("~ugvs/~uavs", 0, "expected 0 to 16 of each");
+    if (p.time_limit_s < 0) throw InputError("~time_limit", 0, "must not be negative");
+    parse_team_mode(p.mode);
+    parse_planner_kind(p.planner);
+    return p;
+}
+
+LoadedWorld load_world(const NodeParams& p) {
+    LoadedWorld w;
+    if (p.env.empty() && p.map.empty()) {
+        w.world = World(GridGeometry{1, 1, 0.1, 0, 0});  // a robot's: no ground truth, only a name for the configuration
+    } else if (!p.env.empty()) {
+        w.world = generate_world(p.env, static_cast<std::uint64_t>(p.seed), WorldSize{p.size_w_m, p.size_h_m});
+    } else {
+        MapOptions o;
+        o.map_resolution_m = p.map_resolution_m;
+        const SourceGrid source = load_source_grid(p.map, o);
+        w.start_from_file = source.start;
+        w.world = world_from_source(source, o);
+    }
+    if (p.airspace_free) w.world.set_airspace_free(true);
+    return w;
+}
+
+SimConfig load_config(const NodeParams& p, const World& world) {
+    SimConfig c = p.config.empty() ? SimConfig{} : load_sim_config(p.config);
+    if (p.time_limit_s > 0) c.sim.time_limit_s = p.time_limit_s;
+    c = c.for_world(world.name());
+    validate(c, p.config.empty() ? "default configuration" : p.config);
+    return c;
+}
+
+RunOptions run_options(const NodeParams& p, const LoadedWorld& w, const SimConfig& c) {
+    RunOptions o;
+    o.mode = parse_team_mode(p.mode);
+    o.planner = parse_planner_kind(p.planner);
+    o.config = c;
+    o.ugvs = p.ugvs;
+    o.uavs = p.uavs;
+    if (w.start_from_file) o.ugv_starts.push_back(*w.start_from_file);
+    if (o.ugv_starts.empty() && !p.map.empty()) {
+        const double clearance = o.mode == TeamMode::UavOnly ? 0.0 : c.ugv.planning_radius_m();
+        const std::optional<StartChoice> s = choose_start(w.world, clearance);
+        if (!s) throw InputError(p.map, 0, "no free cell with room for the UGV: nowhere to start");
+        o.ugv_starts.push_back(s->position);
+    }
+    return o;
+}
+
+std::vector<TeamMember> team_of(const NodeParams& p, const SimConfig& c) {
+    const TeamMode mode = parse_team_mode(p.mode);
+    return default_team(mode == TeamMode::UavOnly ? 0 : p.ugvs, mode == TeamMode::UgvOnly ? 0 : p.uavs, c);
+}
+
+}  // namespace coex::ros1
