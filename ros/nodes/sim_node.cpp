@@ -4,6 +4,7 @@
 // receives, sample by sample; publishes the progress and the collisions. In lockstep (the
 // default) it advances only when the explorer has answered a frame (/coexplore/frame_done), so
 // that a seed gives the run `coexplore run` gives. With ~out it writes `run`'s outputs there.
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -17,6 +18,7 @@
 
 #include "coexplore/report/run_report.hpp"
 #include "coexplore/sim/team_simulation.hpp"
+#include "coexplore/util/atomic_file.hpp"
 #include "coexplore/util/error.hpp"
 #include "coexplore_ros/conversions.hpp"
 #include "coexplore_ros/node_params.hpp"
@@ -101,8 +103,11 @@ public:
         result.final_progress = sim_.progress();
         result.final_belief = sim_.belief();
         ROS_INFO("coexplore_sim: %s at t = %.2f s, progress %.4f", to_string(result.end_reason), t, result.final_progress);
-        if (!out.empty())
+        if (!out.empty()) {
             write_run_outputs(out, world_, result, parse_team_mode(p_.mode), parse_planner_kind(p_.planner), p_.env.empty() ? 0 : p_.seed);
+            // Every command followed: its start step, the vehicle, follow or stop, and where it ends.
+            write_file_atomically(out + "/commands.csv", "step,vehicle,command,end_x,end_y\n" + commands_);
+        }
         return 0;
     }
 
@@ -180,6 +185,10 @@ private:
             auto& q = pending_[k];
             for (auto it = q.begin(); it != q.end() && it->first <= step;) {
                 TrajectoryCommand& c = it->second;
+                char line[160];
+                std::snprintf(line, sizeof line, "%d,%s,%s,%.17g,%.17g\n", it->first, team_[k].name.c_str(), c.stop ? "stop" : "follow", c.samples.end.x,
+                              c.samples.end.y);
+                commands_ += line;
                 if (c.stop) sim_.stop(static_cast<int>(k));
                 else sim_.follow(static_cast<int>(k), std::move(c.samples));
                 it = q.erase(it);
@@ -230,6 +239,7 @@ private:
     tf2_ros::TransformBroadcaster tf_;
     std::vector<std::map<int, TrajectoryCommand>> pending_;
     std::map<int, Ack> acks_;
+    std::string commands_;
 };
 
 }  // namespace

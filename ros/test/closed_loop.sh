@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# The closed loop over a real roscore on a free loopback port: coexplore_sim + coexplore_mapper +
+# coexplore_explorer in lockstep (roslaunch coexplore sim.launch) against `coexplore run` with the
+# same world, seed and configuration. Checks, for the maze at seed 1 with one UGV and one UAV
+# to 60 s of simulated time, and with 2 UGVs + 2 UAVs to 30 s:
+#   - progress.csv equal byte for byte (the progress at every frame, 60 s included);
+#   - summary.json equal in final_progress, t95_s, sim_time_s, collisions, end_reason and, per
+#     vehicle, its start, path length and emergency stops;
+#   - every trajectory the sim followed ends where the run's trajectory of the same vehicle and
+#     step ends (run's from its --bag, read with the rosbag API);
+#   - no collision.
+# Usage: closed_loop.sh --build DIR --out DIR [--config FILE]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/../.." && pwd)
+build="" out="" config="$repo/configs/paper.yaml"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --config) config=$2; shift 2 ;;
+    *) echo "closed_loop.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+[ -n "$build" ] && [ -n "$out" ] || { echo "usage: closed_loop.sh --build DIR --out DIR" >&2; exit 2; }
+build=$(cd "$build" && pwd)
+rm -rf "$out"; mkdir -p "$out"; out=$(cd "$out" && pwd)
+
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOSTNAME=127.0.0.1 ROS_HOME="$out/ros_home" ROS_LOG_DIR="$out/ros_log"
+export ROS_PACKAGE_PATH="$build/ros"
+roscore -p "$port" > "$out/roscore.log" 2>&1 &
+core=$!
+trap 'kill $core 2>/dev/null; wait $core 2>/dev/null || true' EXIT
+for _ in $(seq 1 100); do
+  rosparam get /rosdistro > /dev/null 2>&1 && break
+  sleep 0.3
+done
+rosparam get /rosdistro > /dev/null 2>&1 || { echo "closed_loop: roscore did not start on port $port" >&2; cat "$out/roscore.log" >&2; exit 1; }
+echo "closed_loop: roscore on 127.0.0.1:$port"
+
+fail=0
+check() {  # name ugvs uavs time_limit
+  local name=$1 ugvs=$2 uavs=$3 limit=$4
+  local loop="$out/$name/ros" direct="$out/$name/run"
+  mkdir -p "$direct"
+  local t0=$SECONDS
+  if ! timeout 600 roslaunch coexplore sim.launch env:=maze seed:=1 ugvs:="$ugvs" uavs:="$uavs" time_limit:="$limit" config:="$config" out:="$loop" \
+      > "$out/$name.launch.log" 2>&1; then
+    echo "closed_loop: $name: roslaunch failed (log: $out/$name.launch.log)" >&2; tail -20 "$out/$name.launch.log" >&2; fail=1; return
+  fi
+  local ros_s=$((SECONDS - t0)); t0=$SECONDS
+  "$build/coexplore" run --env maze --seed 1 --ugvs "$ugvs" --uavs "$uavs" --time-limit "$limit" --config "$config" --out "$direct" \
+      --bag "$direct/run.bag" > /dev/null 2>&1
+  local run_s=$((SECONDS - t0))
+  [ -f "$loop/summary.json" ] || { echo "closed_loop: $name: the sim wrote no summary" >&2; fail=1; return; }
+  if ! cmp -s "$loop/progress.csv" "$direct/progress.csv"; then
+    echo "closed_loop: $name: progress.csv differs from run's" >&2; { diff "$loop/progress.csv" "$direct/progress.csv" || true; } | head -5 >&2; fail=1
+  fi
+  local keys='{final_progress, t95_s, sim_time_s, collisions, end_reason, path_length_m, start, stops: (.planner_events | map_values(.emergency_stops))}'
+  jq -S "$keys" "$loop/summary.json" > "$out/$name.ros.json" && jq -S "$keys" "$direct/summary.json" > "$out/$name.run.json" || {
+    echo "closed_loop: $name: cannot read the summaries" >&2; fail=1; return; }
+  if ! diff "$out/$name.ros.json" "$out/$name.run.json" > "$out/$name.summary.diff"; then
+    echo "closed_loop: $name: summary differs from run's:" >&2; cat "$out/$name.summary.diff" >&2; fail=1
+  fi
+  [ "$(jq .collisions "$loop/summary.json")" = 0 ] || { echo "closed_loop: $name: collisions" >&2; fail=1; }
+  /usr/bin/python3 - "$direct/run.bag" "$loop/commands.csv" "$name" <<'PY' || fail=1
+import sys, rosbag
+bag, csv, name = sys.argv[1:4]
+dt = 0.05
+run = set()
+for topic, m, _ in rosbag.Bag(bag).read_messages():
+    if topic.endswith('/trajectory'):
+        e = m.points[-1].transforms[0].translation
+        run.add((round(m.header.stamp.to_sec() / dt), topic.split('/')[1], repr(e.x), repr(e.y)))
+ros = set()
+for line in open(csv).read().splitlines()[1:]:
+    step, vehicle, command, x, y = line.split(',')
+    if command == 'follow':
+        ros.add((int(step), vehicle, repr(float(x)), repr(float(y))))
+if run != ros:
+    print(f"closed_loop: {name}: trajectories differ: {len(run - ros)} only in run, {len(ros - run)} only over ROS", file=sys.stderr)
+    sys.exit(1)
+print(f"closed_loop: {name}: {len(ros)} trajectories end where run's end")
+PY
+  echo "closed_loop: $name: progress $(jq .final_progress "$loop/summary.json") at $(jq .sim_time_s "$loop/summary.json") s; wall ${ros_s} s over ROS, ${run_s} s run"
+}
+
+check team_1_1 1 1 60
+check team_2_2 2 2 30
+[ $fail = 0 ] && echo "closed_loop: passed"
+exit $fail
