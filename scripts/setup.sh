@@ -9,6 +9,11 @@ packages=(
   libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev libfuzzer-14-dev
   jq
+  # ROS 1 (Debian's): the nodes in ros/, run --bag, and the closed-loop test's roscore and roslaunch.
+  ros-core ros-core-dev python3-roslaunch python3-rosbag
+  libnav-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
+  libdiagnostic-msgs-dev libtf2-ros-dev libtf2-msgs-dev librosbag-dev librosbag-storage-dev
+  pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev libament-index-cpp-dev
 )
 missing=()
 for p in "${packages[@]}"; do

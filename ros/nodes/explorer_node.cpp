@@ -4,7 +4,8 @@
 // simulator's steps), a nav_msgs/Path of it (/NAME/path) and its goal (/NAME/goal); the
 // frontiers as markers (/coexplore/frontiers); and, after each frame, /coexplore/frame_done
 // (diagnostic_msgs/DiagnosticStatus: the step, the vehicles commanded, the status), which the
-// sim waits for in lockstep.
+// sim waits for in lockstep; it also carries the coordinator's decision_ms and handle_ms, the
+// explorer's whole latency from the map's arrival to the answer.
 #include <map>
 
 #include <diagnostic_msgs/DiagnosticStatus.h>
@@ -42,6 +43,7 @@ public:
 private:
     void on_map(const nav_msgs::OccupancyGrid::ConstPtr& m) {
         maps_[m->header.stamp] = m;
+        received_[m->header.stamp] = std::chrono::steady_clock::now();
         try_frames();
     }
     void on_heights(const sensor_msgs::Image::ConstPtr& m) {
@@ -100,21 +102,21 @@ private:
                 drop(stamp);
                 continue;
             }
-            decide(*belief, step, stamp, pos, vel);
+            decide(*belief, step, stamp, pos, vel, received_[stamp]);
             drop(stamp);
         }
     }
 
     void drop(const ros::Time& stamp) {
         maps_.erase(maps_.begin(), maps_.upper_bound(stamp));
+        received_.erase(received_.begin(), received_.upper_bound(stamp));
         heights_.erase(heights_.begin(), heights_.upper_bound(stamp));
     }
 
+    // received: when the frame's map arrived (for handle_ms: the explorer's whole latency).
     void decide(const BeliefMap& belief, int step, const ros::Time& stamp, const std::vector<std::optional<Vec2>>& pos,
-                const std::vector<std::optional<Vec2>>& vel) {
-        const auto t0 = std::chrono::steady_clock::now();
+                const std::vector<std::optional<Vec2>>& vel, std::chrono::steady_clock::time_point received) {
         const ExplorerCore::Result r = core_.frame(belief, step, pos, vel);
-        const double ms = ms_since(t0);
         const auto& team = core_.team();
         last_.clear();
         std::string commanded;
@@ -140,15 +142,19 @@ private:
         done.name = "coexplore_explorer";
         done.message = to_string(r.status);
         done.level = diagnostic_msgs::DiagnosticStatus::OK;
-        done.values.resize(3);
+        done.values.resize(5);
         done.values[0].key = "step";
         done.values[0].value = std::to_string(step);
         done.values[1].key = "commanded";
         done.values[1].value = commanded;
-        done.values[2].key = "decision_ms";
-        done.values[2].value = std::to_string(ms);
+        done.values[2].key = "decision_ms";  // Coordinator::decide, as run's decision_ms
+        done.values[2].value = std::to_string(r.decide_ms);
+        done.values[4].key = "observe_ms";
+        done.values[4].value = std::to_string(r.observe_ms);
         last_done_ = done;
         last_step_ = step;
+        last_done_.values[3].key = "handle_ms";  // from the map's arrival to the answer, conversions included
+        last_done_.values[3].value = std::to_string(ms_since(received));
         republish();
         if (core_.coordinator()) frontiers_.publish(frontier_markers(core_.coordinator()->frontiers(), belief.geometry(), stamp));
     }
@@ -169,6 +175,7 @@ private:
     std::vector<ros::Publisher> traj_, path_, goal_;
     std::map<ros::Time, nav_msgs::OccupancyGrid::ConstPtr> maps_;
     std::map<ros::Time, sensor_msgs::Image::ConstPtr> heights_;
+    std::map<ros::Time, std::chrono::steady_clock::time_point> received_;
     std::vector<std::map<ros::Time, nav_msgs::Odometry::ConstPtr>> odom_;
     std::vector<std::pair<std::size_t, trajectory_msgs::MultiDOFJointTrajectory>> last_;
     diagnostic_msgs::DiagnosticStatus last_done_;

@@ -31,6 +31,7 @@ namespace {
 struct Ack {
     FrameStatus status = FrameStatus::Decided;
     std::set<std::string> commanded;
+    std::string decision_ms, observe_ms, handle_ms;
 };
 
 class SimNode {
@@ -107,6 +108,9 @@ public:
             write_run_outputs(out, world_, result, parse_team_mode(p_.mode), parse_planner_kind(p_.planner), p_.env.empty() ? 0 : p_.seed);
             // Every command followed: its start step, the vehicle, follow or stop, and where it ends.
             write_file_atomically(out + "/commands.csv", "step,vehicle,command,end_x,end_y\n" + commands_);
+            // Wall-clock per frame [ms]: the round trip, the explorer's handling (from the map's
+            // arrival to its answer), the coordinator's observe and decide within it.
+            if (p_.lockstep) write_file_atomically(out + "/ros_timing.csv", "step,round_trip_ms,explorer_handle_ms,observe_ms,decision_ms\n" + timing_);
         }
         return 0;
     }
@@ -157,7 +161,8 @@ private:
     // The explorer's answer to frame `step`, with every trajectory it announced; the frame is
     // sent again every 2 s meanwhile (a message lost while a node connects).
     std::optional<Ack> wait_for_answer(int step) {
-        ros::WallTime sent = ros::WallTime::now();
+        const ros::WallTime first = ros::WallTime::now();
+        ros::WallTime sent = first;
         while (ros::ok()) {
             ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.002));
             const auto it = acks_.find(step);
@@ -167,6 +172,9 @@ private:
                     if (it->second.commanded.count(team_[k].name) && !pending_[k].count(step)) all = false;
                 if (all) {
                     Ack a = it->second;
+                    // The frame's round trip: sensors out, mapper, explorer, trajectories back.
+                    timing_ += std::to_string(step) + "," + std::to_string((ros::WallTime::now() - first).toSec() * 1e3) + "," + a.handle_ms + "," +
+                               a.observe_ms + "," + a.decision_ms + "\n";
                     acks_.erase(acks_.begin(), std::next(it));
                     return a;
                 }
@@ -211,6 +219,9 @@ private:
         int step = -1;
         for (const auto& kv : m.values) {
             if (kv.key == "step") step = std::atoi(kv.value.c_str());
+            if (kv.key == "decision_ms") a.decision_ms = kv.value;
+            if (kv.key == "handle_ms") a.handle_ms = kv.value;
+            if (kv.key == "observe_ms") a.observe_ms = kv.value;
             if (kv.key == "commanded") {
                 std::size_t s = 0;
                 while (s < kv.value.size()) {
@@ -239,7 +250,7 @@ private:
     tf2_ros::TransformBroadcaster tf_;
     std::vector<std::map<int, TrajectoryCommand>> pending_;
     std::map<int, Ack> acks_;
-    std::string commands_;
+    std::string commands_, timing_;
 };
 
 }  // namespace

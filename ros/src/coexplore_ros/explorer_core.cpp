@@ -2,6 +2,7 @@
 
 #include "coexplore/team/planner_params.hpp"
 #include "coexplore/util/error.hpp"
+#include "coexplore/util/stopwatch.hpp"
 
 namespace coex::ros1 {
 
@@ -63,11 +64,15 @@ ExplorerCore::Result ExplorerCore::frame(const BeliefMap& belief, int step, cons
         }
         states.push_back({team_[k].kind, m.p, m.v, m.a, m.moving ? &m.trajectory : nullptr, m.trajectory_start_s});
     }
+    auto t0 = std::chrono::steady_clock::now();
     coordinator_->observe(belief, changed, states, now);
+    out.observe_ms = ms_since(t0);
     if (coordinator_->frontiers().cells().empty()) out.status = FrameStatus::NoFrontierLeft;
     else if (coordinator_->exhausted(now)) out.status = FrameStatus::Exhausted;
     if (out.status != FrameStatus::Decided) return out;
+    t0 = std::chrono::steady_clock::now();
     std::vector<Decision> decisions = coordinator_->decide(belief, states, now);
+    out.decide_ms = ms_since(t0);
     for (std::size_t k = 0; k < team_.size(); ++k) {
         Command& c = out.commands[k];
         Decision& d = decisions[k];

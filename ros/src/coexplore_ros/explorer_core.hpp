@@ -47,6 +47,7 @@ public:
     struct Result {
         FrameStatus status = FrameStatus::Decided;
         std::vector<Command> commands;  ///< one per vehicle, in the team's order
+        double observe_ms = 0, decide_ms = 0;  ///< wall-clock of Coordinator::observe and ::decide (timing only)
     };
     Result frame(const BeliefMap& belief, int step, const std::vector<std::optional<Vec2>>& position, const std::vector<std::optional<Vec2>>& velocity);
 
