@@ -10,7 +10,7 @@ packages=(
   clang libclang-rt-14-dev libfuzzer-14-dev
   jq
   # ROS 1 (Debian's): the nodes in ros/, run --bag, and the closed-loop test's roscore and roslaunch.
-  ros-core ros-core-dev python3-roslaunch python3-rosbag
+  ros-core ros-core-dev python3-roslaunch python3-rosbag python3-nav-msgs python3-sensor-msgs python3-geometry-msgs
   libnav-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
   libdiagnostic-msgs-dev libtf2-ros-dev libtf2-msgs-dev librosbag-dev librosbag-storage-dev
   pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev libament-index-cpp-dev

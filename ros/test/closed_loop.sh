@@ -8,7 +8,8 @@
 #     vehicle, its start, path length and emergency stops;
 #   - every trajectory the sim followed ends where the run's trajectory of the same vehicle and
 #     step ends (run's from its --bag, read with the rosbag API);
-#   - no collision.
+#   - no collision;
+# then bad messages to a running mapper and explorer: rejected with warnings, no crash.
 # Usage: closed_loop.sh --build DIR --out DIR [--config FILE]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -86,7 +87,34 @@ PY
   echo "closed_loop: $name: progress $(jq .final_progress "$loop/summary.json") at $(jq .sim_time_s "$loop/summary.json") s; wall ${ros_s} s over ROS, ${run_s} s run"
 }
 
-check team_1_1 1 1 60
-check team_2_2 2 2 30
+# Bad messages reach a running mapper and explorer (no sim): each is rejected with a warning
+# naming its topic, and both nodes keep running.
+edges() {
+  local log="$out/edges.log" lib="$build/ros/coexplore/lib"
+  rosparam set /use_sim_time false  # sim.launch left it true, and no /clock runs now
+  "$lib/coexplore_mapper" __name:=edges_mapper _width:=20 _height:=20 _resolution:=0.1 _lockstep:=false > "$out/edges.mapper.log" 2>&1 &
+  local mapper=$!
+  "$lib/coexplore_explorer" __name:=edges_explorer _env:=maze _seed:=1 _lockstep:=false > "$log" 2>&1 &
+  local explorer=$!
+  sleep 2
+  rostopic pub -1 /ugv/odom nav_msgs/Odometry "{header: {stamp: {secs: 5}, frame_id: odom}, pose: {pose: {orientation: {w: 1}}}}" >> "$out/edges.pub.log" 2>&1 || true
+  rostopic pub -1 /ugv/scan sensor_msgs/LaserScan "{header: {frame_id: ugv/base_link}, ranges: [1.0, 2.0], intensities: [0, 0]}" >> "$out/edges.pub.log" 2>&1 || true
+  rostopic pub -1 /uav/camera/points sensor_msgs/PointCloud2 "{header: {frame_id: uav/base_link}}" >> "$out/edges.pub.log" 2>&1 || true
+  rostopic pub -1 /map_heights sensor_msgs/Image "{header: {stamp: {secs: 5}, frame_id: map}, width: 3, height: 3, encoding: 32FC1, step: 12, data: [0,0,0,0]}" >> "$out/edges.pub.log" 2>&1 || true
+  rostopic pub -1 /map nav_msgs/OccupancyGrid "{header: {stamp: {secs: 5}, frame_id: map}, info: {width: 3, height: 3, resolution: 0.1, origin: {orientation: {w: 1}}}, data: [0, 0, 0, 0, 0, 0, 0, 0, 0]}" >> "$out/edges.pub.log" 2>&1 || true
+  sleep 2
+  local ok=1
+  kill -0 $mapper 2>/dev/null || { echo "closed_loop: edges: the mapper died" >&2; ok=0; }
+  kill -0 $explorer 2>/dev/null || { echo "closed_loop: edges: the explorer died" >&2; ok=0; }
+  kill $mapper $explorer 2>/dev/null; wait $mapper $explorer 2>/dev/null || true
+  grep -q "/map rejected: the height image" "$log" || { echo "closed_loop: edges: no warning for the mismatched height image" >&2; ok=0; }
+  grep -q "/ugv/odom rejected: frame 'odom'" "$log" || { echo "closed_loop: edges: no warning for odometry in the wrong frame" >&2; ok=0; }
+  grep -q "/uav/camera/points rejected: frame" "$out/edges.mapper.log" || { echo "closed_loop: edges: no warning for the cloud in the wrong frame" >&2; ok=0; }
+  [ $ok = 1 ] && echo "closed_loop: edges: bad messages rejected with warnings, both nodes running" || fail=1
+}
+
+[ -n "${EDGES_ONLY:-}" ] || check team_1_1 1 1 60
+[ -n "${EDGES_ONLY:-}" ] || check team_2_2 2 2 30
+edges
 [ $fail = 0 ] && echo "closed_loop: passed"
 exit $fail
