@@ -2,7 +2,9 @@
 // the belief (/map + /map_heights) and each vehicle's /NAME/odom; publishes for each vehicle its
 // trajectory (/NAME/trajectory, trajectory_msgs/MultiDOFJointTrajectory sampled at the
 // simulator's steps), a nav_msgs/Path of it (/NAME/path) and its goal (/NAME/goal); the
-// frontiers as markers (/coexplore/frontiers); and, after each frame, /coexplore/frame_done
+// frontiers as markers (/coexplore/frontiers); what each plan looked at (/NAME/plan_markers: the
+// UGV's descent path and corridor boxes, the UAV's route and primitives, the target) and the
+// UGV's field (/NAME/field, an OccupancyGrid on a log scale); and, after each frame, /coexplore/frame_done
 // (diagnostic_msgs/DiagnosticStatus: the step, the vehicles commanded, the status), which the
 // sim waits for in lockstep; it also carries the coordinator's decision_ms and handle_ms, the
 // explorer's whole latency from the map's arrival to the answer.
@@ -37,6 +39,8 @@ public:
             traj_.push_back(nh.advertise<trajectory_msgs::MultiDOFJointTrajectory>("/" + n + "/trajectory", 10));
             path_.push_back(nh.advertise<nav_msgs::Path>("/" + n + "/path", 1, true));
             goal_.push_back(nh.advertise<geometry_msgs::PointStamped>("/" + n + "/goal", 1, true));
+            plan_markers_.push_back(nh.advertise<visualization_msgs::MarkerArray>("/" + n + "/plan_markers", 1, true));
+            field_.push_back(team[k].kind == VehicleKind::Ground ? nh.advertise<nav_msgs::OccupancyGrid>("/" + n + "/field", 1, true) : ros::Publisher());
         }
     }
 
@@ -120,8 +124,17 @@ private:
         const auto& team = core_.team();
         last_.clear();
         std::string commanded;
+        int ground = 0;
         for (std::size_t k = 0; k < team.size(); ++k) {
             const Command& c = r.commands[k];
+            const int ground_index = team[k].kind == VehicleKind::Ground ? ground++ : -1;
+            if (c.plan) {
+                // What the plan looked at, whatever became of it (only when someone looks: the
+                // field is a whole grid).
+                if (plan_markers_[k].getNumSubscribers() > 0) plan_markers_[k].publish(plan_markers(c.detail, c.plan->target, team[k].z_m, team[k].name, stamp));
+                if (ground_index >= 0 && field_[k].getNumSubscribers() > 0 && core_.coordinator())
+                    field_[k].publish(field_grid(core_.coordinator()->ugv_planner(ground_index), belief.geometry(), stamp));
+            }
             if (c.action == Action::Keep) continue;
             const MovingVehicle& m = core_.mirror(static_cast<int>(k));
             trajectory_msgs::MultiDOFJointTrajectory msg = c.action == Action::Follow ? to_trajectory_msg(c.samples, c.duration_s, team[k].z_m, team[k].name)
@@ -156,7 +169,7 @@ private:
         last_done_.values[3].key = "handle_ms";  // from the map's arrival to the answer, conversions included
         last_done_.values[3].value = std::to_string(ms_since(received));
         republish();
-        if (core_.coordinator()) frontiers_.publish(frontier_markers(core_.coordinator()->frontiers(), belief.geometry(), stamp));
+        if (core_.coordinator() && frontiers_.getNumSubscribers() > 0) frontiers_.publish(frontier_markers(core_.coordinator()->frontiers(), belief.geometry(), stamp));
     }
 
     void republish() {
@@ -172,7 +185,7 @@ private:
     ros::Subscriber map_sub_, heights_sub_;
     std::vector<ros::Subscriber> odom_subs_;
     ros::Publisher done_, frontiers_;
-    std::vector<ros::Publisher> traj_, path_, goal_;
+    std::vector<ros::Publisher> traj_, path_, goal_, plan_markers_, field_;
     std::map<ros::Time, nav_msgs::OccupancyGrid::ConstPtr> maps_;
     std::map<ros::Time, sensor_msgs::Image::ConstPtr> heights_;
     std::map<ros::Time, std::chrono::steady_clock::time_point> received_;

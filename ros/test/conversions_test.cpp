@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "coexplore/map/world_generators.hpp"
@@ -162,6 +164,42 @@ TEST(Conversions, OdometryInTheMapFrameGivesTheStateAndElseAReason) {
     bad.header.frame_id = "odom";
     EXPECT_FALSE(state_from_odometry(bad, why));
     EXPECT_NE(why.find("odom"), std::string::npos);
+}
+
+TEST(Conversions, PlanMarkersDrawThePathTheCorridorAndThePrimitives) {
+    PlanDetail d;
+    d.path = {{0, 0}, {1, 0}, {1, 1}};
+    d.corridor = {Box{0, 0, 1, 1}, Box{0.5, 0.5, 2, 2}};
+    d.primitives = {{{0, 0}, {0.5, 0.2}}};
+    const visualization_msgs::MarkerArray m = plan_markers(d, {1, 1}, 2.0, "uav", to_ros_time(1.0));
+    ASSERT_EQ(m.markers.size(), 4u);
+    EXPECT_EQ(m.markers[0].points.size(), 3u);   // the path
+    EXPECT_EQ(m.markers[1].points.size(), 16u);  // two boxes, four edges each
+    EXPECT_EQ(m.markers[2].points.size(), 2u);   // one primitive
+    EXPECT_EQ(m.markers[3].pose.position.z, 2.0);
+    for (const auto& k : m.markers) EXPECT_EQ(k.header.frame_id, "map");
+}
+
+TEST(Conversions, TheFieldGridRunsFromTheFrontierDownToZeroAtTheUgv) {
+    // A 3 m x 1 m strip, known free but for its last column: the field falls from the frontier
+    // (100) towards the UGV (-1, its boundary value is 0).
+    const GridGeometry g{30, 10, 0.1, 0, 0};
+    BeliefMap b(g);
+    for (int y = 0; y < 10; ++y)
+        for (int x = 0; x < 29; ++x) b.set(g.index(x, y), y == 0 || y == 9 ? CellState::Occupied : CellState::Free);
+    FrontierMap f;
+    f.recompute(b);
+    UgvPlanner planner(UgvPlannerParams{0.15, {}, UpdateOrder::Spreading, FieldSolver::Direct, {}});
+    const UgvPlan plan = planner.plan(b, f, {0.55, 0.55});
+    ASSERT_TRUE(plan.reached_frontier);
+    const nav_msgs::OccupancyGrid m = field_grid(planner, g, to_ros_time(0.0));
+    EXPECT_EQ(m.data[static_cast<std::size_t>(g.index(5, 5))], -1);     // the UGV
+    EXPECT_EQ(m.data[static_cast<std::size_t>(g.index(10, 0))], -1);    // a wall
+    EXPECT_EQ(*std::max_element(m.data.begin(), m.data.end()), 100);
+    const int middle = m.data[static_cast<std::size_t>(g.index(15, 5))];
+    EXPECT_GT(middle, 0);
+    EXPECT_LT(middle, 100);
+    EXPECT_LT(m.data[static_cast<std::size_t>(g.index(8, 5))], middle);  // smaller nearer the UGV
 }
 
 }  // namespace coex::ros1

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <limits>
 
 #include <sensor_msgs/point_cloud2_iterator.h>
@@ -339,6 +340,78 @@ nav_msgs::Path to_path(const trajectory_msgs::MultiDOFJointTrajectory& msg) {
 }
 
 // --- display -----------------------------------------------------------------------------------
+
+namespace {
+visualization_msgs::Marker marker(const std::string& ns, int id, int type, const ros::Time& stamp, float r, float g, float b) {
+    visualization_msgs::Marker m;
+    m.header.stamp = stamp;
+    m.header.frame_id = kMapFrame;
+    m.ns = ns;
+    m.id = id;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = 0.04;
+    m.color.a = 1.0f;
+    m.color.r = r;
+    m.color.g = g;
+    m.color.b = b;
+    return m;
+}
+geometry_msgs::Point point3(double x, double y, double z) {
+    geometry_msgs::Point p;
+    p.x = x;
+    p.y = y;
+    p.z = z;
+    return p;
+}
+}  // namespace
+
+visualization_msgs::MarkerArray plan_markers(const PlanDetail& d, Vec2 target, double z, const std::string& vehicle, const ros::Time& stamp) {
+    visualization_msgs::MarkerArray out;
+    visualization_msgs::Marker path = marker(vehicle + "/path", 0, visualization_msgs::Marker::LINE_STRIP, stamp, 0.2f, 0.4f, 1.0f);
+    for (const Vec2& p : d.path) path.points.push_back(point3(p.x, p.y, z));
+    out.markers.push_back(path);
+    visualization_msgs::Marker boxes = marker(vehicle + "/corridor", 1, visualization_msgs::Marker::LINE_LIST, stamp, 0.1f, 0.7f, 0.9f);
+    boxes.scale.x = 0.02;
+    for (const Box& b : d.corridor) {
+        const Vec2 c[4] = {{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}};
+        for (int k = 0; k < 4; ++k) {
+            boxes.points.push_back(point3(c[k].x, c[k].y, z));
+            boxes.points.push_back(point3(c[(k + 1) % 4].x, c[(k + 1) % 4].y, z));
+        }
+    }
+    out.markers.push_back(boxes);
+    visualization_msgs::Marker tree = marker(vehicle + "/primitives", 2, visualization_msgs::Marker::LINE_LIST, stamp, 0.9f, 0.5f, 0.2f);
+    tree.scale.x = 0.01;
+    for (const auto& [a, b] : d.primitives) {
+        tree.points.push_back(point3(a.x, a.y, z));
+        tree.points.push_back(point3(b.x, b.y, z));
+    }
+    out.markers.push_back(tree);
+    visualization_msgs::Marker goal = marker(vehicle + "/target", 3, visualization_msgs::Marker::SPHERE, stamp, 1.0f, 0.1f, 0.6f);
+    goal.pose.position = point3(target.x, target.y, z);
+    goal.scale.x = goal.scale.y = goal.scale.z = 0.3;
+    out.markers.push_back(goal);
+    return out;
+}
+
+nav_msgs::OccupancyGrid field_grid(const UgvPlanner& planner, const GridGeometry& g, const ros::Time& stamp) {
+    nav_msgs::OccupancyGrid m = to_occupancy_grid(BeliefMap(g), stamp);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < g.size(); ++i) {
+        const double v = planner.field_log_psi(i);
+        if (!std::isfinite(v)) continue;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    for (int i = 0; i < g.size(); ++i) {
+        const double v = planner.field_log_psi(i);
+        m.data[static_cast<std::size_t>(i)] =
+            std::isfinite(v) ? static_cast<std::int8_t>(std::lround(hi > lo ? 100.0 * (v - lo) / (hi - lo) : 100.0)) : static_cast<std::int8_t>(-1);
+    }
+    return m;
+}
 
 visualization_msgs::MarkerArray frontier_markers(const FrontierMap& f, const GridGeometry& g, const ros::Time& stamp) {
     visualization_msgs::MarkerArray out;

@@ -28,6 +28,7 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
 #include "coexplore/sim/moving_vehicle.hpp"
+#include "coexplore/team/coordinator.hpp"
 #include "coexplore/traj/piecewise_polynomial.hpp"
 
 namespace coex::ros1 {
@@ -88,6 +89,14 @@ std::optional<TrajectoryCommand> command_from_msg(const trajectory_msgs::MultiDO
 nav_msgs::Path to_path(const trajectory_msgs::MultiDOFJointTrajectory& msg);
 
 // --- display -----------------------------------------------------------------------------------
+/// What a plan looked at (PlanDetail) in the map frame at height z: "path" (a line strip: the
+/// UGV's descent path or the UAV's route), "corridor" (box outlines), "primitives" (the UAV's
+/// tree, one segment per primitive), "target" (a sphere at the plan's target).
+visualization_msgs::MarkerArray plan_markers(const PlanDetail& d, Vec2 target, double z, const std::string& vehicle, const ros::Time& stamp);
+/// The UGV's harmonic field of its last plan as an OccupancyGrid: 100 at the largest potential
+/// (next to the frontiers) down to 0 at the smallest positive one, on a log scale (the field
+/// spans many orders of magnitude); -1 where it is zero (obstacles, the UGV, unreachable).
+nav_msgs::OccupancyGrid field_grid(const UgvPlanner& planner, const GridGeometry& g, const ros::Time& stamp);
 /// Frontier A (green) and B (orange) cells as two cube lists.
 visualization_msgs::MarkerArray frontier_markers(const FrontierMap& f, const GridGeometry& g, const ros::Time& stamp);
 

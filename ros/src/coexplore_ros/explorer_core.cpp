@@ -77,6 +77,7 @@ ExplorerCore::Result ExplorerCore::frame(const BeliefMap& belief, int step, cons
         Command& c = out.commands[k];
         Decision& d = decisions[k];
         c.plan = d.plan;
+        c.detail = std::move(d.detail);
         if (c.no_odometry) {
             c.action = Action::Stop;
             continue;

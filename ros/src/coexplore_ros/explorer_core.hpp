@@ -26,6 +26,7 @@ struct Command {
     SampledTrajectory samples;  ///< for Follow
     double duration_s = 0;      ///< of the trajectory, for Follow
     std::optional<PlanEvent> plan;
+    PlanDetail detail;          ///< what the plan looked at, for display
     bool no_odometry = false;   ///< stopped because its odometry of this frame was missing or bad
 };
 

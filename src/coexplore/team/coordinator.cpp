@@ -229,6 +229,8 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
         if (ok) d.trajectory = std::move(r.trajectory);
         else failure = plan_failure(r.status, r.qp_status);
     }
+    d.detail.path = plan.descent_path.empty() ? plan.path : plan.descent_path;
+    d.detail.corridor = plan.corridor;
     d.plan = PlanEvent{now, VehicleKind::Ground, m.index, ugv.p, c_.planner == PlannerKind::Paper ? Selector::Field : Selector::Nearest,
                        Outcome::Failed, plan.target, ok ? d.trajectory.duration() : 0.0, ms_since(t0), ok ? PlanFailure::None : failure};
     if (!ok) {
@@ -351,6 +353,7 @@ Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aeri
     UavRoute route;
     for (const TimedWaypoint& w : plan.path) route.waypoints.push_back(w.p);
     route.global = plan.selector == UavSelector::Global;
+    for (const Primitive& q : plan.tree) route.primitives.emplace_back(q.start.p, q.end.p);
     if (route.global || plan.best < 0) return route;
     for (std::size_t k = 1; k < plan.path.size(); ++k) route.durations.push_back(plan.path[k].t - plan.path[k - 1].t);
     // The primitive ends moving; the trajectory must end at rest. A braking segment beyond its
@@ -456,6 +459,8 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     const PlanFailure failure = waypoints.size() < 2 ? PlanFailure::NoTarget : PlanFailure::NotFlyable;
     const Selector selector = c_.planner == PlannerKind::Paper ? (route.global ? Selector::Global : Selector::Primitive) : Selector::Nearest;
     Decision d;
+    d.detail.path = waypoints;
+    d.detail.primitives = std::move(route.primitives);
     d.plan = PlanEvent{now,          VehicleKind::Aerial, m.index, uav.p, selector, Outcome::Failed, waypoints.empty() ? uav.p : waypoints.back(),
                        trajectory ? trajectory->duration() : 0.0, ms_since(t0), trajectory ? PlanFailure::None : failure};
     if (!trajectory) {

@@ -55,10 +55,18 @@ enum class Action {
     Stop,    ///< emergency stop: its trajectory is unsafe and no new one came out
 };
 
+/// What a planning call looked at, for display (the ROS explorer's markers); empty without one.
+struct PlanDetail {
+    std::vector<Vec2> path;      ///< UGV: the field's descent path, UGV first; UAV: the route's waypoints
+    std::vector<Box> corridor;   ///< UGV: the corridor boxes
+    std::vector<std::pair<Vec2, Vec2>> primitives;  ///< UAV: each primitive of the tree, start to end
+};
+
 struct Decision {
     Action action = Action::Keep;
     PiecewisePolynomial trajectory;  ///< for Follow, starting now at the vehicle's state
     std::optional<PlanEvent> plan;   ///< the planning call, when one was made
+    PlanDetail detail;               ///< of that call
 };
 
 struct CoordinatorParams {
@@ -100,6 +108,8 @@ public:
     bool exhausted(double now) const;
 
     const FrontierMap& frontiers() const { return frontiers_; }
+    /// The planner of the k-th UGV of the team (its field of the last plan: field_log_psi).
+    const UgvPlanner& ugv_planner(int k) const { return ground_.at(static_cast<std::size_t>(k)).planner; }
     /// Frontier-A cells the UGV has given up on: it stood at them and they stayed frontiers.
     const std::vector<std::uint8_t>& ugv_ignored() const { return ugv_ignored_; }
     /// Mean SOR sweeps and multigrid CG iterations per UGV field solve (0 before any).
@@ -132,6 +142,7 @@ private:
         std::vector<Vec2> waypoints;
         std::vector<double> durations;  // the primitive path's own timing, when it has one
         bool global = false, has_braking = false;
+        std::vector<std::pair<Vec2, Vec2>> primitives;  // the tree, for PlanDetail
     };
 
     const BeliefMap& planning_view(Ground& m, const BeliefMap& belief, const std::vector<VehicleState>& vehicles) const;
