@@ -13,6 +13,8 @@
   <arg name="mode" default="collab"/>
   <arg name="ugvs" default="1"/>
   <arg name="uavs" default="1"/>
+  <arg name="ugv_names" default=""/>
+  <arg name="uav_names" default=""/>
   <arg name="rviz" default="false"/>
   <node pkg="coexplore" type="coexplore_mapper" name="coexplore_mapper" output="screen">
     <param name="width" value="$(arg width)"/>
@@ -24,6 +26,8 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="ugvs" value="$(arg ugvs)"/>
     <param name="uavs" value="$(arg uavs)"/>
+    <param name="ugv_names" value="$(arg ugv_names)"/>
+    <param name="uav_names" value="$(arg uav_names)"/>
     <param name="lockstep" value="false"/>
   </node>
   <node pkg="coexplore" type="coexplore_explorer" name="coexplore_explorer" output="screen">
@@ -31,6 +35,8 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="ugvs" value="$(arg ugvs)"/>
     <param name="uavs" value="$(arg uavs)"/>
+    <param name="ugv_names" value="$(arg ugv_names)"/>
+    <param name="uav_names" value="$(arg uav_names)"/>
     <param name="lockstep" value="false"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find coexplore)/rviz/coexplore.rviz"/>

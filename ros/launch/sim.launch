@@ -9,6 +9,8 @@
   <arg name="mode" default="collab"/>
   <arg name="ugvs" default="1"/>
   <arg name="uavs" default="1"/>
+  <arg name="ugv_names" default=""/>
+  <arg name="uav_names" default=""/>
   <arg name="time_limit" default="0"/>
   <arg name="lockstep" default="true"/>
   <arg name="out" default=""/>
@@ -24,6 +26,8 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="ugvs" value="$(arg ugvs)"/>
     <param name="uavs" value="$(arg uavs)"/>
+    <param name="ugv_names" value="$(arg ugv_names)"/>
+    <param name="uav_names" value="$(arg uav_names)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="out" value="$(arg out)"/>
@@ -37,6 +41,8 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="ugvs" value="$(arg ugvs)"/>
     <param name="uavs" value="$(arg uavs)"/>
+    <param name="ugv_names" value="$(arg ugv_names)"/>
+    <param name="uav_names" value="$(arg uav_names)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
   <node pkg="coexplore" type="coexplore_explorer" name="coexplore_explorer" output="screen">
@@ -48,6 +54,8 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="ugvs" value="$(arg ugvs)"/>
     <param name="uavs" value="$(arg uavs)"/>
+    <param name="ugv_names" value="$(arg ugv_names)"/>
+    <param name="uav_names" value="$(arg uav_names)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find coexplore)/rviz/coexplore.rviz"/>

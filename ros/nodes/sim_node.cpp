@@ -51,6 +51,7 @@ public:
                 "/" + n + "/trajectory", 100, [this, k](const trajectory_msgs::MultiDOFJointTrajectory::ConstPtr& m) { on_trajectory(k, *m); }));
         }
         pending_.resize(team_.size());
+        for (std::size_t k = 0; k < team_.size(); ++k) sim_.result().vehicles[k].name = team_[k].name;  // ~ugv_names, ~uav_names
     }
 
     int run(const std::string& out) {

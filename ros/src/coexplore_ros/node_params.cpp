@@ -1,5 +1,7 @@
 #include "coexplore_ros/node_params.hpp"
 
+#include <cctype>
+
 #include "coexplore/map/source_grid.hpp"
 #include "coexplore/map/start_pose.hpp"
 #include "coexplore/map/world_generators.hpp"
@@ -21,6 +23,8 @@ NodeParams read_params(const ros::NodeHandle& nh) {
     nh.param("ugvs", p.ugvs, p.ugvs);
     nh.param("uavs", p.uavs, p.uavs);
     nh.param("lockstep", p.lockstep, p.lockstep);
+    nh.param("ugv_names", p.ugv_names, p.ugv_names);
+    nh.param("uav_names", p.uav_names, p.uav_names);
     nh.param("time_limit", p.time_limit_s, p.time_limit_s);
     nh.param("planner", p.planner, p.planner);
     if (!p.env.empty() && !p.map.empty()) throw InputError("~env/~map", 0, "give at most one of ~env and ~map");
@@ -74,9 +78,49 @@ RunOptions run_options(const NodeParams& p, const LoadedWorld& w, const SimConfi
     return o;
 }
 
+namespace {
+std::vector<std::string> split_names(const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t s = 0;
+    while (s <= text.size()) {
+        const std::size_t e = text.find(',', s);
+        out.push_back(text.substr(s, e == std::string::npos ? std::string::npos : e - s));
+        if (e == std::string::npos) break;
+        s = e + 1;
+    }
+    return out;
+}
+
+// A name is a ROS graph name: letters, digits and underscores, beginning with a letter.
+bool graph_name(const std::string& n) {
+    if (n.empty() || !std::isalpha(static_cast<unsigned char>(n[0]))) return false;
+    for (char ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_') return false;
+    return true;
+}
+}  // namespace
+
 std::vector<TeamMember> team_of(const NodeParams& p, const SimConfig& c) {
     const TeamMode mode = parse_team_mode(p.mode);
-    return default_team(mode == TeamMode::UavOnly ? 0 : p.ugvs, mode == TeamMode::UgvOnly ? 0 : p.uavs, c);
+    const int ugvs = mode == TeamMode::UavOnly ? 0 : p.ugvs, uavs = mode == TeamMode::UgvOnly ? 0 : p.uavs;
+    std::vector<TeamMember> team = default_team(ugvs, uavs, c);
+    const std::string* given[2] = {&p.ugv_names, &p.uav_names};
+    const int counts[2] = {ugvs, uavs};
+    const char* param[2] = {"~ugv_names", "~uav_names"};
+    for (int kind = 0, offset = 0; kind < 2; offset += counts[kind], ++kind) {
+        if (given[kind]->empty()) continue;
+        const std::vector<std::string> names = split_names(*given[kind]);
+        if (static_cast<int>(names.size()) != counts[kind])
+            throw InputError(param[kind], 0, std::to_string(names.size()) + " names for " + std::to_string(counts[kind]) + " vehicles");
+        for (int k = 0; k < counts[kind]; ++k) {
+            if (!graph_name(names[k])) throw InputError(param[kind], 0, "'" + names[k] + "' is not a name of letters, digits and underscores");
+            team[offset + k].name = names[k];
+        }
+    }
+    for (std::size_t i = 0; i < team.size(); ++i)
+        for (std::size_t j = i + 1; j < team.size(); ++j)
+            if (team[i].name == team[j].name) throw InputError("~ugv_names/~uav_names", 0, "two vehicles are called '" + team[i].name + "'");
+    return team;
 }
 
 }  // namespace coex::ros1

@@ -25,6 +25,7 @@ struct NodeParams {
     std::string config;        ///< ~config: the YAML of `run --config` (empty: the defaults)
     std::string mode = "collab";  ///< ~mode: collab | ugv | uav
     int ugvs = 1, uavs = 1;    ///< ~ugvs, ~uavs
+    std::string ugv_names, uav_names;  ///< ~ugv_names, ~uav_names: comma-separated, one per vehicle (default: as run names them)
     bool lockstep = true;      ///< ~lockstep: the sim waits for the explorer at every frame
     double time_limit_s = 0;   ///< ~time_limit [s] (0: sim.time_limit_s of the config)
     std::string planner = "paper";  ///< ~planner: paper | nearest
