@@ -16,6 +16,7 @@
   <arg name="ugv_names" default=""/>
   <arg name="uav_names" default=""/>
   <arg name="rviz" default="false"/>
+  <arg name="slam_map" default=""/>  <!-- e.g. /slam/map: the UGVs' 2D map from gmapping or cartographer -->
   <node pkg="coexplore" type="coexplore_mapper" name="coexplore_mapper" output="screen">
     <param name="width" value="$(arg width)"/>
     <param name="height" value="$(arg height)"/>
@@ -29,6 +30,7 @@
     <param name="ugv_names" value="$(arg ugv_names)"/>
     <param name="uav_names" value="$(arg uav_names)"/>
     <param name="lockstep" value="false"/>
+    <param name="slam_map" value="$(arg slam_map)"/>
   </node>
   <node pkg="coexplore" type="coexplore_explorer" name="coexplore_explorer" output="screen">
     <param name="config" value="$(arg config)"/>

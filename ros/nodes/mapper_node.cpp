@@ -4,7 +4,8 @@
 // lockstep it integrates a frame once every vehicle's data of that stamp is there, UGVs first,
 // in the team's order, as `coexplore run` does; otherwise each message as it comes, publishing
 // at the sensor rate. The grid: the world of ~env / ~map (the simulation), or ~width, ~height,
-// ~resolution, ~origin_x, ~origin_y (a robot).
+// ~resolution, ~origin_x, ~origin_y (a robot). With ~slam_map TOPIC the UGVs' 2D map comes from an
+// external SLAM node (gmapping, cartographer) instead of their scans (merge_slam_map).
 #include <map>
 
 #include <ros/callback_queue.h>
@@ -22,12 +23,23 @@ namespace {
 
 class MapperNode {
 public:
-    MapperNode(ros::NodeHandle& nh, const NodeParams& p, BeliefMap initial, const SimConfig& c)
+    MapperNode(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const NodeParams& p, BeliefMap initial, const SimConfig& c)
         : p_(p), belief_(std::move(initial)), team_(team_of(p, c)), laser_(LaserParams{c.ugv.laser_range_m, c.ugv.laser_resolution_deg}), listener_(tf_) {
         map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
         heights_pub_ = nh.advertise<sensor_msgs::Image>("/map_heights", 1, true);
+        pnh.param("slam_map", slam_topic_, slam_topic_);
+        pnh.param("free_threshold", free_threshold_, free_threshold_);
+        pnh.param("occupied_threshold", occupied_threshold_, occupied_threshold_);
+        if (!slam_topic_.empty()) {
+            if (p_.lockstep) throw InputError("~slam_map", 0, "an external SLAM map cannot be used in lockstep");
+            slam_sub_ = nh.subscribe(slam_topic_, 2, &MapperNode::on_slam_map, this);
+        }
         for (std::size_t k = 0; k < team_.size(); ++k) {
             const std::string& n = team_[k].name;
+            if (team_[k].kind == VehicleKind::Ground && !slam_topic_.empty()) {
+                subs_.emplace_back();  // the SLAM node fuses the scans
+                continue;
+            }
             if (team_[k].kind == VehicleKind::Ground)
                 subs_.push_back(nh.subscribe<sensor_msgs::LaserScan>("/" + n + "/scan", 50, [this, k](const sensor_msgs::LaserScan::ConstPtr& m) { on_scan(k, m); }));
             else
@@ -74,6 +86,14 @@ private:
         }
         add(k, m->header.stamp, laser_.observe_ranges(belief_.geometry(), p, *r), Observer::Ugv);
         return true;
+    }
+
+    void on_slam_map(const nav_msgs::OccupancyGrid& m) {
+        std::string why;
+        if (!merge_slam_map(belief_, m, free_threshold_, occupied_threshold_, why))
+            ROS_WARN_THROTTLE(5, "coexplore_mapper: %s rejected: %s", slam_topic_.c_str(), why.c_str());
+        else if (m.header.stamp > last_stamp_)
+            last_stamp_ = m.header.stamp;
     }
 
     void on_cloud(std::size_t k, const sensor_msgs::PointCloud2& m) {
@@ -123,6 +143,9 @@ private:
     ros::Publisher map_pub_, heights_pub_;
     std::vector<ros::Subscriber> subs_;
     ros::WallTimer timer_;
+    ros::Subscriber slam_sub_;
+    std::string slam_topic_;                            // ~slam_map: an external SLAM node's map topic (empty: fuse the scans)
+    int free_threshold_ = 25, occupied_threshold_ = 65;  // ~free_threshold, ~occupied_threshold [%], as map_server's
     std::vector<std::pair<std::size_t, sensor_msgs::LaserScan::ConstPtr>> waiting_;
     std::map<int, std::vector<std::optional<Observation>>> frames_;
     int last_step_ = -1;
@@ -156,7 +179,7 @@ int main(int argc, char** argv) {
         const NodeParams p = read_params(pnh);
         SimConfig c;
         BeliefMap initial = initial_belief(pnh, p, c);
-        MapperNode node(nh, p, std::move(initial), c);
+        MapperNode node(nh, pnh, p, std::move(initial), c);
         while (ros::ok()) {
             ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
             node.retry_scans();

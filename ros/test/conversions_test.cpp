@@ -74,6 +74,31 @@ TEST(Conversions, BeliefMessagesThatDisagreeAreRejectedWithAReason) {
     EXPECT_FALSE(belief_from_messages(grid, heights, why));
 }
 
+TEST(Conversions, AnExternalSlamMapFillsTheGroundCellsButNotWhatTheUavSaw) {
+    // The belief at 0.1 m, a SLAM map at 0.05 m over the same area: free left half, a wall
+    // column, unknown right part. The UAV saw one cell of the left half as an obstacle top.
+    BeliefMap b(GridGeometry{10, 4, 0.1, 0, 0});
+    b.integrate({{b.geometry().index(1, 1), CellState::Occupied, 0.8f}}, Observer::Uav);
+    b.set(b.geometry().index(0, 3), CellState::Outside);
+    BeliefMap slam_belief(GridGeometry{20, 8, 0.05, 0, 0});
+    nav_msgs::OccupancyGrid slam = to_occupancy_grid(slam_belief, to_ros_time(1.0));
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 20; ++x) slam.data[static_cast<std::size_t>(y * 20 + x)] = x < 10 ? 0 : (x < 12 ? 100 : -1);
+    std::string why;
+    const std::optional<std::vector<int>> changed = merge_slam_map(b, slam, 25, 65, why);
+    ASSERT_TRUE(changed) << why;
+    const GridGeometry& g = b.geometry();
+    EXPECT_EQ(b.state(g.index(0, 0)), CellState::Free);
+    EXPECT_EQ(b.state(g.index(5, 2)), CellState::Occupied);  // the wall, x 0.5 to 0.6 m
+    EXPECT_EQ(b.state(g.index(7, 2)), CellState::Unknown);   // unknown in the SLAM map
+    EXPECT_EQ(b.state(g.index(1, 1)), CellState::Occupied);  // the UAV's obstacle top stays
+    EXPECT_EQ(b.height_m(g.index(1, 1)), 0.8f);
+    EXPECT_EQ(b.state(g.index(0, 3)), CellState::Outside);
+    EXPECT_EQ(changed->size(), static_cast<std::size_t>(4 * 6 - 2));  // 4 rows of x 0..5, minus the UAV's and the outside cell
+    slam.header.frame_id = "odom";
+    EXPECT_FALSE(merge_slam_map(b, slam, 25, 65, why));
+}
+
 TEST(Conversions, ALaserScanMessageCarriesTheScanCellForCell) {
     const World w = generate_world("maze", 3);
     LaserScanner sim, mapper;

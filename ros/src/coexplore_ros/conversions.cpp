@@ -114,6 +114,24 @@ std::optional<BeliefMap> belief_from_messages(const nav_msgs::OccupancyGrid& gri
     return b;
 }
 
+std::optional<std::vector<int>> merge_slam_map(BeliefMap& belief, const nav_msgs::OccupancyGrid& slam, int free_threshold, int occupied_threshold,
+                                               std::string& why) {
+    const std::optional<GridGeometry> sg = geometry_of(slam, why);
+    if (!sg) return std::nullopt;
+    const GridGeometry& g = belief.geometry();
+    std::vector<int> changed;
+    for (int i = 0; i < g.size(); ++i) {
+        const CellState s = belief.state(i);
+        if (s == CellState::Outside || belief.first_observer(i) == Observer::Uav) continue;
+        const Cell c = sg->cell_at(g.center(i));
+        if (!sg->contains(c)) continue;
+        const int v = slam.data[static_cast<std::size_t>(sg->index(c))];
+        const CellState want = v < 0 ? s : (v >= occupied_threshold ? CellState::Occupied : (v <= free_threshold ? CellState::Free : s));
+        if (want != s && belief.set(i, want, belief.height_m(i))) changed.push_back(i);
+    }
+    return changed;
+}
+
 // --- sensors ------------------------------------------------------------------------------
 
 sensor_msgs::LaserScan to_laser_scan(const LaserRanges& r, const LaserParams& p, const std::string& vehicle, const ros::Time& stamp) {

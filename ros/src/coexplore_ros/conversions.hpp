@@ -49,6 +49,15 @@ std::optional<BeliefMap> belief_from_messages(const nav_msgs::OccupancyGrid& gri
 /// The geometry an OccupancyGrid describes (its origin's orientation must be the identity).
 std::optional<GridGeometry> geometry_of(const nav_msgs::OccupancyGrid& grid, std::string& why);
 
+/// Takes the ground vehicles' 2D map from an external SLAM node (gmapping, cartographer: an
+/// OccupancyGrid of any resolution and origin, in the map frame) into the belief: each cell
+/// takes the SLAM cell under its centre when that one is known (>= occupied_threshold:
+/// occupied, <= free_threshold: free, as map_server's thresholds in percent), except cells the
+/// UAV observed first (it sees obstacle tops a 2D map cannot) and cells outside the explorable
+/// area. Returns the cells that changed; nullopt with `why` when the grid is unusable.
+std::optional<std::vector<int>> merge_slam_map(BeliefMap& belief, const nav_msgs::OccupancyGrid& slam, int free_threshold, int occupied_threshold,
+                                               std::string& why);
+
 // --- sensors ------------------------------------------------------------------------------
 /// The scan of a UGV: ray k at angle_min + k * angle_increment from +x of the map frame (the
 /// base frame is not rotated: the vehicles are points with no heading), ranges as LaserRanges
