@@ -17,21 +17,25 @@ struct GridDijkstra {
     int stopped_at = -1;                 ///< the cell at which settle() returned false, if any
 };
 
-/// Settles cells in order of distance from start; settle(i, d) may return false to stop there.
-/// The template, for callers on a hot path (no call through std::function per neighbour).
-template <typename Passable, typename Settle>
-GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& passable, Settle&& settle) {
+/// A* (Hart, Nilsson & Raphael 1968) over the same graph: settles cells in order of distance
+/// plus heuristic(i), an admissible and consistent estimate of the distance left [cells];
+/// settle(i, d) may return false to stop there (at the goal). An entry is stale when its key
+/// exceeds the cell's best distance plus heuristic by more than `tolerance`. With a zero
+/// heuristic and tolerance this is Dijkstra's algorithm (grid_dijkstra_inline).
+template <typename Passable, typename Settle, typename Heuristic>
+GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& passable, Settle&& settle, Heuristic&& heuristic, double tolerance) {
     GridDijkstra out;
     out.distance_cells.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<double>::infinity());
     out.parent.assign(static_cast<std::size_t>(g.size()), -1);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     out.distance_cells[start] = 0;
-    open.push({0.0, start});
+    open.push({heuristic(start), start});
     while (!open.empty()) {
-        const auto [d, i] = open.top();
+        const auto [f, i] = open.top();
         open.pop();
-        if (d > out.distance_cells[i]) continue;
+        const double d = out.distance_cells[i];
+        if (f > d + heuristic(i) + tolerance) continue;
         if (!settle(i, d)) {
             out.stopped_at = i;
             return out;
@@ -47,11 +51,18 @@ GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& p
             if (nd < out.distance_cells[j]) {
                 out.distance_cells[j] = nd;
                 out.parent[j] = i;
-                open.push({nd, j});
+                open.push({nd + heuristic(j), j});
             }
         }
     }
     return out;
+}
+
+/// Settles cells in order of distance from start; settle(i, d) may return false to stop there.
+/// The template, for callers on a hot path (no call through std::function per neighbour).
+template <typename Passable, typename Settle>
+GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& passable, Settle&& settle) {
+    return grid_astar_inline(g, start, passable, settle, [](int) { return 0.0; }, 0.0);
 }
 
 /// Settles cells in order of distance from start; settle(i, d) may return false to stop there.

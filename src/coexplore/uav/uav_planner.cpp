@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <queue>
 
+#include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
 #include "coexplore/util/error.hpp"
@@ -93,42 +93,20 @@ bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec
 }
 
 std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const {
-    // A* over flyable cells, 8-connected, Euclidean heuristic.
+    // A* over flyable cells, 8-connected without cutting corners, Euclidean heuristic.
     const GridGeometry& g = belief.geometry();
     const int s = g.index(g.cell_at(from)), t = g.index(g.cell_at(to));
-    std::vector<double> dist(g.size(), 1e300);
-    std::vector<int> parent(g.size(), -1);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    auto h = [&](int i) {
-        const Cell a = g.cell_of_index(i), b = g.cell_of_index(t);
-        return std::hypot(a.x - b.x, a.y - b.y);
-    };
-    dist[s] = 0;
-    open.push({h(s), s});
-    while (!open.empty()) {
-        const auto [f, i] = open.top();
-        open.pop();
-        if (i == t) break;
-        if (f > dist[i] + h(i) + 1e-9) continue;
-        const Cell c = g.cell_of_index(i);
-        for (int k = 0; k < 8; ++k) {
-            const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
-            if (!g.contains(nx, ny)) continue;
-            const int j = g.index(nx, ny);
-            if (!flyable(belief, j)) continue;
-            if (k >= 4 && !(flyable(belief, g.index(nx, c.y)) && flyable(belief, g.index(c.x, ny)))) continue;
-            const double nd = dist[i] + (k < 4 ? 1.0 : std::sqrt(2.0));
-            if (nd < dist[j]) {
-                dist[j] = nd;
-                parent[j] = i;
-                open.push({nd + h(j), j});
-            }
-        }
-    }
-    if (parent[t] < 0 && s != t) return {};
+    const Cell goal = g.cell_of_index(t);
+    const GridDijkstra r = grid_astar_inline(
+        g, s, [&](int j) { return flyable(belief, j); }, [&](int i, double) { return i != t; },
+        [&](int i) {
+            const Cell a = g.cell_of_index(i);
+            return std::hypot(a.x - goal.x, a.y - goal.y);
+        },
+        1e-9);
+    if (r.parent[t] < 0 && s != t) return {};
     std::vector<Vec2> route;
-    for (int i = t; i != -1; i = parent[i]) route.push_back(g.center(i));
+    for (int i = t; i != -1; i = r.parent[i]) route.push_back(g.center(i));
     std::reverse(route.begin(), route.end());
     route.front() = from;
     return route;
