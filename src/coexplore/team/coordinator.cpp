@@ -1,5 +1,7 @@
 #include "coexplore/team/coordinator.hpp"
 
+#include "coexplore/map/claim.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -171,8 +173,7 @@ UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const st
         if (radius_m <= 0) return;
         if (ignored != &ugv_claimed_) ugv_claimed_ = ugv_ignored_;
         ignored = &ugv_claimed_;
-        for (int i : frontiers_.cells())
-            if (distance(g.center(i), target) <= radius_m) ugv_claimed_[i] = 1;
+        mark_claim(g, target, radius_m, [&](int i) { return frontiers_.type(i) != FrontierType::None; }, ugv_claimed_);
     };
     for (const Aerial& a : aerial_)
         if (state[a.index].moving()) claim(intent_[a.index].target, c_.ugv.uav_claim_radius_m);
@@ -277,7 +278,8 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
     //   drive to are the UGVs'; the UAV takes obstacle tops, unknown space and the frontiers
     //   beyond their reach;
     // - the laser preview: what a UGV's laser will see soon;
-    // - the UGVs' claims around their targets (mark_ugv_claim), and the other UAVs' around theirs.
+    // - the UGVs' claims around their targets (frontier A and unknown cells), and the other UAVs'
+    //   around theirs (everything) (mark_claim).
     const GridGeometry& g = belief.geometry();
     const bool preview = c_.team.laser_preview_m > 0;
     bool any = false;
@@ -308,17 +310,15 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
     for (const Ground& u : ground_)
         if (state[u.index].moving()) {
             any = true;
-            mark_ugv_claim(belief, frontiers_, intent_[u.index].target, m.config.ugv_claim_radius_m, true, left_to_others_);
+            mark_claim(
+                g, intent_[u.index].target, m.config.ugv_claim_radius_m,
+                [&](int i) { return frontiers_.type(i) == FrontierType::A || belief.state(i) == CellState::Unknown; }, left_to_others_);
         }
     const double r = c_.team.same_kind_claim_radius_m;
     for (const Aerial& o : aerial_) {
         if (o.index == m.index || !state[o.index].moving() || r <= 0) continue;
         any = true;
-        const Vec2 t = intent_[o.index].target;
-        const Cell lo = g.cell_at({t.x - r, t.y - r}), hi = g.cell_at({t.x + r, t.y + r});
-        for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
-            for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x)
-                if (distance(g.center(Cell{x, y}), t) <= r) left_to_others_[g.index(x, y)] = 1;
+        mark_claim(g, intent_[o.index].target, r, [](int) { return true; }, left_to_others_);
     }
     return any ? &left_to_others_ : nullptr;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "coexplore/map/claim.hpp"
 #include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
@@ -28,26 +29,6 @@ const char* to_string(UavFailure f) {
         case UavFailure::NothingToExplore: return "no primitive scores above zero and no frontier is left";
     }
     return "unknown";
-}
-
-void mark_ugv_claim(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 target, double radius_m, bool claim_unknown,
-                    std::vector<std::uint8_t>& flags) {
-    const GridGeometry& g = belief.geometry();
-    require(flags.size() == static_cast<std::size_t>(g.size()), "mark_ugv_claim: one flag per cell expected");
-    const double r2 = radius_m * radius_m;
-    for (int i : frontiers.cells()) {
-        const Vec2 c = g.center(i);
-        const double dx = c.x - target.x, dy = c.y - target.y;
-        if (frontiers.type(i) == FrontierType::A && dx * dx + dy * dy <= r2) flags[i] = 1;
-    }
-    if (!claim_unknown) return;
-    const Cell lo = g.cell_at({target.x - radius_m, target.y - radius_m}), hi = g.cell_at({target.x + radius_m, target.y + radius_m});
-    for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)
-        for (int x = std::max(0, lo.x); x <= std::min(g.width - 1, hi.x); ++x) {
-            const Vec2 c = g.center(Cell{x, y});
-            const double dx = c.x - target.x, dy = c.y - target.y;
-            if (dx * dx + dy * dy <= r2 && belief.state(g.index(x, y)) == CellState::Unknown) flags[g.index(x, y)] = 1;
-        }
 }
 
 UavPlanner::UavPlanner(UavPlannerParams params) : params_(params), camera_(params.camera) {
@@ -177,7 +158,11 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     }
     if (ugv_target) {
         claim_.assign(static_cast<std::size_t>(g.size()), 0);
-        mark_ugv_claim(belief, frontiers, *ugv_target, params_.ugv_claim_radius_m, params_.claim_unknown, claim_);
+        // The UGV's claim (Sec. 3.2, "left to the UGV"): frontier A, and with claim_unknown the
+        // unknown cells, around its target.
+        mark_claim(
+            g, *ugv_target, params_.ugv_claim_radius_m,
+            [&](int i) { return frontiers.type(i) == FrontierType::A || (params_.claim_unknown && belief.state(i) == CellState::Unknown); }, claim_);
         for (int i = 0; i < g.size(); ++i)
             if (claim_[i]) gain_[i] = 0.0;
     }

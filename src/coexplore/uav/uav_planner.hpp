@@ -89,12 +89,6 @@ struct UavPlan {
     double ms = 0;
 };
 
-/// The UGV's claim (Sec. 3.2, "left to the UGV"): flags[i] = 1 for the frontier-A cells, and
-/// with claim_unknown the unknown cells, whose centres lie within radius_m of the UGV's target.
-/// flags must hold one entry per cell; other entries are left as they are.
-void mark_ugv_claim(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 target, double radius_m, bool claim_unknown,
-                    std::vector<std::uint8_t>& flags);
-
 class UavPlanner {
 public:
     explicit UavPlanner(UavPlannerParams params = {});
