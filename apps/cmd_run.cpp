@@ -135,6 +135,14 @@ void register_run(CLI::App& app) {
         if (recorder) recorder->save(o->record_ugv_calls);
         if (options.on_progress) std::fprintf(stderr, "\n");
         write_run_outputs(o->out, world, r, mode, planner, o->scene.env.empty() ? 0 : o->scene.seed);
+        if (r.end_reason == EndReason::Exhausted) {
+            // Which vehicle was blocked by what, in one line.
+            std::string why;
+            const nlohmann::json blocked = blocked_json(r);
+            for (const auto& [name, v] : blocked.items())
+                why += (why.empty() ? "" : "; ") + name + ": " + (v["failure"].get<std::string>().empty() ? "at rest" : v["failure"].get<std::string>());
+            std::cerr << "coexplore: " << to_string(r.end_reason) << " at t = " << fixed2(r.sim_time_s) << " s (" << why << ")\n";
+        }
         std::cout << run_summary_json(r, mode, planner, o->scene.seed).dump() << "\n";
     });
 }

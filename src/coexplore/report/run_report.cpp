@@ -41,7 +41,7 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
                           {"emergency_stops", v.emergency_stops},
                           {"failure_reasons", reasons}};
     }
-    return {{"mode", to_string(mode)},
+    nlohmann::json out = {{"mode", to_string(mode)},
             {"planner", to_string(planner)},
             {"world", r.world},
             {"seed", seed},
@@ -59,6 +59,24 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"planner_events", events},
             {"field_iterations_mean", r.field_iterations_mean},
             {"field_cg_iterations_mean", r.field_cg_iterations_mean}};
+    if (r.end_reason == EndReason::Exhausted) out["blocked"] = blocked_json(r);
+    return out;
+}
+
+nlohmann::json blocked_json(const RunResult& r) {
+    nlohmann::json out = nlohmann::json::object();
+    for (std::size_t k = 0; k < r.vehicles.size(); ++k) {
+        const PlanEvent* last = nullptr;
+        for (const PlanEvent& e : r.plans)
+            if (e.vehicle_index == static_cast<int>(k)) last = &e;
+        nlohmann::json v = {{"failure", last ? to_string(last->failure) : "never planned"}};
+        if (last) {
+            v["t_s"] = last->t_s;
+            v["position"] = {last->position.x, last->position.y};
+        }
+        out[r.vehicles[k].name] = v;
+    }
+    return out;
 }
 
 void draw_trajectories(const World& world, const RunResult& r, const std::string& png, const std::string& title) {

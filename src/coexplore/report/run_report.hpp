@@ -13,6 +13,9 @@ namespace coex {
 nlohmann::json timing_stats(const std::vector<double>& ms);
 
 nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind planner, std::uint64_t seed);
+/// For a run that ended with EndReason::Exhausted (summary.json `blocked`): per vehicle what its
+/// last planning call failed on ("" when it succeeded), when and where.
+nlohmann::json blocked_json(const RunResult& r);
 
 /// Writes the four files into dir (created if missing); files are written atomically.
 void write_run_outputs(const std::string& dir, const World& world, const RunResult& r, TeamMode mode, PlannerKind planner,
