@@ -9,7 +9,8 @@
 #   - every trajectory the sim followed ends where the run's trajectory of the same vehicle and
 #     step ends (run's from its --bag, read with the rosbag API);
 #   - no collision;
-# then bad messages to a running mapper and explorer: rejected with warnings, no crash.
+# then bad messages to a running mapper and explorer: rejected with warnings, no crash; then an
+# explorer killed and restarted in the middle of a lockstep run: the run goes on.
 # Usage: closed_loop.sh --build DIR --out DIR [--config FILE]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -113,8 +114,45 @@ edges() {
   [ $ok = 1 ] && echo "closed_loop: edges: bad messages rejected with warnings, both nodes running" || fail=1
 }
 
+# An explorer restarted in the middle of a lockstep run picks up from the mapper's latched map:
+# the sim sends its frame again, the new explorer answers, the run ends at its time limit with
+# no collision (its decisions differ from run's from there: the new coordinator remembers
+# nothing of the old one's).
+restart() {
+  local lib="$build/ros/coexplore/lib" dir="$out/restart"
+  rosparam set /use_sim_time false
+  local common=(_env:=maze _seed:=2 _config:="$config")
+  "$lib/coexplore_sim" __name:=restart_sim "${common[@]}" _time_limit:=40 _out:="$dir" > "$out/restart.sim.log" 2>&1 &
+  local sim=$!
+  "$lib/coexplore_mapper" __name:=restart_mapper "${common[@]}" > "$out/restart.mapper.log" 2>&1 &
+  local mapper=$!
+  "$lib/coexplore_explorer" __name:=restart_explorer "${common[@]}" > "$out/restart.explorer1.log" 2>&1 &
+  local explorer=$!
+  timeout 60 rostopic echo -n 1 /coexplore/progress > /dev/null 2>&1 || true  # the run has begun
+  sleep 1
+  kill $explorer 2>/dev/null; wait $explorer 2>/dev/null || true
+  "$lib/coexplore_explorer" __name:=restart_explorer "${common[@]}" > "$out/restart.explorer2.log" 2>&1 &
+  explorer=$!
+  local ok=1
+  if ! timeout 300 tail --pid=$sim -f /dev/null; then echo "closed_loop: restart: the sim did not finish" >&2; ok=0; fi
+  kill $mapper $explorer 2>/dev/null; wait $mapper $explorer 2>/dev/null || true
+  [ -f "$dir/summary.json" ] || { echo "closed_loop: restart: no summary" >&2; ok=0; }
+  if [ $ok = 1 ]; then
+    [ "$(jq .collisions "$dir/summary.json")" = 0 ] || { echo "closed_loop: restart: collisions" >&2; ok=0; }
+    case "$(jq -r .end_reason "$dir/summary.json")" in
+      "time limit"|"stop_progress reached") ;;
+      *) echo "closed_loop: restart: ended with $(jq -r .end_reason "$dir/summary.json")" >&2; ok=0 ;;
+    esac
+    [ "$(jq '.path_length_m.ugv > 1 and .path_length_m.uav > 1' "$dir/summary.json")" = true ] ||
+      { echo "closed_loop: restart: the vehicles did not move on" >&2; ok=0; }
+    grep -q "sending it again" "$out/restart.sim.log" || { echo "closed_loop: restart: the sim never waited for the new explorer" >&2; ok=0; }
+  fi
+  [ $ok = 1 ] && echo "closed_loop: restart: the run went on after the explorer was restarted ($(jq .final_progress "$dir/summary.json") at 40 s, no collision)" || fail=1
+}
+
 [ -n "${EDGES_ONLY:-}" ] || check team_1_1 1 1 60
 [ -n "${EDGES_ONLY:-}" ] || check team_2_2 2 2 30
 edges
+restart
 [ $fail = 0 ] && echo "closed_loop: passed"
 exit $fail
