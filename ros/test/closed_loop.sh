@@ -10,7 +10,8 @@
 #     step ends (run's from its --bag, read with the rosbag API);
 #   - no collision;
 # then bad messages to a running mapper and explorer: rejected with warnings, no crash; then an
-# explorer killed and restarted in the middle of a lockstep run: the run goes on.
+# explorer killed and restarted in the middle of a lockstep run: the run goes on; and run's bag
+# replays with rosbag play.
 # Usage: closed_loop.sh --build DIR --out DIR [--config FILE]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -150,8 +151,24 @@ restart() {
   [ $ok = 1 ] && echo "closed_loop: restart: the run went on after the explorer was restarted ($(jq .final_progress "$dir/summary.json") at 40 s, no collision)" || fail=1
 }
 
+# The bag of `run --bag` replays: rosbag play publishes its belief, odometry and trajectories.
+replay() {
+  local bag="$out/team_1_1/run/run.bag"
+  [ -f "$bag" ] || return 0
+  rosparam set /use_sim_time false
+  rosbag play -q -r 10 "$bag" > "$out/replay.log" 2>&1 &
+  local player=$!
+  local ok=1
+  for topic in /map /ugv/odom /uav/path; do
+    timeout 60 rostopic echo -n 1 --noarr "$topic" > /dev/null 2>&1 || { echo "closed_loop: replay: nothing on $topic" >&2; ok=0; }
+  done
+  kill $player 2>/dev/null; wait $player 2>/dev/null || true
+  [ $ok = 1 ] && echo "closed_loop: replay: rosbag play of run's bag publishes /map, /ugv/odom and /uav/path" || fail=1
+}
+
 [ -n "${EDGES_ONLY:-}" ] || check team_1_1 1 1 60
 [ -n "${EDGES_ONLY:-}" ] || check team_2_2 2 2 30
+[ -n "${EDGES_ONLY:-}" ] || replay
 edges
 restart
 [ $fail = 0 ] && echo "closed_loop: passed"
