@@ -130,8 +130,7 @@ private:
         for (std::size_t k = 0; k < team_.size(); ++k) {
             const MovingVehicle& v = sim_.vehicle(static_cast<int>(k));
             if (team_[k].kind == VehicleKind::Ground) {
-                const LaserParams lp{sim_.config().ugv.laser_range_m, sim_.config().ugv.laser_resolution_deg};
-                sensor_[k].publish(to_laser_scan(laser_.ranges(world_, v.p), lp, team_[k].name, stamp));
+                sensor_[k].publish(to_laser_scan(laser_.ranges(world_, v.p), laser_.params(), team_[k].name, stamp));
             } else {
                 sensor_[k].publish(to_point_cloud(sim_.observation(static_cast<int>(k)), world_.geometry(), stamp));
             }
