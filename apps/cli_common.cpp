@@ -24,6 +24,10 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool allow_belief) {
         ->capture_default_str();
     cmd->add_option("--resolution", o.map_options.planning_resolution_m, "planning grid resolution [m/cell]")
         ->capture_default_str();
+    cmd->add_option("--unknown", o.unknown,
+                    "what the unknown cells of a map file are in the ground truth: auto (speckle and thin streaks take "
+                    "their surroundings' state, the rest is outside behind a wall the sensors see), free, occupied or outside "
+                    "(default: the map YAML's `unknown:`, else auto)");
     cmd->add_flag("--airspace-free", o.airspace_free,
                   "declare the airspace above a map file free (no obstacle reaches the UAV's altitude), so that the UAV "
                   "may fly over unknown cells; generated worlds always are");
@@ -55,12 +59,14 @@ void add_config_option(CLI::App* cmd, std::string& path) {
 Scene load_scene(const SceneOptions& o) {
     if (!(o.map_options.planning_resolution_m > 0.0)) throw InputError("--resolution", 0, "must be positive");
     Scene scene;
+    MapOptions map_options = o.map_options;
+    if (!o.unknown.empty()) map_options.unknown = parse_unknown_cells(o.unknown, "--unknown");
     if (!o.env.empty()) {
         scene.world = generate_world(o.env, o.seed, parse_world_size(o.size));
     } else if (!o.map.empty()) {
-        const SourceGrid source = load_source_grid(o.map, o.map_options);
+        const SourceGrid source = load_source_grid(o.map, map_options);
         scene.start_from_file = source.start;
-        scene.world = world_from_source(source, o.map_options);
+        scene.world = world_from_source(source, map_options);
     } else if (!o.belief.empty()) {
         scene.belief = belief_from_source(load_source_grid(o.belief, o.map_options), o.map_options);
         scene.airspace_free = o.airspace_free;

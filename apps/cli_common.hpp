@@ -23,6 +23,7 @@ struct SceneOptions {
     std::string map;
     std::string belief;
     MapOptions map_options;
+    std::string unknown;         ///< --unknown auto|free|occupied|outside (empty: the map's, else auto)
     bool airspace_free = false;  ///< --airspace-free: the UAV may fly over unknown cells of a map file
 };
 

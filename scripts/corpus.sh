@@ -57,9 +57,9 @@ one() {
   limit=$("$bin" info $map | jq '['"$max_time"', 120 + (.width * .height * .resolution * .resolution / 5 | floor)] | min' 2>/dev/null || echo 300)
   # shellcheck disable=SC2086
   if "$bin" run $map --mode "$mode" $air --config configs/paper.yaml --time-limit "$limit" --out "$dir" > "$dir.json" 2> "$dir.stderr"; then
-    row=$(jq -r '[.final_progress, (.t95_s // "-"), .end_reason, .collisions, (.planning_ms.ugv.mean // "-"), (.planning_ms.uav.mean // "-")] | @tsv' "$dir.json")
+    row=$(jq -r '[.final_progress, .coverage.team, (.t95_s // "-"), .end_reason, .collisions, (.planning_ms.ugv.mean // "-"), (.planning_ms.uav.mean // "-")] | @tsv' "$dir.json")
   else
-    row=$(printf 'error\t-\t%s\t-\t-\t-' "$(tail -1 "$dir.stderr" | sed 's/^coexplore: error: //' | cut -c1-90)")
+    row=$(printf 'error\t-\t-\t%s\t-\t-\t-' "$(tail -1 "$dir.stderr" | sed 's/^coexplore: error: //' | cut -c1-90)")
   fi
   printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$mode" "${air:-}" "$row" "$((SECONDS - t0))" "$limit" > "$dir.row"
 }
@@ -71,15 +71,15 @@ while IFS=$'\t' read -r name map mode air; do
 done < <(cases)
 wait
 {
-  printf 'map\tmode\tairspace\tfinal_progress\tt95_s\tend_reason\tcollisions\tugv_plan_ms\tuav_plan_ms\twall_s\ttime_limit_s\n'
+  printf 'map\tmode\tairspace\tfinal_progress\tcoverage\tt95_s\tend_reason\tcollisions\tugv_plan_ms\tuav_plan_ms\twall_s\ttime_limit_s\n'
   cat "$out"/runs/*.row | sort
 } > "$out/corpus.tsv"
-awk -F'\t' 'NR == 1 { print "| " $1 " | " $2 " | " $3 " | progress | T95 (s) | end | coll. | UGV ms | wall (s) |"; print "|---|---|---|---|---|---|---|---|---|"; next }
-            { p = $4; if (p != "error") p = sprintf("%.3f", p); t = $5; if (t != "-") t = sprintf("%.1f", t);
-              u = $8; if (u != "-") u = sprintf("%.1f", u);
-              print "| " $1 " | " $2 " | " ($3 == "" ? "-" : "yes") " | " p " | " t " | " $6 " | " $7 " | " u " | " $10 " |" }' "$out/corpus.tsv"
-echo "corpus: $(($(wc -l < "$out/corpus.tsv") - 1)) runs, $(awk -F'\t' 'NR > 1 && $7 != "-" && $7 > 0' "$out/corpus.tsv" | wc -l) with a collision, $((SECONDS - start)) s wall" >&2
+awk -F'\t' 'NR == 1 { print "| " $1 " | " $2 " | " $3 " | progress | coverage | T95 (s) | end | coll. | UGV ms | wall (s) |"; print "|---|---|---|---|---|---|---|---|---|---|"; next }
+            { p = $4; if (p != "error") p = sprintf("%.3f", p); c = $5; if (c != "-") c = sprintf("%.3f", c); t = $6; if (t != "-") t = sprintf("%.1f", t);
+              u = $9; if (u != "-") u = sprintf("%.1f", u);
+              print "| " $1 " | " $2 " | " ($3 == "" ? "-" : "yes") " | " p " | " c " | " t " | " $7 " | " $8 " | " u " | " $11 " |" }' "$out/corpus.tsv"
+echo "corpus: $(($(wc -l < "$out/corpus.tsv") - 1)) runs, $(awk -F'\t' 'NR > 1 && $8 != "-" && $8 > 0' "$out/corpus.tsv" | wc -l) with a collision, $((SECONDS - start)) s wall" >&2
 if [ "$check" = 1 ]; then
-  bad=$(awk -F'\t' 'NR > 1 && ($4 == "error" || $7 > 0)' "$out/corpus.tsv")
+  bad=$(awk -F'\t' 'NR > 1 && ($4 == "error" || $8 > 0)' "$out/corpus.tsv")
   [ -z "$bad" ] || { echo "corpus: runs with an error or a collision:"; echo "$bad"; exit 1; } >&2
 fi

@@ -5,7 +5,7 @@
 # the first 6 runs already cover every world, mode and planner.
 # Checks: the tool exits 0 (no crash, no error), 0 collisions, the run ends with one of the named
 # reasons; every (RUNS / DETERMINISM)-th run is repeated and must give the same summary apart
-# from its timing fields (planning_ms, decision_ms). Prints one line per run and a total; exits 1 on any
+# from its timing fields (planning_ms, decision_ms, observable_ms). Prints one line per run and a total; exits 1 on any
 # failed check.
 #
 #   scripts/soak.sh [--runs 200] [--determinism 20] [--seed 1000] [--time-limit S] [--jobs N]
@@ -53,7 +53,7 @@ one() {
     esac
     if [ "$status" = ok ] && [ $((k % every)) -eq 0 ]; then
       if "$bin" "${args[@]}" --out "$dir.again" > /dev/null 2>&1 &&
-         cmp -s <(jq -S 'del(.planning_ms, .decision_ms)' "$dir/summary.json") <(jq -S 'del(.planning_ms, .decision_ms)' "$dir.again/summary.json"); then
+         cmp -s <(jq -S 'del(.planning_ms, .decision_ms, .observable_ms)' "$dir/summary.json") <(jq -S 'del(.planning_ms, .decision_ms, .observable_ms)' "$dir.again/summary.json"); then
         status="ok, same summary twice"
       else
         status="FAIL not deterministic"

@@ -25,6 +25,7 @@ RunResult run(const std::string& env, TeamMode mode, double limit, PlannerKind p
 nlohmann::json untimed(nlohmann::json j) {
     j.erase("planning_ms");
     j.erase("decision_ms");
+    j.erase("observable_ms");
     return j;
 }
 }  // namespace

@@ -18,6 +18,7 @@ NodeParams read_params(const ros::NodeHandle& nh) {
     nh.param("map", p.map, p.map);
     nh.param("map_resolution", p.map_resolution_m, p.map_resolution_m);
     nh.param("airspace_free", p.airspace_free, p.airspace_free);
+    nh.param("unknown", p.unknown, p.unknown);
     nh.param("config", p.config, p.config);
     nh.param("mode", p.mode, p.mode);
     nh.param("ugvs", p.ugvs, p.ugvs);
@@ -45,6 +46,7 @@ LoadedWorld load_world(const NodeParams& p) {
     } else {
         MapOptions o;
         o.map_resolution_m = p.map_resolution_m;
+        if (!p.unknown.empty()) o.unknown = parse_unknown_cells(p.unknown, "~unknown");
         const SourceGrid source = load_source_grid(p.map, o);
         w.start_from_file = source.start;
         w.world = world_from_source(source, o);

@@ -22,6 +22,7 @@ struct NodeParams {
     std::string map;           ///< ~map: a ROS map YAML or a MovingAI .map file
     double map_resolution_m = 0;  ///< ~map_resolution [m] per character of a MovingAI map
     bool airspace_free = false;   ///< ~airspace_free
+    std::string unknown;          ///< ~unknown: auto, free, occupied or outside (empty: the map YAML's, else auto)
     std::string config;        ///< ~config: the YAML of `run --config` (empty: the defaults)
     std::string mode = "collab";  ///< ~mode: collab | ugv | uav
     int ugvs = 1, uavs = 1;    ///< ~ugvs, ~uavs

@@ -138,6 +138,12 @@ SourceGrid load_ros_map(const std::string& yaml_path) {
     }
     if (root["airspace_free"].IsDefined())
         grid.airspace_free = scalar<bool>(root["airspace_free"], "airspace_free", yaml_path, "true or false");
+    if (root["unknown"].IsDefined()) {
+        // Our extension: what the map's unknown pixels are in the ground truth (--unknown overrides it).
+        const YAML::Node u = root["unknown"];
+        grid.unknown = parse_unknown_cells(scalar<std::string>(u, "unknown", yaml_path, "auto, free, occupied or outside"), yaml_path,
+                                           u.Mark().line + 1);
+    }
     return grid;
 }
 

@@ -90,10 +90,17 @@ SourceGrid resample(const SourceGrid& source, double resolution_m) {
     return out;
 }
 
+UnknownCells unknown_rule(const SourceGrid& source, const MapOptions& options) {
+    if (options.unknown) return *options.unknown;
+    return source.unknown ? *source.unknown : UnknownCells::Auto;
+}
+
 World world_from_source(const SourceGrid& source, const MapOptions& options) {
     if (!(options.obstacle_height_m >= 0.0) || !std::isfinite(options.obstacle_height_m))
         throw InputError("--obstacle-height", 0, "must be a non-negative number");
-    const SourceGrid grid = resample(source, options.planning_resolution_m);
+    SourceGrid settled = source;
+    settle_unknown_cells(settled, unknown_rule(source, options), options.obstacle_height_m);
+    const SourceGrid grid = resample(settled, options.planning_resolution_m);
     World world(grid.geometry);
     world.set_name(grid.name);
     world.set_airspace_free(grid.airspace_free);
@@ -107,6 +114,7 @@ World world_from_source(const SourceGrid& source, const MapOptions& options) {
             case SourceCell::Unknown: world.set_outside(i); break;
         }
     }
+    wall_in_outside(world, options.obstacle_height_m);
     world.set_start(grid.start ? *grid.start : default_start(world));
     return world;
 }

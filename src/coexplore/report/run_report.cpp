@@ -47,6 +47,8 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"seed", seed},
             {"t95_s", r.t95_s ? nlohmann::json(*r.t95_s) : nlohmann::json()},
             {"final_progress", r.final_progress},
+            {"observable", observable_json(r)},
+            {"coverage", coverage_json(r)},
             {"sim_time_s", r.sim_time_s},
             {"end_reason", to_string(r.end_reason)},
             {"team", {{"ugvs", r.count(VehicleKind::Ground)}, {"uavs", r.count(VehicleKind::Aerial)}}},
@@ -55,11 +57,27 @@ nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind p
             {"collision_events", collisions},
             {"planning_ms", planning},
             {"decision_ms", timing_stats(r.decision_ms)},
+            {"observable_ms", r.observable.ms},
             {"path_length_m", length},
             {"planner_events", events},
             {"field_iterations_mean", r.field_iterations_mean},
             {"field_cg_iterations_mean", r.field_cg_iterations_mean}};
     if (r.end_reason == EndReason::Exhausted) out["blocked"] = blocked_json(r);
+    return out;
+}
+
+nlohmann::json observable_json(const RunResult& r) {
+    nlohmann::json out = {{"team", r.observable.team}};
+    if (r.count(VehicleKind::Ground) > 0) out["ugv"] = r.observable.ugv;
+    if (r.count(VehicleKind::Aerial) > 0) out["uav"] = r.observable.uav;
+    return out;
+}
+
+nlohmann::json coverage_json(const RunResult& r) {
+    const ProgressSample last = r.progress.empty() ? ProgressSample{} : r.progress.back();
+    nlohmann::json out = {{"team", last.coverage}};
+    if (r.count(VehicleKind::Ground) > 0) out["ugv"] = last.coverage_ugv;
+    if (r.count(VehicleKind::Aerial) > 0) out["uav"] = last.coverage_uav;
     return out;
 }
 
@@ -83,7 +101,11 @@ void draw_trajectories(const World& world, const RunResult& r, const std::string
     const GridGeometry& g = world.geometry();
     Canvas canvas(g, default_pixels_per_cell(g), 30);
     for (int i = 0; i < g.size(); ++i)
-        if (r.final_belief.state(i) == CellState::Unknown) canvas.cell(i, {0.85, 0.85, 0.88});
+        if (r.final_belief.state(i) == CellState::Unknown) {
+            // Orange: the team could have observed it (the observable reference) but did not.
+            const bool missed = i < static_cast<int>(r.observable_cells.size()) && r.observable_cells[i];
+            canvas.cell(i, missed ? Rgb{1.0, 0.6, 0.2} : Rgb{0.85, 0.85, 0.88});
+        }
     paint_world(canvas, world, 0.25);
     paint_belief(canvas, r.final_belief);
     // One colour per vehicle (UGVs blues, UAVs reds), a legend under the title when there are more than two.
@@ -112,8 +134,9 @@ void write_run_outputs(const std::string& dir, const World& world, const RunResu
     if (ec) throw InputError(dir, 0, "cannot create the output folder: " + ec.message());
     write_file_atomically(dir + "/summary.json", run_summary_json(r, mode, planner, seed).dump(2) + "\n");
     std::ostringstream csv;
-    csv << "time_s,progress,progress_ugv,progress_uav\n";
-    for (const ProgressSample& p : r.progress) csv << p.t_s << "," << p.total << "," << p.ugv << "," << p.uav << "\n";
+    csv << "time_s,progress,progress_ugv,progress_uav,coverage,coverage_ugv,coverage_uav\n";
+    for (const ProgressSample& p : r.progress)
+        csv << p.t_s << "," << p.total << "," << p.ugv << "," << p.uav << "," << p.coverage << "," << p.coverage_ugv << "," << p.coverage_uav << "\n";
     write_file_atomically(dir + "/progress.csv", csv.str());
     std::ostringstream plans;
     plans << "time_s,vehicle,x,y,selector,outcome,target_x,target_y,duration_s,ms,failure\n";
@@ -126,12 +149,17 @@ void write_run_outputs(const std::string& dir, const World& world, const RunResu
     title.precision(4);
     title << r.world << " " << to_string(mode) << " (" << to_string(planner) << "): T95 = ";
     if (r.t95_s) title << *r.t95_s << " s"; else title << "not reached";
+    if (!r.progress.empty()) title << ", coverage " << r.progress.back().coverage;
     title << (r.vehicles.size() > 2 ? ", UGVs blue, UAVs red" : ", UGV blue, UAV red");
     draw_trajectories(world, r, dir + "/trajectories.png", title.str());
     const GridGeometry& g = world.geometry();
     Canvas canvas(g, default_pixels_per_cell(g));
     for (int i = 0; i < g.size(); ++i)
-        if (r.final_belief.state(i) == CellState::Unknown) canvas.cell(i, {0.85, 0.85, 0.88});
+        if (r.final_belief.state(i) == CellState::Unknown) {
+            // Orange: the team could have observed it (the observable reference) but did not.
+            const bool missed = i < static_cast<int>(r.observable_cells.size()) && r.observable_cells[i];
+            canvas.cell(i, missed ? Rgb{1.0, 0.6, 0.2} : Rgb{0.85, 0.85, 0.88});
+        }
     paint_belief(canvas, r.final_belief);
     canvas.write_png(dir + "/final_map.png");
 }

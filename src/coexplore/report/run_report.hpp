@@ -13,6 +13,10 @@ namespace coex {
 nlohmann::json timing_stats(const std::vector<double>& ms);
 
 nlohmann::json run_summary_json(const RunResult& r, TeamMode mode, PlannerKind planner, std::uint64_t seed);
+/// summary.json `observable`: the cells of the reference (sim/observable_set.hpp) for the team
+/// and for each kind it has; `coverage`: the observed fractions of those at the end.
+nlohmann::json observable_json(const RunResult& r);
+nlohmann::json coverage_json(const RunResult& r);
 /// For a run that ended with EndReason::Exhausted (summary.json `blocked`): per vehicle what its
 /// last planning call failed on ("" when it succeeded), when and where.
 nlohmann::json blocked_json(const RunResult& r);

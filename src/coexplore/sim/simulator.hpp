@@ -59,6 +59,15 @@ struct RunOptions {
 
 struct ProgressSample {
     double t_s = 0, total = 0, ugv = 0, uav = 0;  ///< fractions of the explorable cells (by the kind that saw them first)
+    /// Fractions of the observable cells (sim/observable_set.hpp) observed: by anyone of the
+    /// team's observable set, by the UGVs of theirs, by the UAVs of theirs (0 without the kind).
+    double coverage = 0, coverage_ugv = 0, coverage_uav = 0;
+};
+
+/// The reference of what the team can observe (sim/observable_set.hpp), in cells.
+struct ObservableCounts {
+    int ugv = 0, uav = 0, team = 0;  ///< 0 for a kind the team does not have
+    double ms = 0;                   ///< wall-clock of computing it, a timing field
 };
 
 struct PlanningTimes {
@@ -89,6 +98,8 @@ struct RunResult {
     std::string world;
     std::optional<double> t95_s;  ///< first time progress reached 95 %
     double final_progress = 0;
+    ObservableCounts observable;
+    std::vector<std::uint8_t> observable_cells;  ///< the team's observable reference, a flag per cell
     double sim_time_s = 0;
     EndReason end_reason = EndReason::TimeLimit;
     std::vector<VehicleLog> vehicles;  ///< the UGVs, then the UAVs (the coordinator's order)

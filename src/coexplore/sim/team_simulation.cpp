@@ -5,8 +5,10 @@
 #include <string>
 
 #include "coexplore/map/start_pose.hpp"
+#include "coexplore/sim/observable_set.hpp"
 #include "coexplore/team/planner_params.hpp"
 #include "coexplore/util/error.hpp"
+#include "coexplore/util/stopwatch.hpp"
 
 namespace coex {
 
@@ -53,6 +55,29 @@ TeamSimulation::TeamSimulation(const World& world, const RunOptions& o)
     place_team(ugvs, uavs);
     for (const Member& m : team_) kinds_.push_back(m.kind);
     observations_.resize(team_.size());
+    compute_observable();
+}
+
+// The reference of issue 18 (observable_set.hpp) from the vehicles' starts.
+void TeamSimulation::compute_observable() {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Vec2> ugvs, uavs;
+    for (const Member& m : team_) (m.kind == VehicleKind::Ground ? ugvs : uavs).push_back(m.vehicle.p);
+    const std::size_t n = static_cast<std::size_t>(world_.geometry().size());
+    observable_ugv_.assign(n, 0);
+    observable_uav_.assign(n, 0);
+    if (!ugvs.empty())
+        observable_ugv_ = ugv_observable(world_, ugvs, UgvReach{c_.ugv.planning_radius_m(), laser_.params(), UgvReach{}.pose_spacing_m});
+    if (!uavs.empty()) {
+        const UavConfig u = aerial_config(c_.uav, c_.team, 0);
+        observable_uav_ = uav_observable(world_, uavs, UavReach{CameraParams{u.altitude_m, u.fov_x_deg, u.fov_y_deg}, UavPlannerParams{}.no_fly_margin_m});
+    }
+    observable_team_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) observable_team_[i] = observable_ugv_[i] | observable_uav_[i];
+    seen_ugv_.assign(n, 0);
+    seen_uav_.assign(n, 0);
+    result_.observable = {count_set(observable_ugv_), count_set(observable_uav_), count_set(observable_team_), ms_since(t0)};
+    result_.observable_cells = observable_team_;
 }
 
 int TeamSimulation::steps_per_frame() const {
@@ -123,6 +148,15 @@ void TeamSimulation::integrate(int k, Observation obs, Observer who) {
         counted_[i] = 1;
         ++known_;
         (belief_.first_observer(i) == Observer::Ugv ? known_ugv_ : known_uav_) += 1;
+        covered_team_ += observable_team_[i];
+    }
+    std::vector<std::uint8_t>& seen = who == Observer::Ugv ? seen_ugv_ : seen_uav_;
+    const std::vector<std::uint8_t>& observable = who == Observer::Ugv ? observable_ugv_ : observable_uav_;
+    double& covered = who == Observer::Ugv ? covered_ugv_ : covered_uav_;
+    for (const CellObservation& o : obs) {
+        if (seen[o.index]) continue;
+        seen[o.index] = 1;
+        covered += observable[o.index];
     }
     changed_.insert(changed_.end(), changed.begin(), changed.end());
     observations_[k] = std::move(obs);
@@ -134,7 +168,9 @@ const std::vector<int>& TeamSimulation::sense(double now) {
         if (team_[k].kind == VehicleKind::Ground) integrate(static_cast<int>(k), laser_.scan(world_, team_[k].vehicle.p), Observer::Ugv);
     for (std::size_t k = 0; k < team_.size(); ++k)
         if (team_[k].kind == VehicleKind::Aerial) integrate(static_cast<int>(k), team_[k].camera->capture(world_, team_[k].vehicle.p), Observer::Uav);
-    result_.progress.push_back({now, known_ / explorable_, known_ugv_ / explorable_, known_uav_ / explorable_});
+    const ObservableCounts& n = result_.observable;
+    result_.progress.push_back({now, known_ / explorable_, known_ugv_ / explorable_, known_uav_ / explorable_, coverage(),
+                                n.ugv > 0 ? covered_ugv_ / n.ugv : 0.0, n.uav > 0 ? covered_uav_ / n.uav : 0.0});
     return changed_;
 }
 

@@ -8,6 +8,7 @@
 // One frame: sense(now) (each UGV's laser, then each UAV's camera, integrated into the shared
 // belief in that order), then the vehicles' orders (follow / stop), then move() step by step to
 // the next frame.
+#include <algorithm>
 #include <optional>
 #include <set>
 #include <vector>
@@ -44,6 +45,8 @@ public:
     const BeliefMap& belief() const { return belief_; }
     /// Explored fraction of the world's explorable cells.
     double progress() const { return known_ / explorable_; }
+    /// Observed fraction of the cells the team could observe (observable_set.hpp).
+    double coverage() const { return observable_team_.empty() ? 0.0 : covered_team_ / std::max(1, result_.observable.team); }
 
     std::vector<VehicleState> states() const;
     const MovingVehicle& vehicle(int k) const { return team_[k].vehicle; }
@@ -81,6 +84,7 @@ private:
     void place_team(int ugvs, int uavs);
     void add(VehicleKind kind, int k, int of_kind, Vec2 start);
     void integrate(int k, Observation obs, Observer who);
+    void compute_observable();
 
     const World& world_;
     RunOptions o_;
@@ -94,6 +98,9 @@ private:
     std::vector<std::uint8_t> counted_;
     std::vector<int> changed_;
     double explorable_ = 1, known_ = 0, known_ugv_ = 0, known_uav_ = 0;
+    // The observable reference per kind and for the team, and what each kind has seen of it.
+    std::vector<std::uint8_t> observable_ugv_, observable_uav_, observable_team_, seen_ugv_, seen_uav_;
+    double covered_team_ = 0, covered_ugv_ = 0, covered_uav_ = 0;
     RunResult result_;
 };
 
