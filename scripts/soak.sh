@@ -48,7 +48,7 @@ one() {
     reason=$(jq -r '.end_reason' "$dir/summary.json")
     [ "$collisions" = 0 ] || status="FAIL $collisions collisions"
     case "$reason" in
-      "stop_progress reached"|"no frontier left"|"no frontier reachable by any vehicle"|"time limit") ;;
+      "stop_progress reached"|"explored"|"no frontier left"|"no frontier reachable by any vehicle"|"time limit") ;;
       *) status="FAIL end reason '$reason'" ;;
     esac
     if [ "$status" = ok ] && [ $((k % every)) -eq 0 ]; then

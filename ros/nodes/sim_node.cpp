@@ -73,6 +73,10 @@ public:
                     result.end_reason = EndReason::StopProgress;
                     break;
                 }
+                if (sim_.explored()) {
+                    result.end_reason = EndReason::Explored;
+                    break;
+                }
                 if (p_.lockstep) {
                     const std::optional<Ack> ack = wait_for_answer(step);
                     if (!ack) return 1;

@@ -141,7 +141,7 @@ restart() {
   if [ $ok = 1 ]; then
     [ "$(jq .collisions "$dir/summary.json")" = 0 ] || { echo "closed_loop: restart: collisions" >&2; ok=0; }
     case "$(jq -r .end_reason "$dir/summary.json")" in
-      "time limit"|"stop_progress reached") ;;
+      "time limit"|"stop_progress reached"|"explored") ;;
       *) echo "closed_loop: restart: ended with $(jq -r .end_reason "$dir/summary.json")" >&2; ok=0 ;;
     esac
     [ "$(jq '.path_length_m.ugv > 1 and .path_length_m.uav > 1' "$dir/summary.json")" = true ] ||

@@ -337,7 +337,8 @@ TEST(Cli, HeightAwarePredictionLetsTheUavFinishTheTurtlebotWorld) {
 TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     // MovingAI rooms at 0.2 m per character: 0.2 m doors stop the UGV, and unknown airspace is
     // no-fly unless declared free. Without the flag the UAV gets from room to room only by
-    // hopping onto the (1 m) walls it has seen from above, and never reaches 95 % (0.93).
+    // hopping onto the (1 m) walls it has seen from above: on 2026-12-17 95 % at 258.5 s against
+    // 157 s with it (before the rules of issue 18 it never got there: 0.93).
     test::TempDir dir;
     const std::string base = "run --map " + test::data_path("maps/movingai/room-64-64-8.map") + " --map-resolution 0.2 --mode collab --out ";
     const Result closed = run_cli(base + dir.file("closed"));
@@ -346,8 +347,8 @@ TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     ASSERT_EQ(open.code, 0) << open.output;
     const auto c = nlohmann::json::parse(read_file(dir.file("closed/summary.json")));
     const auto o = nlohmann::json::parse(read_file(dir.file("open/summary.json")));
-    EXPECT_TRUE(c["t95_s"].is_null());
-    EXPECT_FALSE(o["t95_s"].is_null());
+    ASSERT_FALSE(o["t95_s"].is_null());
+    EXPECT_TRUE(c["t95_s"].is_null() || c["t95_s"].get<double>() > o["t95_s"].get<double>());
     EXPECT_GT(o["final_progress"].get<double>(), 0.95);
     EXPECT_GT(o["final_progress"].get<double>(), c["final_progress"].get<double>());
     EXPECT_EQ(c["collisions"], 0);

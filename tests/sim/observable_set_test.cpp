@@ -125,7 +125,10 @@ TEST(ObservableSet, SimulatorReportsCoverageAgainstTheReference) {
     EXPECT_EQ(r.observable.uav, 0);
     ASSERT_FALSE(r.progress.empty());
     EXPECT_LT(r.final_progress, 0.6);
-    EXPECT_GT(r.progress.back().coverage, 0.99);
+    // It ends as soon as the reference is observed, not when the planner runs out of targets.
+    EXPECT_EQ(r.end_reason, EndReason::Explored);
+    EXPECT_EQ(r.progress.back().coverage, 1.0);
+    EXPECT_LT(r.sim_time_s, 30.0);
     EXPECT_EQ(r.progress.back().coverage, r.progress.back().coverage_ugv);
     for (std::size_t k = 1; k < r.progress.size(); ++k) ASSERT_GE(r.progress[k].coverage, r.progress[k - 1].coverage);
 }

@@ -159,6 +159,38 @@ TEST(Coordinator, UgvGivesUpAFrontierItStandsAtThatStaysAFrontier) {
     EXPECT_GT(std::hypot(next.plan->target.x - target.x, next.plan->target.y - target.y), 0.5);
 }
 
+TEST(Coordinator, UgvWithoutAReachableFrontierDrivesToAViewAndDoesNotReturnToIt) {
+    // A room closed by a wall with a 0.3 m gap (narrower than the 0.9 m planning disk): the
+    // frontier beyond it is out of the field's domain. The UGV drives to a view of the gap;
+    // standing there, what the view promised and the laser did not see is given up, so the
+    // same view is not chosen again.
+    BeliefMap b(GridGeometry{80, 40, 0.1, 0.0, 0.0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x <= 40; ++x) {
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 40 && (y < 19 || y > 21));
+            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else b.set(g.index(x, y), CellState::Free);
+        }
+    Coordinator team(b, {VehicleKind::Ground}, params());
+    std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {1.0, 0.8})};
+    team.observe(b, {}, ugv, 0.0);
+    const Decision first = team.decide(b, ugv, 0.0)[0];
+    ASSERT_TRUE(first.plan);
+    EXPECT_EQ(first.plan->selector, Selector::View);
+    ASSERT_EQ(first.action, Action::Follow) << to_string(first.plan->failure);
+    const double end = first.trajectory.duration();
+    ugv = {at_rest(VehicleKind::Ground, first.trajectory.evaluate(end))};
+    team.observe(b, {}, ugv, end);  // nothing new seen there (the belief stays as it was)
+    const Decision next = team.decide(b, ugv, end)[0];
+    ASSERT_TRUE(next.plan);
+    if (next.plan->selector == Selector::View && next.action == Action::Follow) {
+        EXPECT_GT(std::hypot(next.plan->target.x - first.plan->target.x, next.plan->target.y - first.plan->target.y), 0.3);
+    } else {
+        EXPECT_EQ(next.plan->failure, PlanFailure::NoReachableFrontier);
+    }
+}
+
 TEST(Coordinator, TheUavsTargetClaimsTheFrontierNearItFromTheUgv) {
     // The UGV stands nearer the left end; the UAV hovers at that end and flies to a target there.
     // Frontier-A cells within ugv.uav_claim_radius_m of the UAV's target are left to the UAV, so
@@ -204,6 +236,50 @@ TEST(Coordinator, UavKeepsFlyingToTheSameGlobalTarget) {
     EXPECT_EQ(again.plan->selector, Selector::Global);
     EXPECT_EQ(again.plan->outcome, Outcome::Kept);
     EXPECT_EQ(again.action, Action::Keep);
+}
+
+TEST(Coordinator, TheInsideOfABoxBesideTheUavIsNotGivenUp) {
+    // Everything known but the inside of a box with 1 m walls the camera has seen. The UAV
+    // hovers 0.65-1.05 m from the inside: within the flat footprint (1.15 m at 2 m, 60 deg), but
+    // a surface at the walls' height is seen only within (2 - 1) tan(30 deg) = 0.58 m. Hovering
+    // there for many frames is no evidence that the inside cannot be seen: the UAV still has a
+    // target, the box.
+    BeliefMap b = strip(0.0, 10.0);
+    const GridGeometry& g = b.geometry();
+    for (int y = 12; y <= 18; ++y)
+        for (int x = 40; x <= 46; ++x) {
+            const bool wall = x == 40 || x == 46 || y == 12 || y == 18;
+            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else b.set(g.index(x, y), CellState::Unknown);
+        }
+    ASSERT_EQ(b.state(Cell{41, 15}), CellState::Unknown);
+    Coordinator team(b, {VehicleKind::Aerial}, params());
+    const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {3.5, 1.55})};
+    for (int k = 0; k < 3 * Coordinator::kHopelessAfter; ++k) team.observe(b, {}, uav, 0.1 * k);
+    const Decision d = team.decide(b, uav, 2.0)[0];
+    ASSERT_TRUE(d.plan);
+    EXPECT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
+    EXPECT_EQ(d.action, Action::Follow);
+    EXPECT_GT(d.plan->target.x, 3.6);
+}
+
+TEST(Coordinator, ACellHiddenBehindAKnownWallIsNotGivenUpAtOnce) {
+    // Everything known but a patch 0.2-0.3 m behind a 1 m wall 0.3 m from the UAV. The patch is
+    // in the footprint and its expected surface (the ground: no obstacle beside it) in view, but
+    // the wall, known, explains why it stays unseen: from its other side it would be seen.
+    // Frames from here count 1 / kOccludedMissWeight, so after kHopelessAfter frames the UAV
+    // still has a target there.
+    BeliefMap b = strip(0.0, 10.0);
+    const GridGeometry& g = b.geometry();
+    for (int y = 3; y < 27; ++y) b.set(g.index(33, y), CellState::Occupied, 1.0f);
+    for (int y = 10; y < 20; ++y)
+        for (int x = 35; x <= 36; ++x) b.set(g.index(x, y), CellState::Unknown);
+    Coordinator team(b, {VehicleKind::Aerial}, params());
+    const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {3.05, 1.5})};
+    for (int k = 0; k < Coordinator::kHopelessAfter + 1; ++k) team.observe(b, {}, uav, 0.1 * k);
+    const Decision d = team.decide(b, uav, 1.0)[0];
+    ASSERT_TRUE(d.plan);
+    EXPECT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
 }
 
 TEST(Coordinator, AFailedPlanIsRetriedOnlyAfterTheRetryDelay) {

@@ -321,3 +321,36 @@ TEST(UavPlanner, NoPrimitiveOrRouteEntersANoFlyCell) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+TEST(UavPlanner, AGlobalTargetBehindANoFlyStripIsNotChosen) {
+    // A tall wall (2.5 m) without a gap; a large unknown pocket beyond it, a small one on the
+    // UAV's side. The global selector must pick the reachable pocket: the better one beyond the
+    // wall has no route, and choosing it would fail at every plan.
+    BeliefMap m(GridGeometry{120, 120, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+    for (int y = 0; y < 120; ++y) m.set(g.index(40, y), CellState::Occupied, 2.5f);
+    for (int y = 30; y < 60; ++y)
+        for (int x = 70; x < 100; ++x) m.set(g.index(x, y), CellState::Unknown);
+    for (int y = 100; y < 103; ++y)
+        for (int x = 5; x < 8; ++x) m.set(g.index(x, y), CellState::Unknown);
+    FrontierMap f;
+    f.recompute(m);
+    UavPlanner planner;
+    const UavPlan plan = planner.plan(m, f, UavState{{1.0, 1.0}, {0.0, 0.0}});
+    ASSERT_TRUE(plan.ok) << to_string(plan.failure);
+    EXPECT_EQ(plan.selector, UavSelector::Global);
+    EXPECT_LT(plan.target.x, 4.0);
+    EXPECT_GT(plan.target.y, 9.0);
+    // With only the pocket beyond the wall, there is nothing to explore from here.
+    for (int y = 100; y < 103; ++y)
+        for (int x = 5; x < 8; ++x) m.set(g.index(x, y), CellState::Free);
+    f.recompute(m);
+    const UavPlan none = planner.plan(m, f, UavState{{1.0, 1.0}, {0.0, 0.0}});
+    EXPECT_FALSE(none.ok);
+    EXPECT_EQ(none.failure, UavFailure::NothingToExplore);
+}
+
+}  // namespace coex

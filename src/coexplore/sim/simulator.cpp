@@ -23,6 +23,7 @@ const char* to_string(TeamMode m) { return m == TeamMode::Collab ? "collab" : (m
 const char* to_string(EndReason r) {
     switch (r) {
         case EndReason::StopProgress: return "stop_progress reached";
+        case EndReason::Explored: return "explored";
         case EndReason::NoFrontierLeft: return "no frontier left";
         case EndReason::Exhausted: return "no frontier reachable by any vehicle";
         case EndReason::TimeLimit: return "time limit";
@@ -32,8 +33,9 @@ const char* to_string(EndReason r) {
 
 namespace {
 
-std::optional<EndReason> ended(const SimConfig& c, const Coordinator& team, double progress, double now) {
+std::optional<EndReason> ended(const SimConfig& c, const TeamSimulation& sim, const Coordinator& team, double progress, double now) {
     if (progress >= c.sim.stop_progress - 1e-12) return EndReason::StopProgress;
+    if (sim.explored()) return EndReason::Explored;
     if (team.frontiers().cells().empty()) return EndReason::NoFrontierLeft;
     if (team.exhausted(now)) return EndReason::Exhausted;
     return std::nullopt;
@@ -59,7 +61,7 @@ RunResult run_exploration(const World& world, const RunOptions& o) {
             const double progress = sim.progress();
             if (o.on_progress) o.on_progress(t, progress);
             if (!result.t95_s && progress >= 0.95) result.t95_s = t;
-            if (const std::optional<EndReason> end = ended(c, team, progress, t)) {
+            if (const std::optional<EndReason> end = ended(c, sim, team, progress, t)) {
                 result.end_reason = *end;
                 break;
             }

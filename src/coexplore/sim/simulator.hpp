@@ -27,6 +27,7 @@ const char* to_string(TeamMode m);
 /// Why a run ended.
 enum class EndReason {
     StopProgress,    ///< sim.stop_progress reached
+    Explored,        ///< every cell of the observable reference observed (TeamSimulation::explored)
     NoFrontierLeft,  ///< the belief has no frontier cell
     Exhausted,       ///< every vehicle at rest, each failing to plan (Coordinator::exhausted)
     TimeLimit,       ///< sim.time_limit_s

@@ -47,6 +47,8 @@ public:
     double progress() const { return known_ / explorable_; }
     /// Observed fraction of the cells the team could observe (observable_set.hpp).
     double coverage() const { return observable_team_.empty() ? 0.0 : covered_team_ / std::max(1, result_.observable.team); }
+    /// Every cell of the observable reference observed: nothing is left that the team could see.
+    bool explored() const { return covered_team_ >= result_.observable.team; }
 
     std::vector<VehicleState> states() const;
     const MovingVehicle& vehicle(int k) const { return team_[k].vehicle; }

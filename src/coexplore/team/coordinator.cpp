@@ -12,6 +12,7 @@
 #include "coexplore/sensing/surface_heights.hpp"
 #include "coexplore/team/far_from_ugv.hpp"
 #include "coexplore/team/nearest_frontier.hpp"
+#include "coexplore/team/view_fallback.hpp"
 #include "coexplore/team/planner_params.hpp"
 #include "coexplore/traj/minimum_jerk.hpp"
 #include "coexplore/util/error.hpp"
@@ -72,6 +73,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     const auto n = static_cast<std::size_t>(belief.geometry().size());
     camera_misses_.assign(n, 0);
     hopeless_.assign(n, 0);
+    ugv_view_dead_.assign(n, 0);
     ugv_ignored_.assign(n, 0);
     frontiers_.recompute(belief);
 }
@@ -92,19 +94,53 @@ const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, 
     return m.view;
 }
 
+namespace {
+
+// Whether a known obstacle of the belief rises above the line of sight from the camera at (p, h)
+// to cell i's surface at height z (an obstacle seen only by the laser counts as `unseen` tall).
+bool belief_occludes(const BeliefMap& belief, Vec2 p, double h, int i, double z, float unseen) {
+    const GridGeometry& g = belief.geometry();
+    bool hidden = false;
+    traverse_segment(g, p, g.center(i), [&](Cell q, double t) {
+        if (!g.contains(q)) return true;
+        const int j = g.index(q);
+        if (j == i) return false;
+        if (belief.state(j) == CellState::Occupied) {
+            const float top = belief.height_m(j) >= 0 ? belief.height_m(j) : unseen;
+            if (top > h - t * (h - z) + 1e-9) {
+                hidden = true;
+                return false;
+            }
+        }
+        return true;
+    });
+    return hidden;
+}
+
+}  // namespace
+
 void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles, double now) {
     require(vehicles.size() == team_.size(), "Coordinator::observe: one state per vehicle of the team");
     const GridGeometry& g = belief.geometry();
     for (const Aerial& m : aerial_) {
-        // Unknown cells that stayed unknown under the camera's footprint were occluded (with
-        // height_aware_prediction: only where their expected surface was in view).
+        // Unknown cells that stayed unknown under the camera's footprint were occluded, where
+        // their expected surface was in view (sensing/surface_heights.hpp): a top z below the
+        // camera is seen only within (altitude - z) tan(fov / 2), so a flat footprint's miss
+        // beside a seen obstacle is no evidence (the inside of a box beside the UAV). A miss that
+        // a known obstacle on the line of sight explains (a cell behind a wall, seen from its
+        // other side) weighs 1 / kOccludedMissWeight: the cell may be seen from elsewhere, yet a
+        // cell hidden from every pose must be given up in the end.
         const Vec2 p = vehicles[m.index].p;
+        const double h = m.config.altitude_m;
         const auto unseen = static_cast<float>(m.config.unseen_obstacle_height_m);
         m.camera.footprint_cells(g, p, footprint_);
         for (int i : footprint_) {
-            if (belief.state(i) != CellState::Unknown) continue;
-            if (m.config.height_aware_prediction && !m.camera.predicted_in_view(p, g.center(i), expected_surface_height(belief, i, unseen))) continue;
-            if (++camera_misses_[i] >= kHopelessAfter) hopeless_[i] = 1;
+            if (belief.state(i) != CellState::Unknown || hopeless_[i]) continue;
+            const float z = expected_surface_height(belief, i, unseen);
+            if (!m.camera.predicted_in_view(p, g.center(i), z)) continue;
+            const bool occluded = belief_occludes(belief, p, h, i, z, unseen);
+            camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded ? 1 : kOccludedMissWeight));
+            if (camera_misses_[i] >= kHopelessAfter * kOccludedMissWeight) hopeless_[i] = 1;
         }
     }
     frontiers_.update(belief, changed);
@@ -153,8 +189,17 @@ bool Coordinator::ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, 
 
 void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me) {
     // Arrived, and the target is still a frontier: the laser cannot resolve it from where the
-    // UGV can stand. Give up on the frontier cells around it.
+    // UGV can stand. Give up on the frontier cells around it. At a view: the promised cells
+    // that stayed unknown cannot be seen from there; no view counts them again.
     const GridGeometry& g = belief.geometry();
+    if (me.view_target) {
+        if (ugv.moving() || distance(ugv.p, me.target) >= 0.3) return;
+        for (int i : me.promised)
+            if (belief.state(i) == CellState::Unknown) ugv_view_dead_[i] = 1;
+        me.promised.clear();
+        me.view_target = me.has_target = false;
+        return;
+    }
     if (ugv.moving() || !me.has_target || distance(ugv.p, me.target) >= 0.3 || frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A)
         return;
     for (int i : frontiers_.cells())
@@ -201,7 +246,7 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     give_up_reached_target(belief, ugv, me);
     // Replan triggers: an unsafe trajectory (an obstacle seen on it), a lost target (no longer a
     // frontier), at rest, or the replanning period.
-    const bool target_lost = ugv.moving() && frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A;
+    const bool target_lost = ugv.moving() && !me.view_target && frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A;
     const bool unsafe = !ugv_trajectory_safe(belief, m, ugv, now);
     const bool periodic = now - me.last_plan_s >= c_.ugv.replan_period_s;
     if (!(unsafe || target_lost || !ugv.moving() || periodic)) return {};
@@ -210,9 +255,19 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     const auto t0 = std::chrono::steady_clock::now();
     UgvPlan plan;
     PlanFailure failure = PlanFailure::None;
+    Selector selector = c_.planner == PlannerKind::Paper ? Selector::Field : Selector::Nearest;
+    std::vector<int> promised;
     if (c_.planner == PlannerKind::Paper) {
         plan = ugv_field_plan(belief, m, state, now);
         failure = plan_failure(plan.failure);
+        if (plan.failure == UgvFailure::NoReachableFrontier) {
+            UgvPlan view = ugv_view_plan(ground_.size() < 2 ? belief : m.view, m, ugv, promised);
+            if (!view.descent_path.empty()) {
+                plan = std::move(view);
+                selector = Selector::View;
+                failure = plan_failure(plan.failure);
+            }
+        }
     } else {
         const std::vector<int> cells = nearest_frontier_path(
             g, g.index(g.cell_at(ugv.p)), [&](int i) { return m.planner.traversable(i); },
@@ -221,6 +276,7 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
         failure = cells.empty() ? PlanFailure::NoFrontierPath : plan_failure(plan.failure);
     }
     me.last_plan_s = now;
+    m.no_frontier = plan.failure == UgvFailure::NoReachableFrontier;
     Decision d;
     bool ok = false;
     if (plan.reached_frontier && plan.corridor.empty()) failure = PlanFailure::NoCorridor;
@@ -232,8 +288,7 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     }
     d.detail.path = plan.descent_path.empty() ? plan.path : plan.descent_path;
     d.detail.corridor = plan.corridor;
-    d.plan = PlanEvent{now, VehicleKind::Ground, m.index, ugv.p, c_.planner == PlannerKind::Paper ? Selector::Field : Selector::Nearest,
-                       Outcome::Failed, plan.target, ok ? d.trajectory.duration() : 0.0, ms_since(t0), ok ? PlanFailure::None : failure};
+    d.plan = PlanEvent{now, VehicleKind::Ground, m.index, ugv.p, selector, Outcome::Failed, plan.target, ok ? d.trajectory.duration() : 0.0, ms_since(t0), ok ? PlanFailure::None : failure};
     if (!ok) {
         me.next_attempt_s = now + kRetryAfterFailure;
         // A trajectory that is still safe is kept when only its target is lost and no new plan
@@ -253,8 +308,25 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     if (keep) return d;
     me.target = plan.target;
     me.has_target = true;
+    me.view_target = selector == Selector::View;
+    me.promised = std::move(promised);
     d.action = Action::Follow;
     return d;
+}
+
+UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, std::vector<int>& promised) {
+    // The next-best-view fallback (view_fallback.hpp) over the UGV's configuration space.
+    const GridGeometry& g = belief.geometry();
+    const Cell c = g.cell_at(ugv.p);
+    if (!g.contains(c)) return {};
+    passable_.resize(static_cast<std::size_t>(g.size()));
+    for (int i = 0; i < g.size(); ++i) passable_[i] = m.planner.traversable(i) ? 1 : 0;
+    ViewParams params;
+    params.laser_range_m = c_.ugv.laser_range_m;
+    ViewChoice v = best_view(belief, g.index(c), passable_, ugv_view_dead_, params);
+    if (v.cells.empty()) return {};
+    promised = std::move(v.promised);
+    return m.planner.plan_along(v.cells, ugv.p);
 }
 
 // --- UAV -------------------------------------------------------------------------------------
@@ -289,7 +361,9 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
         std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
         for (const Ground& u : ground_) {
             const Cell uc = g.cell_at(state[u.index].p);
-            if (!g.contains(uc)) continue;
+            // A UGV whose field reached no frontier (and no view) cannot take any: leaving them
+            // to it would leave the UAV without a target while the UGV has none (a deadlock).
+            if (!g.contains(uc) || u.no_frontier) continue;
             for (int i = 0; i < g.size(); ++i) drivable[i] = u.planner.traversable(i) ? 1 : 0;
             drivable[g.index(uc)] = 1;
             const std::vector<std::uint8_t> reach = flood_fill(g, drivable, g.index(uc));

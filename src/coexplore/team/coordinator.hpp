@@ -90,6 +90,8 @@ public:
     /// Camera frames over an unknown cell that stays unknown before it is given up as hopeless
     /// (occluded by a tall obstacle): it gives the UAV no gain any more.
     static constexpr int kHopelessAfter = 5;
+    /// A miss explained by a known obstacle on the line of sight counts this many times less.
+    static constexpr int kOccludedMissWeight = 6;
     /// Rays of the laser preview (team.laser_preview_m): 1.5 degrees apart.
     static constexpr int kPreviewRays = 240;
 
@@ -124,12 +126,15 @@ private:
         Vec2 target{};
         bool has_target = false;
         bool global_target = false;  // UAV: heading to a target of the global selector
+        bool view_target = false;    // UGV: heading to a view of the fallback (view_fallback.hpp)
+        std::vector<int> promised;   // UGV: the unknown cells that view is expected to see
     };
     struct Ground {
         int index = 0;  // in the team
         UgvPlanner planner;
         BernsteinWarmStart ladder;  // its last feasible stretch level
         BeliefMap view;             // the belief with the other UGVs' planning disks occupied (teams of several)
+        bool no_frontier = false;   // its last plan reached no frontier and found no view: it takes no frontier from the UAVs
     };
     struct Aerial {
         int index = 0;
@@ -149,6 +154,7 @@ private:
 
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
+    UgvPlan ugv_view_plan(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, std::vector<int>& promised);
     bool ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const;
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
@@ -171,6 +177,8 @@ private:
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
+    std::vector<std::uint8_t> ugv_view_dead_;   // unknown cells a UGV's view promised and did not see
+    std::vector<std::uint8_t> passable_;        // per view plan: the UGV's configuration space
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan
     std::vector<std::uint8_t> drivable_;        // per UAV plan: where a UGV may drive (unknown cells included)
     std::vector<float> far_weights_, weights_k_;  // far_from_ugv_weights, per UAV plan (the nearest UGV's)

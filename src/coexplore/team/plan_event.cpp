@@ -20,6 +20,7 @@ const char* to_string(Selector s) {
         case Selector::Nearest: return "nearest";
         case Selector::Primitive: return "primitive";
         case Selector::Global: return "global";
+        case Selector::View: return "view";
     }
     return "unknown";
 }

@@ -22,8 +22,9 @@ const char* to_string(PlannerKind p);
 
 /// The rule that chose the target: the UGV's harmonic field (Sec. 3.1), the UAV's best
 /// primitive or its global frontier target (Sec. 3.2), or the baseline's nearest frontier.
-enum class Selector { Field, Nearest, Primitive, Global };
-const char* to_string(Selector s);  ///< "field", "nearest", "primitive", "global"
+/// View: the UGV's next-best-view fallback when its field reaches no frontier (view_fallback.hpp).
+enum class Selector { Field, Nearest, Primitive, Global, View };
+const char* to_string(Selector s);  ///< "field", "nearest", "primitive", "global", "view"
 
 /// What became of the plan: followed; kept (the vehicle stays on its current trajectory, the
 /// consistency rules); failed (no trajectory came out).

@@ -53,8 +53,8 @@ struct UavConfig {
     double global_rate_factor = UavPlannerParams{}.global_rate_factor;
     /// Predict what a pose sees with the cells' expected surface heights (an obstacle top
     /// close below the camera is seen in a narrow strip only; UavPlannerParams::
-    /// unseen_obstacle_height_m), also for giving up on cells as hopeless. false: the flat
-    /// ground footprint.
+    /// unseen_obstacle_height_m). false: the flat ground footprint. The rule for giving up on
+    /// cells as hopeless always uses the expected heights (Coordinator::observe).
     bool height_aware_prediction = false;
     double unseen_obstacle_height_m = 1.0;  ///< expected height of an obstacle only the laser has seen
 };

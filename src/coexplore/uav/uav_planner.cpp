@@ -73,6 +73,27 @@ bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec
     return true;
 }
 
+void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from) {
+    const GridGeometry& g = belief.geometry();
+    reach_.assign(static_cast<std::size_t>(g.size()), 0);
+    const Cell s = g.cell_at(from);
+    if (!g.contains(s)) return;
+    auto ok = [&](int x, int y) { return flyable(belief, g.index(x, y)); };
+    stack_.assign(1, g.index(s));
+    reach_[g.index(s)] = 1;
+    while (!stack_.empty()) {
+        const Cell c = g.cell_of_index(stack_.back());
+        stack_.pop_back();
+        for (int k = 0; k < 8; ++k) {
+            const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
+            if (!g.contains(nx, ny) || reach_[g.index(nx, ny)] || !ok(nx, ny)) continue;
+            if (k >= 4 && !(ok(nx, c.y) && ok(c.x, ny))) continue;
+            reach_[g.index(nx, ny)] = 1;
+            stack_.push_back(g.index(nx, ny));
+        }
+    }
+}
+
 std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const {
     // A* over flyable cells, 8-connected without cutting corners, Euclidean heuristic.
     const GridGeometry& g = belief.geometry();
@@ -251,9 +272,12 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 if (r >= 0) by_region[r].gain += gain_[frontier_cells[k]];
             }
         }
+        // Only targets the route can reach: an unreachable best target would be chosen again
+        // at every plan, each ending in "no target" (a frontier beyond a no-fly strip).
+        flood_flyable(belief, uav.p);
         for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
             const int c = frontier_cells[k];
-            if (!flyable(belief, c)) continue;
+            if (!reach_[c]) continue;
             const Vec2 q = g.center(c);
             const double dist = std::hypot(q.x - uav.p.x, q.y - uav.p.y);
             if (dist < 1e-9) continue;

@@ -113,6 +113,9 @@ public:
 private:
     bool segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double tau) const;
     std::vector<Vec2> grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const;
+    /// The cells grid_route can reach from `from` (the same graph: 8-connected over flyable
+    /// cells, no corner cut), as flags in reach_.
+    void flood_flyable(const BeliefMap& belief, Vec2 from);
 
     UavPlannerParams params_;
     DepthCamera camera_;
@@ -122,6 +125,8 @@ private:
     std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector
     UnknownRegions regions_;        ///< with region_rate_targets
     std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
+    std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach
+    std::vector<int> stack_;
     std::vector<std::uint8_t> claim_;  ///< mark_ugv_claim of the plan's ugv_target
 };
 

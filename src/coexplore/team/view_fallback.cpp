@@ -1,0 +1,78 @@
+#include "coexplore/team/view_fallback.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "coexplore/map/grid_dijkstra.hpp"
+#include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+namespace {
+
+// The unknown cells a laser at p would reach on the belief (not dead), each once.
+void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint8_t>& dead, const ViewParams& params, std::vector<int>& stamp,
+                    int generation, std::vector<int>& out) {
+    const GridGeometry& g = belief.geometry();
+    out.clear();
+    for (int k = 0; k < params.rays; ++k) {
+        double unknown_m = 0;
+        walk_laser_ray(g, p, 2.0 * std::numbers::pi * k / params.rays, params.laser_range_m, [&](int i) {
+            const CellState s = belief.state(i);
+            if (s == CellState::Occupied || s == CellState::Outside) return false;
+            if (s != CellState::Unknown) return true;
+            unknown_m += g.resolution_m;
+            if (!dead[i] && stamp[i] != generation) {
+                stamp[i] = generation;
+                out.push_back(i);
+            }
+            return unknown_m < params.max_unknown_m;
+        });
+    }
+}
+
+}  // namespace
+
+ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<std::uint8_t>& dead,
+                     const ViewParams& params) {
+    const GridGeometry& g = belief.geometry();
+    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(dead.size()) == g.size(), "best_view: masks of the grid's size");
+    require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
+    ViewChoice best;
+    if (start < 0 || start >= g.size()) return best;
+    // Candidates in order of driving distance (the start may lie outside the configuration
+    // space when an obstacle was seen late; it is passable for its own first step).
+    std::vector<int> candidates;
+    const double min_cells = params.min_distance_m / g.resolution_m;
+    const GridDijkstra paths = grid_dijkstra_inline(
+        g, start, [&](int j) { return j == start || passable[j] != 0; },
+        [&](int i, double d) {
+            const Cell c = g.cell_of_index(i);
+            if (d >= min_cells && c.x % params.lattice_cells == 0 && c.y % params.lattice_cells == 0) candidates.push_back(i);
+            return static_cast<int>(candidates.size()) < params.max_candidates;
+        });
+    std::vector<int> stamp(static_cast<std::size_t>(g.size()), 0), cells;
+    double best_score = 0;
+    int generation = 0, chosen = -1;
+    for (int i : candidates) {
+        promised_cells(belief, g.center(i), dead, params, stamp, ++generation, cells);
+        if (static_cast<int>(cells.size()) < params.min_gain) continue;
+        const double d_m = paths.distance_cells[i] * g.resolution_m;
+        const double score = static_cast<double>(cells.size()) / (1.0 + d_m);
+        if (score > best_score) {
+            best_score = score;
+            chosen = i;
+            best.promised = cells;
+            best.gain = static_cast<int>(cells.size());
+            best.distance_m = d_m;
+        }
+    }
+    if (chosen < 0) return best;
+    for (int i = chosen; i >= 0; i = paths.parent[i]) best.cells.push_back(i);
+    std::reverse(best.cells.begin(), best.cells.end());
+    return best;
+}
+
+}  // namespace coex

@@ -1,0 +1,94 @@
+// The UGV's next-best-view fallback (best_view) on hand-made belief maps.
+#include "coexplore/team/view_fallback.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace coex {
+namespace {
+
+// 60 x 40 cells at 0.1 m: a known free room x < 30 closed by a wall at x = 30 with a gap at
+// y in [gap0, gap1]; unknown beyond. Every free cell of the room is passable.
+struct Room {
+    BeliefMap b{GridGeometry{60, 40, 0.1, 0.0, 0.0}};
+    std::vector<std::uint8_t> passable, dead;
+    explicit Room(int gap0 = 18, int gap1 = 21) {
+        const GridGeometry& g = b.geometry();
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x <= 30; ++x) {
+                const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 30 && (y < gap0 || y > gap1));
+                if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+                else if (x < 30) b.set(g.index(x, y), CellState::Free);
+            }
+        passable.assign(static_cast<std::size_t>(g.size()), 0);
+        dead.assign(passable.size(), 0);
+        for (int y = 5; y < 35; ++y)
+            for (int x = 5; x < 25; ++x) passable[g.index(x, y)] = 1;
+    }
+    int at(int x, int y) const { return b.geometry().index(x, y); }
+};
+
+TEST(ViewFallback, LooksThroughTheGapItCannotDriveThrough) {
+    Room r;
+    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{});
+    ASSERT_FALSE(v.cells.empty());
+    EXPECT_EQ(v.cells.front(), r.at(6, 6));
+    EXPECT_GE(v.gain, ViewParams{}.min_gain);
+    EXPECT_EQ(static_cast<int>(v.promised.size()), v.gain);
+    // Every cell of the path is passable, and the view lies on it last.
+    for (int i : v.cells) EXPECT_TRUE(r.passable[i]);
+    // The promised cells lie beyond the wall, seen through the gap.
+    for (int i : v.promised) {
+        EXPECT_GE(r.b.geometry().cell_of_index(i).x, 30);  // the gap itself is unknown too
+        EXPECT_EQ(r.b.state(i), CellState::Unknown);
+    }
+    // A view in line with the gap sees more than one at the bottom of the room would.
+    const Cell end = r.b.geometry().cell_of_index(v.cells.back());
+    EXPECT_GE(end.y, 10);
+}
+
+TEST(ViewFallback, NoViewWhenNothingUnknownIsInSight) {
+    Room r(40, 40);  // no gap: the room is closed
+    EXPECT_TRUE(best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{}).cells.empty());
+}
+
+TEST(ViewFallback, DeadCellsPromiseNothing) {
+    Room r;
+    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{});
+    ASSERT_FALSE(v.cells.empty());
+    for (int i = 0; i < r.b.geometry().size(); ++i)
+        if (r.b.state(i) == CellState::Unknown) r.dead[i] = 1;
+    EXPECT_TRUE(best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{}).cells.empty());
+}
+
+TEST(ViewFallback, ViewsNearTheStartAreNotCandidates) {
+    // Only the start and its neighbours are passable: no candidate 0.5 m away.
+    Room r;
+    std::fill(r.passable.begin(), r.passable.end(), 0);
+    for (int y = 19; y <= 21; ++y)
+        for (int x = 26; x <= 28; ++x) r.passable[r.at(x, y)] = 1;
+    EXPECT_TRUE(best_view(r.b, r.at(27, 20), r.passable, r.dead, ViewParams{}).cells.empty());
+}
+
+TEST(ViewFallback, AShorterDriveWinsAtEqualGain) {
+    // Two gaps in line with the room's two halves: the view near the start is chosen.
+    BeliefMap b(GridGeometry{60, 40, 0.1, 0.0, 0.0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x <= 30; ++x) {
+            const bool gap = (y >= 8 && y <= 10) || (y >= 29 && y <= 31);
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 30 && !gap);
+            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else if (x < 30) b.set(g.index(x, y), CellState::Free);
+        }
+    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0), dead(passable.size(), 0);
+    for (int y = 5; y < 35; ++y)
+        for (int x = 5; x < 25; ++x) passable[g.index(x, y)] = 1;
+    const ViewChoice v = best_view(b, g.index(6, 6), passable, dead, ViewParams{});
+    ASSERT_FALSE(v.cells.empty());
+    EXPECT_LT(g.cell_of_index(v.cells.back()).y, 20);
+}
+
+}  // namespace
+}  // namespace coex
