@@ -82,7 +82,10 @@ void register_run(CLI::App& app) {
         options.uavs = o->uavs;
         for (const std::string& s : o->ugv_starts) options.ugv_starts.push_back(parse_xy(s, "--ugv-start"));
         for (const std::string& s : o->uav_starts) options.uav_starts.push_back(parse_xy(s, "--uav-start"));
-        if (options.ugv_starts.empty() && scene.start_from_file) options.ugv_starts.push_back(*scene.start_from_file);
+        if (options.ugv_starts.empty() && scene.start_from_file) {
+            options.ugv_starts.push_back(*scene.start_from_file);
+            options.ugv_start_source = o->scene.map + " (its start:)";
+        }
         if (options.ugv_starts.empty() && !o->scene.map.empty()) {
             // A map file without a start: choose one with room for the UGV's planning radius and
             // say where, since the map's own corner may be a pocket the UGV cannot leave.

@@ -70,7 +70,10 @@ RunOptions run_options(const NodeParams& p, const LoadedWorld& w, const SimConfi
     o.config = c;
     o.ugvs = p.ugvs;
     o.uavs = p.uavs;
-    if (w.start_from_file) o.ugv_starts.push_back(*w.start_from_file);
+    if (w.start_from_file) {
+        o.ugv_starts.push_back(*w.start_from_file);
+        o.ugv_start_source = p.map + " (its start:)";
+    }
     if (o.ugv_starts.empty() && !p.map.empty()) {
         const double clearance = o.mode == TeamMode::UavOnly ? 0.0 : c.ugv.planning_radius_m();
         const std::optional<StartChoice> s = choose_start(w.world, clearance);

@@ -56,6 +56,9 @@ struct RunOptions {
     /// world's start (World::start()) and the others beside it (spread_starts: 2 planning radii
     /// and 0.2 m apart); the k-th UAV where the k-th UGV starts, or with the first.
     std::vector<Vec2> ugv_starts, uav_starts;
+    /// Where ugv_starts came from, named by the error when one leaves no room for the UGV:
+    /// "--ugv-start", or the map file whose YAML has `start:`.
+    std::string ugv_start_source = "--ugv-start";
 };
 
 struct ProgressSample {

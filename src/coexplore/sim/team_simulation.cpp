@@ -98,7 +98,7 @@ void TeamSimulation::place_team(int ugvs, int uavs) {
     for (int k = 0; k < ugvs; ++k) {
         const Vec2 p = ugv_starts[k];
         if (body_collides(world_, p, c_.ugv.radius_m))
-            throw InputError(o_.ugv_starts.size() > static_cast<std::size_t>(k) ? "--ugv-start" : "world", 0,
+            throw InputError(o_.ugv_starts.size() > static_cast<std::size_t>(k) ? o_.ugv_start_source : "world", 0,
                              "the UGV's start " + xy(p) + " leaves no room for its body (radius " + std::to_string(c_.ugv.radius_m) +
                                  " m): an obstacle, an unknown cell of the map or the map's edge is too close");
         for (int j = 0; j < k; ++j)

@@ -1,0 +1,7 @@
+image: map_start_in_obstacle.pgm
+resolution: 0.1
+origin: [0, 0, 0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+start: [1.0, 1.0]
