@@ -328,6 +328,56 @@ TEST(Coordinator, TwoUgvsHeadForDifferentEnds) {
     EXPECT_EQ(d[1].plan->vehicle_index, 1);
 }
 
+// A room 10 m x 6 m (0.1 m cells) known for x in [1, x1) m, walls along y; open (unknown)
+// beyond x = 1 and beyond x1, where x1 < 10 (else walled on the right).
+BeliefMap wide_room(double x1_m) {
+    BeliefMap b(GridGeometry{100, 60, 0.1, 0, 0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            const double cx = (x + 0.5) * 0.1;
+            if (y < 3 || y >= g.height - 3 || x >= g.width - 3) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else if (cx >= 1.0 && cx < x1_m) b.set(g.index(x, y), CellState::Free);
+        }
+    return b;
+}
+
+TEST(Coordinator, TwoUgvsSplitTheFrontierByDrivingDistance) {
+    // Without the claims: with team.ugv_partition the frontier cells nearer the second UGV by
+    // driving (the right end) are its own, and it goes right although the left end is nearer to
+    // it; without the partition both go left.
+    const BeliefMap b = wide_room(9.0);
+    const std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {3.0, 1.5}), at_rest(VehicleKind::Ground, {4.5, 4.5})};
+    for (const bool partition : {true, false}) {
+        CoordinatorParams p = params();
+        p.team.same_kind_claim_radius_m = 0;
+        p.team.ugv_partition = partition;
+        Coordinator team(b, {VehicleKind::Ground, VehicleKind::Ground}, p);
+        team.observe(b, {}, v, 0.0);
+        const std::vector<Decision> d = team.decide(b, v, 0.0);
+        ASSERT_EQ(d[0].action, Action::Follow);
+        ASSERT_EQ(d[1].action, Action::Follow);
+        EXPECT_LT(d[0].plan->target.x, 1.3);
+        if (partition) EXPECT_GT(d[1].plan->target.x, 8.5) << "partition";
+        else EXPECT_LT(d[1].plan->target.x, 1.3) << "no partition";
+    }
+}
+
+TEST(Coordinator, AUgvWhoseOwnFrontierIsOutOfReachTakesAnothers) {
+    // Only the left end is open, and all of it is nearer the first UGV: the second has no
+    // frontier of its own and plans to the first's rather than standing still.
+    const BeliefMap b = wide_room(10.0);
+    CoordinatorParams p = params();
+    p.team.same_kind_claim_radius_m = 0;
+    Coordinator team(b, {VehicleKind::Ground, VehicleKind::Ground}, p);
+    const std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {3.0, 1.5}), at_rest(VehicleKind::Ground, {6.0, 4.5})};
+    team.observe(b, {}, v, 0.0);
+    const std::vector<Decision> d = team.decide(b, v, 0.0);
+    ASSERT_EQ(d[1].action, Action::Follow);
+    EXPECT_EQ(d[1].plan->selector, Selector::Field);
+    EXPECT_LT(d[1].plan->target.x, 1.3);
+}
+
 TEST(Coordinator, AUgvPlansAroundAnotherOne) {
     // The second UGV stands near one wall of the strip between the first and the only open end:
     // its planning disk leaves a gap by the other wall, and the first's path passes it at the

@@ -224,6 +224,15 @@ UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const st
         if (state[a.index].moving()) claim(intent_[a.index].target, c_.ugv.uav_claim_radius_m);
     for (const Ground& o : ground_)
         if (o.index != m.index && state[o.index].moving()) claim(intent_[o.index].target, c_.team.same_kind_claim_radius_m);
+    if (ground_.size() >= 2 && c_.team.ugv_partition) {
+        // The geodesic Voronoi partition of the frontier among the UGVs (team.ugv_partition):
+        // the other UGVs' cells are left out first, like claims.
+        if (ignored != &ugv_claimed_) ugv_claimed_ = ugv_ignored_;
+        ignored = &ugv_claimed_;
+        const std::vector<int>& owner = frontier_owners(belief, state);
+        for (int i : frontiers_.cells())
+            if (frontiers_.type(i) == FrontierType::A && owner[i] >= 0 && owner[i] != m.index) ugv_claimed_[i] = 1;
+    }
     if (c_.record_ugv_calls && m.index == ground_.front().index)
         c_.record_ugv_calls->add(now, ugv.p, ugv.v, ugv.a, belief, ugv_ignored_, ignored != &ugv_ignored_ ? ignored : nullptr);
     const BeliefMap& view = ground_.size() < 2 ? belief : m.view;
@@ -312,6 +321,33 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     me.promised = std::move(promised);
     d.action = Action::Follow;
     return d;
+}
+
+const std::vector<int>& Coordinator::frontier_owners(const BeliefMap& belief, const std::vector<VehicleState>& state) {
+    // Multi-source breadth-first search from every UGV over known free cells (4-connected):
+    // each cell gets the team index of the UGV that reaches it first, the UGVs in team order at
+    // equal distance; -1 where none does.
+    const GridGeometry& g = belief.geometry();
+    owner_.assign(static_cast<std::size_t>(g.size()), -1);
+    std::vector<int> queue;
+    for (const Ground& u : ground_) {
+        const Cell c = g.cell_at(state[u.index].p);
+        if (!g.contains(c) || owner_[g.index(c)] >= 0) continue;
+        owner_[g.index(c)] = u.index;
+        queue.push_back(g.index(c));
+    }
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+        const Cell c = g.cell_of_index(queue[h]);
+        for (int k = 0; k < 4; ++k) {
+            const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
+            if (!g.contains(nx, ny)) continue;
+            const int j = g.index(nx, ny);
+            if (owner_[j] >= 0 || belief.state(j) != CellState::Free) continue;
+            owner_[j] = owner_[queue[h]];
+            queue.push_back(j);
+        }
+    }
+    return owner_;
 }
 
 UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, std::vector<int>& promised) {

@@ -154,6 +154,7 @@ private:
 
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
+    const std::vector<int>& frontier_owners(const BeliefMap& belief, const std::vector<VehicleState>& state);
     UgvPlan ugv_view_plan(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, std::vector<int>& promised);
     bool ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const;
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
@@ -179,6 +180,7 @@ private:
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<std::uint8_t> ugv_view_dead_;   // unknown cells a UGV's view promised and did not see
     std::vector<std::uint8_t> passable_;        // per view plan: the UGV's configuration space
+    std::vector<int> owner_;                    // per UGV plan (team.ugv_partition): the nearest UGV of each free cell
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan
     std::vector<std::uint8_t> drivable_;        // per UAV plan: where a UGV may drive (unknown cells included)
     std::vector<float> far_weights_, weights_k_;  // far_from_ugv_weights, per UAV plan (the nearest UGV's)

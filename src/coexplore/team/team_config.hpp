@@ -77,6 +77,10 @@ struct TeamConfig {
     /// Teams with several vehicles of a kind: a vehicle leaves to the others of its kind what lies
     /// within this of their targets (a UGV the frontier cells, a UAV every cell's gain).
     double same_kind_claim_radius_m = 3.0;
+    /// Teams with several UGVs: each frontier-A cell belongs to the UGV nearest to it by driving
+    /// over known free cells (a geodesic Voronoi partition, recomputed at every plan); a UGV's
+    /// field uses its own cells first and all of them only when its own are out of reach.
+    bool ugv_partition = true;
     /// Teams with several UAVs: the k-th (from 0) flies this much above uav.altitude_m, so that
     /// no two share an altitude.
     double uav_altitude_step_m = 0.5;
