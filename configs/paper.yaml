@@ -58,7 +58,7 @@ team:
   same_kind_claim_radius_m: 3.0  # several vehicles of a kind: each leaves to the others what lies this close
                            # to their targets (UGVs: frontier cells; UAVs: gains)
   uav_altitude_step_m: 0.5 # several UAVs: the k-th (from 0) flies k times this above uav.altitude_m
-  ugv_partition: true      # several UGVs: each frontier-A cell is the nearest UGV's by driving over
+  ugv_partition: false     # several UGVs: each frontier-A cell is the nearest UGV's by driving over
                            # known free cells; a UGV plans to its own cells first (README)
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5

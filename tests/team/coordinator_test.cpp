@@ -369,6 +369,7 @@ TEST(Coordinator, AUgvWhoseOwnFrontierIsOutOfReachTakesAnothers) {
     const BeliefMap b = wide_room(10.0);
     CoordinatorParams p = params();
     p.team.same_kind_claim_radius_m = 0;
+    p.team.ugv_partition = true;
     Coordinator team(b, {VehicleKind::Ground, VehicleKind::Ground}, p);
     const std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {3.0, 1.5}), at_rest(VehicleKind::Ground, {6.0, 4.5})};
     team.observe(b, {}, v, 0.0);

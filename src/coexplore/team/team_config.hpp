@@ -79,8 +79,9 @@ struct TeamConfig {
     double same_kind_claim_radius_m = 3.0;
     /// Teams with several UGVs: each frontier-A cell belongs to the UGV nearest to it by driving
     /// over known free cells (a geodesic Voronoi partition, recomputed at every plan); a UGV's
-    /// field uses its own cells first and all of them only when its own are out of reach.
-    bool ugv_partition = true;
+    /// field uses its own cells first and all of them only when its own are out of reach. Off by
+    /// default: on 40 m worlds it was faster on the maze and slower on random (README, teams).
+    bool ugv_partition = false;
     /// Teams with several UAVs: the k-th (from 0) flies this much above uav.altitude_m, so that
     /// no two share an altitude.
     double uav_altitude_step_m = 0.5;
