@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "coexplore/sensing/grid_ray.hpp"
@@ -77,18 +78,8 @@ Observation DepthCamera::capture(const World& world, Vec2 p) const {
         const Vec2 c = g.center(i);
         if (!surface_in_view(p, c, z)) continue;  // at or above the camera, or outside the frustum at z
         // Line of sight from (p, h) to (c, z): blocked by any other cell whose top is above it.
-        bool visible = true;
-        traverse_segment(g, p, c, [&](Cell q, double t) {
-            if (!g.contains(q)) return true;
-            const int j = g.index(q);
-            if (j == i) return false;
-            if (world.is_obstacle(j) && world.height_m(j) > h - t * (h - z) + 1e-9) {
-                visible = false;
-                return false;
-            }
-            return true;
-        });
-        if (!visible) continue;
+        constexpr double kNothing = -std::numeric_limits<double>::infinity();
+        if (sight_line_blocked(g, p, h, i, z, [&](int j) { return world.is_obstacle(j) ? world.height_m(j) : kNothing; })) continue;
         out.push_back({i, obstacle ? CellState::Occupied : CellState::Free, static_cast<float>(z)});
     }
     return out;

@@ -8,6 +8,7 @@
 
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/world.hpp"
+#include "coexplore/sensing/grid_ray.hpp"
 
 namespace coex {
 
@@ -22,6 +23,26 @@ struct CameraParams {
 
 /// Field of view that gives a footprint side at the altitude: 2 atan(side / (2 h)) [deg].
 double fov_for_footprint_deg(double footprint_side_m, double altitude_m);
+
+/// Perspective occlusion: whether some cell other than i on the line of sight from the camera
+/// at (p, h) to cell i's surface at height z has a top above that line. top(j) is cell j's top
+/// [m] (-infinity where nothing stands). DepthCamera::capture asks it of the ground truth, the
+/// coordinator's hopeless rule of the belief.
+template <typename Top>
+bool sight_line_blocked(const GridGeometry& g, Vec2 p, double h, int i, double z, Top&& top) {
+    bool blocked = false;
+    traverse_segment(g, p, g.center(i), [&](Cell q, double t) {
+        if (!g.contains(q)) return true;
+        const int j = g.index(q);
+        if (j == i) return false;
+        if (top(j) > h - t * (h - z) + 1e-9) {
+            blocked = true;
+            return false;
+        }
+        return true;
+    });
+    return blocked;
+}
 
 class DepthCamera {
 public:

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "coexplore/map/inflation.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
@@ -94,30 +95,6 @@ const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, 
     return m.view;
 }
 
-namespace {
-
-// Whether a known obstacle of the belief rises above the line of sight from the camera at (p, h)
-// to cell i's surface at height z (an obstacle seen only by the laser counts as `unseen` tall).
-bool belief_occludes(const BeliefMap& belief, Vec2 p, double h, int i, double z, float unseen) {
-    const GridGeometry& g = belief.geometry();
-    bool hidden = false;
-    traverse_segment(g, p, g.center(i), [&](Cell q, double t) {
-        if (!g.contains(q)) return true;
-        const int j = g.index(q);
-        if (j == i) return false;
-        if (belief.state(j) == CellState::Occupied) {
-            const float top = belief.height_m(j) >= 0 ? belief.height_m(j) : unseen;
-            if (top > h - t * (h - z) + 1e-9) {
-                hidden = true;
-                return false;
-            }
-        }
-        return true;
-    });
-    return hidden;
-}
-
-}  // namespace
 
 void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles, double now) {
     require(vehicles.size() == team_.size(), "Coordinator::observe: one state per vehicle of the team");
@@ -138,7 +115,11 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
             if (belief.state(i) != CellState::Unknown || hopeless_[i]) continue;
             const float z = expected_surface_height(belief, i, unseen);
             if (!m.camera.predicted_in_view(p, g.center(i), z)) continue;
-            const bool occluded = belief_occludes(belief, p, h, i, z, unseen);
+            // A known obstacle (one seen only by the laser counts as `unseen` tall) explains it.
+            const bool occluded = sight_line_blocked(g, p, h, i, z, [&](int j) {
+                if (belief.state(j) != CellState::Occupied) return -std::numeric_limits<double>::infinity();
+                return static_cast<double>(belief.height_m(j) >= 0 ? belief.height_m(j) : unseen);
+            });
             camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded ? 1 : kOccludedMissWeight));
             if (camera_misses_[i] >= kHopelessAfter * kOccludedMissWeight) hopeless_[i] = 1;
         }
