@@ -118,7 +118,7 @@ void register_field(CLI::App& app) {
     cmd->add_option("--ugv", o->ugv, "UGV position X,Y [m]")->required();
     cmd->add_option("--radius", o->radius_m, "obstacle inflation [m] (default: the configuration's ugv.radius_m + ugv.safety_margin_m, as `run` plans)");
     cmd->add_option("--order", o->order, "SOR update order: rowwise or spreading")->capture_default_str();
-    cmd->add_option("--solver", o->solver, "auto (multigrid where it resolves the field, else direct), direct (sparse LDL'), multigrid (a multigrid correction, then SOR) or sor (SOR alone); default: the configuration's ugv.field_solver");
+    cmd->add_option("--solver", o->solver, "direct (multifrontal nested dissection), auto (multigrid where it resolves the field, else direct), multigrid (a multigrid correction, then SOR) or sor (SOR alone); default: the configuration's ugv.field_solver");
     cmd->add_option("--json", o->json, "output JSON")->required();
     cmd->add_option("--png", o->png, "picture of the field, path and corridor");
     cmd->callback([o, cmd] {

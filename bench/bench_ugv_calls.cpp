@@ -3,7 +3,7 @@
 // max per stage and per file; --plans FILE writes what each call decided (target, path length,
 // trajectory duration) to compare two builds' decisions.
 //
-//   bench_ugv_calls [--repeat K] [--plans FILE] CALLS.bin...
+//   bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] CALLS.bin...
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -45,30 +45,32 @@ double mean(const std::vector<double>& v) {
 
 int main(int argc, char** argv) {
     int repeat = 1;
-    std::string plans_path;
+    std::string plans_path, solver = "direct";
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--plans") && i + 1 < argc) plans_path = argv[++i];
+        else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) solver = argv[++i];
         else files.push_back(argv[i]);
     }
     if (files.empty()) {
-        std::fprintf(stderr, "usage: bench_ugv_calls [--repeat K] [--plans FILE] CALLS.bin...\n");
+        std::fprintf(stderr, "usage: bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] CALLS.bin...\n");
         return 2;
     }
     std::ofstream plans_out;
     if (!plans_path.empty()) plans_out.open(plans_path);
-    std::printf("%-28s %6s | %-22s | %-22s | %-22s | %-22s | %-22s | %5s %5s %6s\n", "calls (mean / p95 / max ms)", "n", "setup", "field",
-                "path+corridor", "trajectory", "total", "ok", "traj", "qp/cal");
+    std::printf("%-28s %6s | %-22s | %-22s | %-22s | %-22s | %-22s | %5s %5s %6s %6s\n", "calls (mean / p95 / max ms)", "n", "setup", "field",
+                "path+corridor", "trajectory", "total", "ok", "traj", "qp/cal", "it/cal");
     try {
         for (const std::string& file : files) {
             Stages st;
             int n = 0, reached = 0, traj_ok = 0;
-            long long qp_attempts = 0;
+            long long qp_attempts = 0, qp_iterations = 0;
             for (int rep = 0; rep < repeat; ++rep) {
                 UgvCallReader reader(file);
                 UgvPlannerParams pp;
                 pp.radius_m = reader.params().planning_radius_m;
+                pp.solver = parse_field_solver(solver);
                 UgvPlanner planner(pp);
                 BernsteinParams bp;
                 bp.max_speed_mps = reader.params().max_speed_mps;
@@ -103,7 +105,8 @@ int main(int argc, char** argv) {
                         traj_ms = r.solve_ms;
                         ok = r.ok;
                         if (ok) duration = r.trajectory.duration();
-                        qp_attempts += r.retries + (ok ? 1 : 0);
+                        qp_attempts += r.retries - r.skipped + (ok ? 1 : 0);
+                        qp_iterations += r.qp_iterations;
                     }
                     const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
                     st.setup.push_back(setup);
@@ -126,9 +129,9 @@ int main(int argc, char** argv) {
                 return std::string(b);
             };
             std::string name = file.substr(file.find_last_of('/') + 1);
-            std::printf("%-28s %6d | %s | %s | %s | %s | %s | %5d %5d %6.2f\n", name.c_str(), n / repeat, col(st.setup).c_str(), col(st.field).c_str(),
+            std::printf("%-28s %6d | %s | %s | %s | %s | %s | %5d %5d %6.2f %6.1f\n", name.c_str(), n / repeat, col(st.setup).c_str(), col(st.field).c_str(),
                         col(st.path).c_str(), col(st.traj).c_str(), col(st.total).c_str(), reached / repeat, traj_ok / repeat,
-                        n ? static_cast<double>(qp_attempts) / n : 0.0);
+                        n ? static_cast<double>(qp_attempts) / n : 0.0, n ? static_cast<double>(qp_iterations) / n : 0.0);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_ugv_calls: %s\n", e.what());

@@ -17,7 +17,7 @@ ugv:
   uav_claim_radius_m: 2.0  # frontier-A cells this close to the UAV's target are left to the UAV
   allocation_fraction: 0.9 # trajectory time allocation: trapezoid at this fraction of speed and acceleration
   max_piece_duration_s: 1.0  # Bernstein pieces longer than this are split (0: one piece per corridor box)
-  field_solver: auto       # auto: multigrid-corrected SOR where multigrid resolves the field, the direct solve elsewhere; direct: sparse LDL' (exact to 1e-4931); multigrid; sor: SOR alone
+  field_solver: direct     # direct: multifrontal nested dissection, fronts kept between plans (exact to 1e-4931); auto: multigrid-corrected SOR where multigrid resolves the field, else direct; multigrid; sor: SOR alone
 uav:
   altitude_m: 2.0
   max_speed_mps: 1.4

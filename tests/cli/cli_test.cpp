@@ -91,11 +91,18 @@ namespace coex {
 
 TEST(Cli, FieldAndUavPlanWriteTheirJson) {
     test::TempDir dir;
-    const Result f = run_cli("field --env maze --ugv 1,1 --json " + dir.file("f.json") + " --png " + dir.file("f.png"));
+    const Result f = run_cli("field --env maze --ugv 1,1 --solver multigrid --json " + dir.file("f.json") + " --png " + dir.file("f.png"));
     ASSERT_EQ(f.code, 0) << f.output;
     const auto fj = nlohmann::json::parse(read_file(dir.file("f.json")));
     EXPECT_TRUE(fj["reached_frontier"].get<bool>());
     EXPECT_GT(fj["iterations"].get<int>(), 0);
+    // The default (the configuration's ugv.field_solver: direct) factorises and reaches the same target.
+    const Result d = run_cli("field --env maze --ugv 1,1 --json " + dir.file("d.json"));
+    ASSERT_EQ(d.code, 0) << d.output;
+    const auto dj = nlohmann::json::parse(read_file(dir.file("d.json")));
+    EXPECT_EQ(dj["iterations"].get<int>(), 0);
+    EXPECT_GT(dj["factor_nonzeros"].get<int>(), 0);
+    EXPECT_EQ(dj["target"], fj["target"]);
     EXPECT_GT(fj["corridor"].size(), 0u);
     EXPECT_TRUE(std::filesystem::exists(dir.file("f.png")));
     const Result u = run_cli("uav-plan --env fence --uav 3,3 --vel 0.5,0.1 --json " + dir.file("u.json") + " --png " + dir.file("u.png"));

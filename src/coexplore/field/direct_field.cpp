@@ -15,7 +15,8 @@ DirectField::DirectField(const GridGeometry& g)
     : g_(g),
       kind_(static_cast<std::size_t>(g.size()), FieldCellKind::Outside),
       log_psi_(static_cast<std::size_t>(g.size()), -std::numeric_limits<double>::infinity()),
-      position_(static_cast<std::size_t>(g.size()), -1) {
+      position_(static_cast<std::size_t>(g.size()), -1),
+      multifrontal_(g) {
 }
 
 double DirectField::psi(int i) const { return std::exp(log_psi_[i]); }
@@ -102,13 +103,19 @@ bool DirectField::solve_in(const std::vector<FieldCellKind>& kind, const std::ve
     require(ldlt.info() == Eigen::Success, "DirectField: the LDL' factorisation failed (the Laplacian should be positive definite)");
     stats.factor_nonzeros = ldlt.matrixL().nestedExpression().nonZeros();
     const Vector x = ldlt.solve(b);
+    return store_solution<Scalar>(kind, [&](int k) { return x[k]; });
+}
+
+template <class Scalar, class Value>
+bool DirectField::store_solution(const std::vector<FieldCellKind>& kind, Value value) {
+    const int w = g_.width, n = static_cast<int>(order_.size());
     constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
     // Values this far below the largest one (double reaches 1e-308) go to long double.
     const Scalar near_range = static_cast<Scalar>(1e-280);
     Scalar largest = 0;
-    for (int k = 0; k < n; ++k) largest = std::max(largest, x[k]);
+    for (int k = 0; k < n; ++k) largest = std::max(largest, static_cast<Scalar>(value(k)));
     for (int k = 0; k < n; ++k) {
-        const Scalar v = x[k];
+        const Scalar v = static_cast<Scalar>(value(k));
         if (v > 0 && v < near_range * largest && !std::is_same_v<Scalar, long double>) return false;
         log_psi_[order_[k]] = v > 0 ? static_cast<double>(std::log(v)) : kMinusInf;
     }
@@ -122,6 +129,25 @@ bool DirectField::solve_in(const std::vector<FieldCellKind>& kind, const std::ve
             if (kind[j] == FieldCellKind::Solved && log_psi_[j] != kMinusInf) underflow_ = true;
     }
     return !underflow_ || std::is_same_v<Scalar, long double>;
+}
+
+bool DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
+    const int w = g_.width;
+    mask_.assign(kind.size(), 0);
+    rhs_.assign(kind.size(), 0.0);
+    for (const int c : order_) {
+        mask_[c] = 1;
+        double b = 0.0;
+        for (const int j : {c - w, c - 1, c + 1, c + w})
+            if (kind[j] == FieldCellKind::Fixed) b += fixed_psi[j];
+        rhs_[c] = b;
+    }
+    const MultifrontalStats ms = multifrontal_.factorise(mask_);
+    stats.factor_nonzeros = ms.factor_entries;
+    stats.fronts = ms.fronts;
+    stats.fronts_factorised = ms.factorised;
+    multifrontal_.solve(rhs_, x_);
+    return store_solution<double>(kind, [&](int k) { return x_[order_[k]]; });
 }
 
 DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
@@ -138,7 +164,7 @@ DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, cons
     if (n == 0) return stats;
     // Double precision first; long double when the field comes near the range of double (its
     // smallest values, or the factor's couplings between far ends, which are about as small).
-    stats.long_double = !solve_in<double>(kind, fixed_psi, stats);
+    stats.long_double = !solve_multifrontal(kind, fixed_psi, stats);
     if (stats.long_double) solve_in<long double>(kind, fixed_psi, stats);
     return stats;
 }

@@ -34,6 +34,7 @@
 #include <Eigen/SparseCore>
 
 #include "coexplore/field/harmonic_field.hpp"
+#include "coexplore/field/multifrontal_laplace.hpp"
 #include "coexplore/map/grid.hpp"
 
 namespace coex {
@@ -42,6 +43,8 @@ struct DirectFieldStats {
     int unknowns = 0;               ///< domain cells
     long long factor_nonzeros = 0;  ///< nonzeros of L below the diagonal
     bool long_double = false;       ///< the field came near the range of double: solved again in long double
+    int fronts = 0;                 ///< fronts of the multifrontal factorisation
+    int fronts_factorised = 0;      ///< of those, factorised in this solve (the others were kept)
 };
 
 class DirectField {
@@ -68,6 +71,12 @@ public:
 private:
     // Assembles, factorises and solves in this precision; false when the double solve came
     // near the range of double (then long double is used).
+    // The double solve: the multifrontal factorisation, kept between solves.
+    bool solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
+    // log_psi_ and underflow_ from the solution value(k) of order_[k]; false when it came near
+    // the range of double (for Scalar = double).
+    template <class Scalar, class Value>
+    bool store_solution(const std::vector<FieldCellKind>& kind, Value value);
     template <class Scalar>
     bool solve_in(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
     void update_order(const std::vector<FieldCellKind>& kind);  // order_ and position_ for this domain
@@ -78,6 +87,9 @@ private:
     std::vector<int> order_;     // domain cells in elimination order
     std::vector<int> position_;  // of each cell in order_, -1 when not in the domain
     std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
+    MultifrontalLaplace multifrontal_;
+    std::vector<std::uint8_t> mask_;
+    std::vector<double> rhs_, x_;
     bool underflow_ = false;
 };
 

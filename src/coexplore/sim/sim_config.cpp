@@ -74,7 +74,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"uav_claim_radius_m", number(&c.ugv.uav_claim_radius_m, 0, false, 1000, "frontier-A cells this close to the UAV's target are left to the UAV (0: off)")},
           {"allocation_fraction", number(&c.ugv.allocation_fraction, 0, true, 1, "Bernstein time allocation: a trapezoid at this fraction of the limits")},
           {"max_piece_duration_s", number(&c.ugv.max_piece_duration_s, 0, false, 1e6, "Bernstein pieces longer than this are split (0: one piece per corridor box)")},
-          {"field_solver", word(&c.ugv.field_solver, {"auto", "direct", "multigrid", "sor"}, "how the harmonic field is solved: auto (multigrid where it resolves the field, else direct), direct (sparse LDL'), multigrid, sor")}}},
+          {"field_solver", word(&c.ugv.field_solver, {"auto", "direct", "multigrid", "sor"}, "how the harmonic field is solved: direct (multifrontal, fronts kept between plans), auto (multigrid where it resolves the field, else direct), multigrid, sor")}}},
         {"uav",
          {{"altitude_m", number(&c.uav.altitude_m, 0, true, 1000, "flight altitude; obstacles taller than it less 0.2 m are no-fly")},
           {"max_speed_mps", number(&c.uav.max_speed_mps, 0, true, 100, "speed limit (per axis for primitives)")},

@@ -28,7 +28,7 @@ struct UgvConfig {
     double max_piece_duration_s = BernsteinParams{}.max_piece_duration_s;  ///< Bernstein pieces longer than this are split (0: one per corridor box)
     /// How the field is solved (UgvPlannerParams::solver): auto (multigrid where it resolves the field, the direct solve elsewhere), direct (sparse LDL' in double or long
     /// double, DirectField), multigrid (multigrid-corrected SOR) or sor (SOR alone).
-    std::string field_solver = "auto";
+    std::string field_solver = "direct";
     /// The obstacle inflation the UGV plans with: its radius plus the safety margin.
     double planning_radius_m() const { return radius_m + safety_margin_m; }
 };

@@ -132,6 +132,22 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
     return r.status == QpStatus::Solved ? r.x : Eigen::VectorXd();
 }
 
+// Whether the start state puts a control point of the first piece outside its box, which makes
+// the QP infeasible before it is built: the start constraints fix c_1 = c_0 + v0 T / n and
+// c_2 = c_0 + 2 v0 T / n + a0 T^2 / (n (n - 1)) (velocity n / T (c_1 - c_0) and acceleration
+// n (n - 1) / T^2 (c_2 - 2 c_1 + c_0) at t = 0), and every position control point must lie in the
+// box. A margin of 1e-6 m keeps every allocation the QP's tolerance could accept.
+bool start_points_leave_first_box(const Box& box, Vec2 p0, Vec2 v0, Vec2 a0, double T, int n) {
+    constexpr double kMargin = 1e-6;
+    auto outside = [&](double p, double lo, double hi) { return p < lo - kMargin || p > hi + kMargin; };
+    const double c1 = T / n, c2v = 2 * T / n, c2a = T * T / (static_cast<double>(n) * (n - 1));
+    const Vec2 q1{p0.x + v0.x * c1, p0.y + v0.y * c1};
+    const Vec2 q2{p0.x + v0.x * c2v + a0.x * c2a, p0.y + v0.y * c2v + a0.y * c2a};
+    for (const Vec2 q : {q1, q2})
+        if (outside(q.x, box.xmin, box.xmax) || outside(q.y, box.ymin, box.ymax)) return true;
+    return false;
+}
+
 // The pieces of one time allocation: a trapezoidal profile from v_start over start, the overlap
 // centres and the goal gives each box its duration, and a box whose duration exceeds
 // max_piece_duration_s gets several equal pieces (one degree-n piece over several seconds cannot
@@ -295,6 +311,12 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             ++out.attempts;
             std::vector<double> T = schedule.durations;
             for (std::size_t k = 0; k < T.size(); ++k) T[k] *= stretch * (k == 0 ? first : 1.0);
+            if (start_points_leave_first_box(schedule.boxes.front(), start, start_vel, start_acc, T.front(), prm.degree)) {
+                last = QpStatus::PrimalInfeasible;  // as the QP would find, after 10 or more iterations
+                ++out.retries;
+                ++out.skipped;
+                return false;
+            }
             QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
             const Eigen::VectorXd cx =
                 solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx, out.qp_iterations);

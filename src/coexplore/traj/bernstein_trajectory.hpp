@@ -80,6 +80,7 @@ struct BernsteinResult {
     std::vector<int> piece_box;  ///< per piece, the index of its corridor box
     int retries = 0;  ///< QP attempts that failed (before the one that succeeded, and in its refinement)
     int attempts = 0;  ///< allocations tried (each one or two QPs)
+    int skipped = 0;   ///< of the failed attempts, those refused before a QP: the start state puts a control point outside the first box
     double stretch_level = 0.0;  ///< of the trajectory returned, in steps of time_stretch
     int qp_iterations = 0;  ///< interior-point iterations over all QPs solved (both axes, every attempt)
     double solve_ms = 0.0;

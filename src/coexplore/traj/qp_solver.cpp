@@ -1,5 +1,6 @@
 #include "coexplore/traj/qp_solver.hpp"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -87,14 +88,72 @@ StandardForm to_standard_form(const QpProblem& p) {
     return f;
 }
 
-// Regularised KKT system with a fixed sparsity pattern (the pattern of P + G'G and E).
+// Regularised KKT system with a fixed sparsity pattern (the pattern of P + G'G and E),
+//   K(w, delta) = [P + G'WG + delta I   E'; E   -delta I],
+// stored once, permuted by AMD (computed once per problem) into the upper triangle that the
+// LDL' reads without a copy; each interior-point iteration writes the values in place: P's
+// entries, w_r g_ra g_rb for every pair of entries of each inequality row r, the
+// regularisation, E's entries. The symbolic analysis is done once per problem.
 class KktSystem {
 public:
     KktSystem(const SpMat& P, const StandardForm& f, double delta, int refinement_steps)
-        : P_(P), f_(f), delta_(delta), refinement_steps_(refinement_steps) {
+        : delta_(delta), refinement_steps_(refinement_steps) {
         n_ = P.rows();
         me_ = f.E.rows();
-        Gt_ = f.G.transpose();
+        const Eigen::Index nk = n_ + me_;
+        // The entries of the symmetric K, in the original order (both triangles for AMD).
+        std::vector<Eigen::Triplet<double>> t;
+        for (Eigen::Index k = 0; k < P.outerSize(); ++k)
+            for (SpMat::InnerIterator it(P, k); it; ++it) t.emplace_back(it.row(), it.col(), 1.0);
+        const SpMat Gt = f.G.transpose();  // column r of Gt is row r of G
+        for (Eigen::Index r = 0; r < Gt.outerSize(); ++r)
+            for (SpMat::InnerIterator a(Gt, r); a; ++a)
+                for (SpMat::InnerIterator b(Gt, r); b; ++b) t.emplace_back(a.row(), b.row(), 1.0);
+        for (Eigen::Index k = 0; k < nk; ++k) t.emplace_back(k, k, 1.0);
+        for (Eigen::Index k = 0; k < f.E.outerSize(); ++k)
+            for (SpMat::InnerIterator it(f.E, k); it; ++it) {
+                t.emplace_back(n_ + it.row(), it.col(), 1.0);
+                t.emplace_back(it.col(), n_ + it.row(), 1.0);
+            }
+        SpMat full(nk, nk);
+        full.setFromTriplets(t.begin(), t.end());
+        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+        Eigen::AMDOrdering<int> amd;
+        amd(full, pinv);
+        const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm = pinv.inverse();
+        perm_.assign(perm.indices().data(), perm.indices().data() + nk);
+        // The permuted upper triangle: entry (i, j) of K goes to (min, max) of (perm i, perm j).
+        std::vector<Eigen::Triplet<double>> u;
+        u.reserve(t.size());
+        for (const auto& e : t) {
+            const int pi = perm_[e.row()], pj = perm_[e.col()];
+            if (pi <= pj) u.emplace_back(pi, pj, 0.0);
+        }
+        K_.resize(nk, nk);
+        K_.setFromTriplets(u.begin(), u.end());
+        K_.makeCompressed();
+        auto slot = [&](Eigen::Index i, Eigen::Index j) {
+            int pi = perm_[i], pj = perm_[j];
+            if (pi > pj) std::swap(pi, pj);
+            const int* rows = K_.innerIndexPtr() + K_.outerIndexPtr()[pj];
+            const int* end = K_.innerIndexPtr() + K_.outerIndexPtr()[pj + 1];
+            return static_cast<int>(std::lower_bound(rows, end, pi) - K_.innerIndexPtr());
+        };
+        for (Eigen::Index k = 0; k < P.outerSize(); ++k)
+            for (SpMat::InnerIterator it(P, k); it; ++it)
+                if (it.row() <= it.col()) p_terms_.push_back({slot(it.row(), it.col()), it.value()});
+        g_start_.push_back(0);
+        for (Eigen::Index r = 0; r < Gt.outerSize(); ++r) {
+            for (SpMat::InnerIterator a(Gt, r); a; ++a)
+                for (SpMat::InnerIterator b(Gt, r); b; ++b)
+                    if (a.row() <= b.row()) g_terms_.push_back({slot(a.row(), b.row()), a.value() * b.value()});
+            g_start_.push_back(static_cast<int>(g_terms_.size()));
+        }
+        for (Eigen::Index k = 0; k < nk; ++k) diag_slot_.push_back(slot(k, k));
+        for (Eigen::Index k = 0; k < f.E.outerSize(); ++k)
+            for (SpMat::InnerIterator it(f.E, k); it; ++it) e_terms_.push_back({slot(n_ + it.row(), it.col()), it.value()});
+        ldlt_.analyzePattern(K_);
+        reg_.resize(nk);
     }
 
     // Factorises with the regularisation delta; when the pivots break down (z/s spans many
@@ -107,54 +166,55 @@ public:
     }
 
     bool factor_with(const Vec& w, double delta) {
-        H_ = P_ + SpMat(Gt_ * w.asDiagonal() * f_.G);
-        std::vector<Eigen::Triplet<double>> t;
-        t.reserve(static_cast<std::size_t>(H_.nonZeros() + 2 * f_.E.nonZeros() + n_ + me_));
-        for (Eigen::Index k = 0; k < H_.outerSize(); ++k)
-            for (SpMat::InnerIterator it(H_, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
-        for (Eigen::Index k = 0; k < n_; ++k) t.emplace_back(k, k, delta);
-        for (Eigen::Index k = 0; k < f_.E.outerSize(); ++k)
-            for (SpMat::InnerIterator it(f_.E, k); it; ++it) {
-                t.emplace_back(n_ + it.row(), it.col(), it.value());
-                t.emplace_back(it.col(), n_ + it.row(), it.value());
-            }
-        for (Eigen::Index k = 0; k < me_; ++k) t.emplace_back(n_ + k, n_ + k, -delta);
-        K_.resize(n_ + me_, n_ + me_);
-        K_.setFromTriplets(t.begin(), t.end());
-        if (!analysed_) {
-            ldlt_.analyzePattern(K_);
-            analysed_ = true;
+        double* v = K_.valuePtr();
+        std::fill(v, v + K_.nonZeros(), 0.0);
+        for (const Term& e : p_terms_) v[e.slot] += e.value;
+        for (std::size_t r = 0; r + 1 < g_start_.size(); ++r)
+            for (int k = g_start_[r]; k < g_start_[r + 1]; ++k) v[g_terms_[k].slot] += w[static_cast<Eigen::Index>(r)] * g_terms_[k].value;
+        for (Eigen::Index k = 0; k < n_ + me_; ++k) {
+            const double d = k < n_ ? delta : -delta;
+            v[diag_slot_[k]] += d;
+            reg_[perm_[k]] = d;
         }
+        for (const Term& e : e_terms_) v[e.slot] += e.value;
         ldlt_.factorize(K_);
         return ldlt_.info() == Eigen::Success;
     }
 
     // Solves the unregularised system by iterative refinement on the regularised factor.
     void solve(const Vec& rx, const Vec& ry, Vec& dx, Vec& dy) const {
-        Vec rhs(n_ + me_);
-        rhs << rx, ry;
+        const Eigen::Index nk = n_ + me_;
+        Vec rhs(nk);
+        for (Eigen::Index k = 0; k < n_; ++k) rhs[perm_[k]] = rx[k];
+        for (Eigen::Index k = 0; k < me_; ++k) rhs[perm_[n_ + k]] = ry[k];
         Vec sol = ldlt_.solve(rhs);
+        const double scale = 1e-14 * (1.0 + inf_norm(rhs));
         for (int k = 0; k < refinement_steps_; ++k) {
-            const Vec x = sol.head(n_), y = sol.tail(me_);
-            Vec res(n_ + me_);
-            res.head(n_) = rx - H_ * x - f_.E.transpose() * y;
-            res.tail(me_) = ry - f_.E * x;
-            if (inf_norm(res) <= 1e-14 * (1.0 + inf_norm(rhs))) break;
+            // The residual against K without the regularisation.
+            Vec res = rhs - (K_.selfadjointView<Eigen::Upper>() * sol - reg_.cwiseProduct(sol));
+            if (inf_norm(res) <= scale) break;
             sol += ldlt_.solve(res);
         }
-        dx = sol.head(n_);
-        dy = sol.tail(me_);
+        dx.resize(n_);
+        dy.resize(me_);
+        for (Eigen::Index k = 0; k < n_; ++k) dx[k] = sol[perm_[k]];
+        for (Eigen::Index k = 0; k < me_; ++k) dy[k] = sol[perm_[n_ + k]];
     }
 
 private:
-    const SpMat& P_;
-    const StandardForm& f_;
+    struct Term {
+        int slot;      // index into K_'s values
+        double value;  // the coefficient (times w_r for the inequality terms)
+    };
     double delta_;
     int refinement_steps_;
     Eigen::Index n_ = 0, me_ = 0;
-    SpMat Gt_, H_, K_;
-    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
-    bool analysed_ = false;
+    std::vector<int> perm_;  // permuted index of each original one
+    SpMat K_;                // upper triangle of the permuted K
+    std::vector<Term> p_terms_, g_terms_, e_terms_;
+    std::vector<int> g_start_, diag_slot_;
+    Vec reg_;  // the regularisation on the permuted diagonal
+    Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
 };
 
 }  // namespace

@@ -41,7 +41,7 @@ struct UgvPlannerParams {
     double radius_m = 0.45;  ///< obstacles are inflated by it: the UGV's radius (0.3 m) plus its safety margin (0.15 m), as `run` plans
     FieldParams field;      ///< of the SOR solvers
     UpdateOrder order = UpdateOrder::Spreading;  ///< of the SOR solvers
-    FieldSolver solver = FieldSolver::Auto;
+    FieldSolver solver = FieldSolver::Direct;
     CorridorParams corridor;
 };
 

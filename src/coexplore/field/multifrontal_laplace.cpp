@@ -1,0 +1,245 @@
+#include "coexplore/field/multifrontal_laplace.hpp"
+
+#include <algorithm>
+
+#include "coexplore/util/error.hpp"
+
+namespace coex {
+
+namespace {
+// Rectangles of at most this many cells are leaves (DirectField's dissection uses the same).
+constexpr int kLeafCells = 16;
+}  // namespace
+
+MultifrontalLaplace::MultifrontalLaplace(const GridGeometry& g)
+    : g_(g), owner_(static_cast<std::size_t>(g.size()), -1), local_(static_cast<std::size_t>(g.size()), -1) {
+    // Eigen chooses the block sizes of its dense kernels from the processor's cache sizes unless
+    // they are set; fixed sizes keep the order of the sums, hence the bits, the same everywhere.
+    Eigen::setCpuCacheSizes(32 * 1024, 256 * 1024, 2 * 1024 * 1024);
+    if (g.size() > 0) build(0, g.width, 0, g.height, -1);
+}
+
+int MultifrontalLaplace::build(int x0, int x1, int y0, int y1, int parent) {
+    Node node;
+    node.x0 = x0, node.x1 = x1, node.y0 = y0, node.y1 = y1;
+    node.parent = parent;
+    const int w = x1 - x0, h = y1 - y0;
+    int children[2] = {-1, -1};
+    if (w * h <= kLeafCells || (w < 3 && h < 3)) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) node.own.push_back(g_.index(x, y));
+    } else if (w >= h) {  // a line across the longer side, the halves beside it
+        const int xm = x0 + w / 2;
+        children[0] = build(x0, xm, y0, y1, -1);
+        children[1] = xm + 1 < x1 ? build(xm + 1, x1, y0, y1, -1) : -1;
+        for (int y = y0; y < y1; ++y) node.own.push_back(g_.index(xm, y));
+    } else {
+        const int ym = y0 + h / 2;
+        children[0] = build(x0, x1, y0, ym, -1);
+        children[1] = ym + 1 < y1 ? build(x0, x1, ym + 1, y1, -1) : -1;
+        for (int x = x0; x < x1; ++x) node.own.push_back(g_.index(x, ym));
+    }
+    const int id = static_cast<int>(nodes_.size());
+    node.child[0] = children[0], node.child[1] = children[1];
+    for (const int c : node.own) owner_[c] = id;
+    nodes_.push_back(std::move(node));
+    for (const int c : children)
+        if (c >= 0) nodes_[c].parent = id;
+    return id;
+}
+
+void MultifrontalLaplace::mark(int cell) {
+    for (int n = owner_[cell]; n >= 0 && !nodes_[n].dirty; n = nodes_[n].parent) nodes_[n].dirty = true;
+}
+
+void MultifrontalLaplace::mark_forward(int cell) {
+    for (int n = owner_[cell]; n >= 0 && !nodes_[n].forward_dirty; n = nodes_[n].parent) nodes_[n].forward_dirty = true;
+}
+
+MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>& domain) {
+    require(static_cast<int>(domain.size()) == g_.size(), "MultifrontalLaplace: the domain mask differs from the grid");
+    const int w = g_.width;
+    if (domain_.size() != domain.size()) {
+        for (Node& n : nodes_) n.dirty = true;
+    } else {
+        // A changed cell changes the fronts whose rectangle holds it (its owner and the owner's
+        // ancestors) and those whose ring holds it (ancestors of its neighbours' owners).
+        for (int c = 0; c < g_.size(); ++c) {
+            if (domain[c] == domain_[c]) continue;
+            const Cell p = g_.cell_of_index(c);
+            mark(c);
+            if (p.x > 0) mark(c - 1);
+            if (p.x + 1 < w) mark(c + 1);
+            if (p.y > 0) mark(c - w);
+            if (p.y + 1 < g_.height) mark(c + w);
+        }
+    }
+    domain_ = domain;
+    MultifrontalStats stats;
+    for (Node& n : nodes_) {
+        if (n.dirty) {
+            factorise_node(n);
+            n.forward_dirty = true;
+            ++stats.factorised;
+            stats.factorised_entries += static_cast<long long>(n.e.size()) * static_cast<long long>(n.e.size() - 1) / 2 +
+                                        static_cast<long long>(n.e.size()) * static_cast<long long>(n.b.size());
+        }
+        if (!n.e.empty() || !n.b.empty()) ++stats.fronts;
+        stats.factor_entries += static_cast<long long>(n.e.size()) * static_cast<long long>(n.e.size() - (n.e.empty() ? 0 : 1)) / 2 +
+                                static_cast<long long>(n.e.size()) * static_cast<long long>(n.b.size());
+    }
+    return stats;
+}
+
+void MultifrontalLaplace::factorise_node(Node& node) {
+    const int w = g_.width;
+    node.e.clear();
+    for (const int c : node.own)
+        if (domain_[c]) node.e.push_back(c);
+    // B: the children's coupled cells outside this rectangle, and the domain neighbours of E
+    // outside it (cells inside it are this node's own line or eliminated below).
+    auto outside = [&](int c) {
+        const Cell p = g_.cell_of_index(c);
+        return p.x < node.x0 || p.x >= node.x1 || p.y < node.y0 || p.y >= node.y1;
+    };
+    node.b.clear();
+    for (const int ch : node.child)
+        if (ch >= 0)
+            for (const int c : nodes_[ch].b)
+                if (outside(c)) node.b.push_back(c);
+    for (const int c : node.e)
+        for (const int j : {c - w, c - 1, c + 1, c + w})
+            if (domain_[j] && outside(j)) node.b.push_back(j);
+    std::sort(node.b.begin(), node.b.end());
+    node.b.erase(std::unique(node.b.begin(), node.b.end()), node.b.end());
+
+    const int ne = static_cast<int>(node.e.size()), nb = static_cast<int>(node.b.size()), nf = ne + nb;
+    node.front.setZero(nf, nf);
+    node.dirty = false;
+    if (nf == 0) return;
+    for (int k = 0; k < ne; ++k) local_[node.e[k]] = k;
+    for (int k = 0; k < nb; ++k) local_[node.b[k]] = ne + k;
+    // This node's columns of A (the lower triangle): 4 on the diagonal, -1 to each domain
+    // neighbour that comes later in the order (own cells after this one, cells of B).
+    Eigen::MatrixXd& f = node.front;
+    for (int k = 0; k < ne; ++k) {
+        const int c = node.e[k];
+        f(k, k) += 4.0;
+        for (const int j : {c - w, c - 1, c + 1, c + w}) {
+            const int lj = domain_[j] ? local_[j] : -1;
+            if (lj > k) f(lj, k) -= 1.0;
+        }
+    }
+    // Extend-add the children's updates (their B lies in this node's E and B).
+    for (const int ch : node.child) {
+        if (ch < 0) continue;
+        const Node& child = nodes_[ch];
+        const int cne = static_cast<int>(child.e.size()), cnb = static_cast<int>(child.b.size());
+        for (int q = 0; q < cnb; ++q) {
+            const int lq = local_[child.b[q]];
+            for (int p = q; p < cnb; ++p) {
+                const int lp = local_[child.b[p]];
+                f(std::max(lp, lq), std::min(lp, lq)) += child.front(cne + p, cne + q);
+            }
+        }
+    }
+    for (const int c : node.e) local_[c] = -1;
+    for (const int c : node.b) local_[c] = -1;
+    if (ne == 0) return;  // no own cells: the children's updates pass through
+    Eigen::Ref<Eigen::MatrixXd> ee = f.topLeftCorner(ne, ne);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(ee);
+    require(llt.info() == Eigen::Success, "MultifrontalLaplace: a front is not positive definite (the Laplacian should be)");
+    if (nb == 0) return;
+    // L_BE = A_BE L_EE^-T, then U = A_BB - L_BE L_BE'.
+    f.topLeftCorner(ne, ne).triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(f.bottomLeftCorner(nb, ne));
+    f.bottomRightCorner(nb, nb).selfadjointView<Eigen::Lower>().rankUpdate(f.bottomLeftCorner(nb, ne), -1.0);
+}
+
+namespace {
+
+// The substitutions on one front (column-major, leading dimension ld), written as plain column
+// loops: most fronts are a few cells, where the call overhead of the general kernels dominates.
+// y <- L^-1 y for the lower triangle L of the leading n x n block.
+void lower_solve(const double* f, Eigen::Index ld, int n, double* y) {
+    for (int j = 0; j < n; ++j) {
+        const double* col = f + j * ld;
+        const double yj = y[j] / col[j];
+        y[j] = yj;
+        for (int i = j + 1; i < n; ++i) y[i] -= col[i] * yj;
+    }
+}
+
+// The dot product of two arrays by Eigen's vectorised reduction (a plain loop is one dependent
+// add per element: the compiler may not reassociate it).
+double dot(const double* a, const double* b, int n) {
+    if (n <= 0) return 0.0;
+    return Eigen::Map<const Eigen::VectorXd>(a, n).dot(Eigen::Map<const Eigen::VectorXd>(b, n));
+}
+
+// y <- L^-T y.
+void lower_transpose_solve(const double* f, Eigen::Index ld, int n, double* y) {
+    for (int j = n - 1; j >= 0; --j) {
+        const double* col = f + j * ld;
+        y[j] = (y[j] - dot(col + j + 1, y + j + 1, n - j - 1)) / col[j];
+    }
+}
+
+}  // namespace
+
+void MultifrontalLaplace::solve(const std::vector<double>& b, std::vector<double>& x) {
+    require(static_cast<int>(b.size()) == g_.size() && !domain_.empty(), "MultifrontalLaplace::solve: factorise first, b per grid cell");
+    x.assign(b.size(), 0.0);
+    const bool compare = last_b_.size() == b.size();
+    for (int c = 0; c < g_.size(); ++c) {
+        if (!domain_[c]) continue;
+        x[c] = b[c];
+        if (!compare || b[c] != last_b_[c]) mark_forward(c);
+    }
+    last_b_ = b;
+    forward_computed_ = 0;
+    std::vector<double> y, z;
+    // Forward: y_E = L_EE^-1 (b_E - contributions of the eliminated cells), passed on to B.
+    for (Node& n : nodes_) {
+        const int ne = static_cast<int>(n.e.size()), nb = static_cast<int>(n.b.size());
+        if (ne == 0) {  // nothing to substitute; clean, so that marks pass on to its ancestors
+            n.forward_dirty = false;
+            continue;
+        }
+        if (!n.forward_dirty) {  // the subtree is as it was: so are y_E and its contribution to B
+            for (int k = 0; k < ne; ++k) x[n.e[k]] = n.y[k];
+            for (int k = 0; k < nb; ++k) x[n.b[k]] -= n.z[k];
+            continue;
+        }
+        ++forward_computed_;
+        const double* f = n.front.data();
+        const Eigen::Index ld = n.front.rows();
+        n.y.resize(static_cast<std::size_t>(ne));
+        for (int k = 0; k < ne; ++k) n.y[k] = x[n.e[k]];
+        lower_solve(f, ld, ne, n.y.data());
+        for (int k = 0; k < ne; ++k) x[n.e[k]] = n.y[k];
+        n.z.assign(static_cast<std::size_t>(nb), 0.0);
+        for (int j = 0; j < ne; ++j) {  // z = L_BE y
+            const double* col = f + j * ld + ne;
+            const double yj = n.y[j];
+            for (int i = 0; i < nb; ++i) n.z[i] += col[i] * yj;
+        }
+        for (int k = 0; k < nb; ++k) x[n.b[k]] -= n.z[k];
+        n.forward_dirty = false;
+    }
+    // Back: x_E = L_EE^-T (y_E - L_BE' x_B), the root first.
+    for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) {
+        const Node& n = *it;
+        const int ne = static_cast<int>(n.e.size()), nb = static_cast<int>(n.b.size());
+        if (ne == 0) continue;
+        const double* f = n.front.data();
+        const Eigen::Index ld = n.front.rows();
+        y.resize(static_cast<std::size_t>(ne));
+        z.resize(static_cast<std::size_t>(nb));
+        for (int k = 0; k < nb; ++k) z[k] = x[n.b[k]];
+        for (int j = 0; j < ne; ++j) y[j] = x[n.e[j]] - dot(f + j * ld + ne, z.data(), nb);
+        lower_transpose_solve(f, ld, ne, y.data());
+        for (int k = 0; k < ne; ++k) x[n.e[k]] = y[k];
+    }
+}
+
+}  // namespace coex

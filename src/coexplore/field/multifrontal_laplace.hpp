@@ -1,0 +1,85 @@
+#pragma once
+// The 5-point Dirichlet Laplacian of a grid domain (DirectField's system: 4 psi_i - sum of the
+// domain 4-neighbours = b_i) factorised as A = L L' by the multifrontal method (Duff and Reid
+// 1983; Liu 1992, "The multifrontal method for sparse matrix solution") on the grid's nested
+// dissection (George 1973), with every front kept between solves.
+//
+// The dissection is a fixed tree of rectangles: a node's own cells are the one-cell line that
+// splits its rectangle (a leaf's: all its cells), its children are the two halves. A node's front
+// couples its own domain cells E with the cells B outside its rectangle that elimination reaches
+// (a subset of the domain cells 4-adjacent to the rectangle); it holds L_EE, L_BE = A_BE L_EE^-T
+// and the update U = A_BB - L_BE L_BE' that its parent adds in (extend-add). A front therefore
+// depends only on which cells are in the domain inside its rectangle and on the ring around it:
+// after a change, only the nodes whose rectangle or ring holds a changed cell (a path from each
+// changed leaf to the root) are factorised again, the rest is reused bit for bit. Boundary values
+// enter only the right-hand side, so a change of frontier values costs a solve, no factorisation.
+//
+// Dense kernels: each front is an Eigen dense matrix (blocked Cholesky, triangular solves, a
+// rank-k update); Eigen's block sizes are fixed (not taken from the processor's caches) so the
+// bits do not depend on the machine. Exactness over the range of double: A is an M-matrix, L has
+// no positive off-diagonal entries, b >= 0, so the substitutions add non-negative terms only
+// (direct_field.hpp says more).
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "coexplore/map/grid.hpp"
+
+namespace coex {
+
+struct MultifrontalStats {
+    int fronts = 0;             ///< nodes of the dissection with a non-empty front
+    int factorised = 0;         ///< fronts factorised in this solve (the rest were kept)
+    long long factor_entries = 0;  ///< entries of L below the diagonal, as dense fronts store them
+    long long factorised_entries = 0;  ///< of those, in the fronts factorised in this solve
+};
+
+class MultifrontalLaplace {
+public:
+    MultifrontalLaplace() = default;
+    explicit MultifrontalLaplace(const GridGeometry& g);
+
+    /// Factorises for this domain (1 = domain cell; never on the grid border), reusing every
+    /// front whose rectangle and ring did not change since the last call.
+    MultifrontalStats factorise(const std::vector<std::uint8_t>& domain);
+    /// Solves A x = b for the last factorised domain: b and x are per grid cell, read and
+    /// written at domain cells only. The forward substitution of a subtree whose fronts and
+    /// right-hand side did not change since the last solve is reused (the same bits).
+    void solve(const std::vector<double>& b, std::vector<double>& x);
+    /// Fronts whose forward substitution the last solve computed (the rest were reused).
+    int forward_computed() const { return forward_computed_; }
+
+    const GridGeometry& geometry() const { return g_; }
+
+private:
+    struct Node {
+        int x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // rectangle [x0, x1) x [y0, y1)
+        int child[2] = {-1, -1};
+        int parent = -1;
+        std::vector<int> own;   // the separating line (a leaf: all its cells), grid indices
+        // Factor, valid while !dirty:
+        std::vector<int> e;     // own domain cells, in order
+        std::vector<int> b;     // coupled cells outside the rectangle, ascending
+        Eigen::MatrixXd front;  // (|e| + |b|)^2, lower triangle: L_EE, L_BE, U
+        bool dirty = true;
+        // The last forward substitution: y_E = L_EE^-1 (...) and z = L_BE y_E, valid while
+        // !forward_dirty (no front and no right-hand side in the subtree changed).
+        std::vector<double> y, z;
+        bool forward_dirty = true;
+    };
+    int build(int x0, int x1, int y0, int y1, int parent);
+    void factorise_node(Node& node);
+    void mark(int cell);  // the node owning this cell and its ancestors become dirty
+    void mark_forward(int cell);  // the same for the forward substitution
+
+    GridGeometry g_;
+    std::vector<Node> nodes_;        // children before parents (post-order); the root last
+    std::vector<int> owner_;         // node owning each cell
+    std::vector<std::uint8_t> domain_;
+    std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
+    std::vector<double> last_b_;     // the right-hand side of the last solve
+    int forward_computed_ = 0;
+};
+
+}  // namespace coex

@@ -1,0 +1,173 @@
+#include "coexplore/field/multifrontal_laplace.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coexplore/util/rng.hpp"
+
+namespace coex {
+
+namespace {
+
+// A random domain: interior cells in the domain with probability 1 - holes, the border never.
+std::vector<std::uint8_t> random_domain(const GridGeometry& g, Rng& rng, double holes) {
+    std::vector<std::uint8_t> d(g.size(), 0);
+    for (int i = 0; i < g.size(); ++i) {
+        const Cell c = g.cell_of_index(i);
+        d[i] = c.x > 0 && c.y > 0 && c.x < g.width - 1 && c.y < g.height - 1 && rng.uniform() >= holes;
+    }
+    return d;
+}
+
+// The reference: the 5-point system on the domain, dense, by LU.
+std::vector<double> dense_solve(const GridGeometry& g, const std::vector<std::uint8_t>& d, const std::vector<double>& b) {
+    std::vector<int> id(g.size(), -1);
+    int n = 0;
+    for (int i = 0; i < g.size(); ++i)
+        if (d[i]) id[i] = n++;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd r(n);
+    for (int i = 0; i < g.size(); ++i) {
+        if (!d[i]) continue;
+        a(id[i], id[i]) = 4;
+        r[id[i]] = b[i];
+        for (const int j : {i - g.width, i - 1, i + 1, i + g.width})
+            if (d[j]) a(id[i], id[j]) = -1;
+    }
+    const Eigen::VectorXd x = a.partialPivLu().solve(r);
+    std::vector<double> out(g.size(), 0.0);
+    for (int i = 0; i < g.size(); ++i)
+        if (d[i]) out[i] = x[id[i]];
+    return out;
+}
+
+std::vector<double> random_rhs(const GridGeometry& g, Rng& rng) {
+    std::vector<double> b(g.size());
+    for (double& v : b) v = rng.uniform() < 0.1 ? rng.uniform(0.0, 3.0) : 0.0;
+    return b;
+}
+
+double max_relative_difference(const std::vector<double>& a, const std::vector<double>& b, const std::vector<std::uint8_t>& d) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (d[i]) worst = std::max(worst, std::abs(a[i] - b[i]) / std::max(std::abs(b[i]), 1e-300));
+    return worst;
+}
+
+}  // namespace
+
+TEST(MultifrontalLaplace, MatchesADenseSolveOnRandomDomains) {
+    Rng rng(11);
+    for (const GridGeometry g : {GridGeometry{23, 17, 0.1, 0, 0}, GridGeometry{9, 40, 0.1, 0, 0}, GridGeometry{3, 3, 0.1, 0, 0}}) {
+        const std::vector<std::uint8_t> d = random_domain(g, rng, 0.2);
+        const std::vector<double> b = random_rhs(g, rng);
+        MultifrontalLaplace mf(g);
+        mf.factorise(d);
+        std::vector<double> x;
+        mf.solve(b, x);
+        EXPECT_LT(max_relative_difference(x, dense_solve(g, d, b), d), 1e-10) << g.width << " x " << g.height;
+    }
+}
+
+TEST(MultifrontalLaplace, RefactorisesOnlyTheFrontsAroundAChangeAndGivesTheBitsOfAFreshFactorisation) {
+    const GridGeometry g{44, 36, 0.1, 0, 0};
+    Rng rng(3);
+    std::vector<std::uint8_t> d = random_domain(g, rng, 0.1);
+    const std::vector<double> b = random_rhs(g, rng);
+    MultifrontalLaplace kept(g);
+    const MultifrontalStats first = kept.factorise(d);
+    EXPECT_GT(first.factorised, 100);
+    // Two cells change near one corner: a path of fronts to the root is factorised again.
+    d[g.index(5, 5)] ^= 1;
+    d[g.index(6, 5)] ^= 1;
+    const MultifrontalStats second = kept.factorise(d);
+    EXPECT_GT(second.factorised, 0);
+    EXPECT_LT(second.factorised * 10, first.factorised);
+    EXPECT_LT(second.factorised_entries * 2, second.factor_entries);
+    std::vector<double> x_kept, x_fresh;
+    kept.solve(b, x_kept);
+    MultifrontalLaplace fresh(g);
+    fresh.factorise(d);
+    fresh.solve(b, x_fresh);
+    EXPECT_EQ(x_kept, x_fresh);  // bit for bit
+    EXPECT_LT(max_relative_difference(x_kept, dense_solve(g, d, b), d), 1e-10);
+}
+
+TEST(MultifrontalLaplace, NewBoundaryValuesOnTheSameDomainNeedNoFactorisation) {
+    const GridGeometry g{30, 30, 0.1, 0, 0};
+    Rng rng(5);
+    const std::vector<std::uint8_t> d = random_domain(g, rng, 0.15);
+    MultifrontalLaplace mf(g);
+    mf.factorise(d);
+    EXPECT_EQ(mf.factorise(d).factorised, 0);
+    const std::vector<double> b = random_rhs(g, rng);
+    std::vector<double> x;
+    mf.solve(b, x);
+    EXPECT_LT(max_relative_difference(x, dense_solve(g, d, b), d), 1e-10);
+}
+
+TEST(MultifrontalLaplace, AChangedRightHandSideRecomputesTheForwardSubstitutionAboveItOnly) {
+    const GridGeometry g{40, 40, 0.1, 0, 0};
+    Rng rng(9);
+    // A random domain over the whole grid, and a strip 3 cells high along the bottom, which the
+    // vertical separators cross and the horizontal ones miss: fronts without own cells lie
+    // between the changed cells' fronts and the root.
+    std::vector<std::uint8_t> strip(g.size(), 0);
+    for (int y = 1; y < 4; ++y)
+        for (int x = 1; x < g.width - 1; ++x) strip[g.index(x, y)] = 1;
+    for (const bool whole : {true, false}) {
+        const std::vector<std::uint8_t> d = whole ? random_domain(g, rng, 0.1) : strip;
+        std::vector<double> b = random_rhs(g, rng);
+        MultifrontalLaplace mf(g);
+        const MultifrontalStats s = mf.factorise(d);
+        std::vector<double> x;
+        mf.solve(b, x);
+        for (const Cell c : {Cell{5, 2}, Cell{20, 1}, Cell{33, 3}}) {
+            b[g.index(c)] += 1.0;  // one value changes: the fronts from its owner to the root
+            mf.solve(b, x);
+            EXPECT_LT(mf.forward_computed() * (whole ? 5 : 2), s.fronts);
+            MultifrontalLaplace fresh(g);
+            fresh.factorise(d);
+            std::vector<double> x_fresh;
+            fresh.solve(b, x_fresh);
+            EXPECT_EQ(x, x_fresh);  // bit for bit
+            EXPECT_LT(max_relative_difference(x, dense_solve(g, d, b), d), 1e-10);
+        }
+    }
+}
+
+TEST(MultifrontalLaplace, SmallValuesFarFromTheSourceKeepTheirRelativeAccuracy) {
+    // A one-cell corridor of 400 cells with 1 at one end: the solution decays by 2 - sqrt 3 per
+    // cell, to about 1e-229 at the far end; every value comes out with a small relative error.
+    const int n = 400;
+    const GridGeometry g{n + 2, 3, 0.1, 0, 0};
+    std::vector<std::uint8_t> d(g.size(), 0);
+    std::vector<double> b(g.size(), 0.0);
+    for (int x = 1; x <= n; ++x) d[g.index(x, 1)] = 1;
+    b[g.index(1, 1)] = 1.0;
+    MultifrontalLaplace mf(g);
+    mf.factorise(d);
+    std::vector<double> x;
+    mf.solve(b, x);
+    const double theta = std::acosh(2.0);
+    for (int i = 1; i <= n; i += 37) {
+        // psi_i = sinh((n + 1 - i) theta) / sinh((n + 1) theta), in logarithms.
+        auto log_sinh = [](double v) { return v + std::log1p(-std::exp(-2 * v)) - std::log(2.0); };
+        const double exact = log_sinh((n + 1 - i) * theta) - log_sinh((n + 1) * theta);
+        EXPECT_NEAR(std::log(x[g.index(i, 1)]), exact, 1e-9) << i;
+    }
+}
+
+TEST(MultifrontalLaplace, AnEmptyDomainSolvesToNothing) {
+    const GridGeometry g{8, 8, 0.1, 0, 0};
+    MultifrontalLaplace mf(g);
+    const MultifrontalStats s = mf.factorise(std::vector<std::uint8_t>(g.size(), 0));
+    EXPECT_EQ(s.fronts, 0);
+    std::vector<double> x;
+    mf.solve(std::vector<double>(g.size(), 1.0), x);
+    for (double v : x) EXPECT_EQ(v, 0.0);
+}
+
+}  // namespace coex
