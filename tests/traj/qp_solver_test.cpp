@@ -103,3 +103,38 @@ TEST(QpSolver, DetectsUnboundedProblems) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+TEST(QpSolver, AWorkspaceSharedByProblemsOfOnePatternGivesTheirOwnSolutionsBitForBit) {
+    // Every Maros-Meszaros problem twice through one workspace, with its values scaled the
+    // second time (same pattern, other numbers), interleaved with the others (other patterns):
+    // each result equals the one without a workspace.
+    const auto data = nlohmann::json::parse(read_file(test::data_path("maros_meszaros.json")));
+    QpWorkspace workspace;
+    int compared = 0;
+    for (const auto& pj : data["problems"]) {
+        const Eigen::Index n = pj["n"], m = pj["m"];
+        QpProblem p;
+        p.P = triplets(pj["P"], n, n);
+        p.q = vec(pj["q"]);
+        p.A = triplets(pj["A"], m, n);
+        p.l = vec(pj["l"]);
+        p.u = vec(pj["u"]);
+        for (const double scale : {1.0, 1.5}) {
+            QpProblem s = p;
+            s.P *= scale;
+            s.q *= 1.0 / scale;
+            const QpResult alone = solve_qp(s);
+            const QpResult shared = solve_qp(s, {}, workspace);
+            EXPECT_EQ(alone.status, shared.status) << pj["name"];
+            EXPECT_EQ(alone.iterations, shared.iterations) << pj["name"];
+            ASSERT_EQ(alone.x.size(), shared.x.size());
+            for (Eigen::Index k = 0; k < alone.x.size(); ++k) EXPECT_EQ(alone.x[k], shared.x[k]) << pj["name"] << " x" << k;
+            ++compared;
+        }
+    }
+    EXPECT_EQ(compared, 40);
+}
+
+}  // namespace coex

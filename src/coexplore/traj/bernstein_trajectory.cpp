@@ -60,7 +60,7 @@ constexpr int kTautSweeps = 50;  // bernstein_allocation_points: at most this ma
 // share[k]: this axis's share of the speed limit on piece k (schedule_pieces).
 Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<double>& T, const std::vector<double>& share, int axis,
                            double p0, double v0, double a0, double p1, const BernsteinParams& prm, const Eigen::MatrixXd& q_unit,
-                           QpStatus& status, int& iterations) {
+                           QpStatus& status, int& iterations, QpWorkspace& workspace) {
     const int n = prm.degree, K = static_cast<int>(boxes.size()), nc = n + 1, nv = K * nc;
     std::vector<Eigen::Triplet<double>> pt, at;
     std::vector<double> lo, hi;
@@ -126,7 +126,7 @@ Eigen::VectorXd solve_axis(const std::vector<Box>& boxes, const std::vector<doub
     QpSettings settings;
     settings.stall_iterations = prm.qp_stall_iterations;
     settings.refinement_steps = prm.qp_refinement_steps;
-    const QpResult r = solve_qp(qp, settings);
+    const QpResult r = solve_qp(qp, settings, workspace);
     status = r.status;
     iterations += r.iterations;
     return r.status == QpStatus::Solved ? r.x : Eigen::VectorXd();
@@ -295,6 +295,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
     const double start_speed = speed_along_first_segment(points, start_vel);
     const Eigen::MatrixXd q_unit = bernstein_jerk_hessian(prm.degree);
     QpStatus last = QpStatus::NumericalError;
+    QpWorkspace workspace;  // every QP of this corridor has the same pattern
     std::vector<double> start_speeds{start_speed};
     if (start_speed > 0) start_speeds.push_back(0.0);
     for (const double v_start : start_speeds) {
@@ -319,9 +320,9 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             }
             QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
             const Eigen::VectorXd cx =
-                solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx, out.qp_iterations);
+                solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx, out.qp_iterations, workspace);
             const Eigen::VectorXd cy =
-                cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy, out.qp_iterations)
+                cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy, out.qp_iterations, workspace)
                           : Eigen::VectorXd();
             last = cx.size() ? sy : sx;
             if (!(cx.size() && cy.size())) {

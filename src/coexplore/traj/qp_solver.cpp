@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "coexplore/util/error.hpp"
@@ -96,8 +97,7 @@ StandardForm to_standard_form(const QpProblem& p) {
 // regularisation, E's entries. The symbolic analysis is done once per problem.
 class KktSystem {
 public:
-    KktSystem(const SpMat& P, const StandardForm& f, double delta, int refinement_steps)
-        : delta_(delta), refinement_steps_(refinement_steps) {
+    KktSystem(const SpMat& P, const StandardForm& f) {
         n_ = P.rows();
         me_ = f.E.rows();
         const Eigen::Index nk = n_ + me_;
@@ -141,19 +141,53 @@ public:
         };
         for (Eigen::Index k = 0; k < P.outerSize(); ++k)
             for (SpMat::InnerIterator it(P, k); it; ++it)
-                if (it.row() <= it.col()) p_terms_.push_back({slot(it.row(), it.col()), it.value()});
+                if (it.row() <= it.col()) p_terms_.push_back({slot(it.row(), it.col()), 0.0});
         g_start_.push_back(0);
         for (Eigen::Index r = 0; r < Gt.outerSize(); ++r) {
             for (SpMat::InnerIterator a(Gt, r); a; ++a)
                 for (SpMat::InnerIterator b(Gt, r); b; ++b)
-                    if (a.row() <= b.row()) g_terms_.push_back({slot(a.row(), b.row()), a.value() * b.value()});
+                    if (a.row() <= b.row()) g_terms_.push_back({slot(a.row(), b.row()), 0.0});
             g_start_.push_back(static_cast<int>(g_terms_.size()));
         }
         for (Eigen::Index k = 0; k < nk; ++k) diag_slot_.push_back(slot(k, k));
         for (Eigen::Index k = 0; k < f.E.outerSize(); ++k)
-            for (SpMat::InnerIterator it(f.E, k); it; ++it) e_terms_.push_back({slot(n_ + it.row(), it.col()), it.value()});
+            for (SpMat::InnerIterator it(f.E, k); it; ++it) e_terms_.push_back({slot(n_ + it.row(), it.col()), 0.0});
         ldlt_.analyzePattern(K_);
         reg_.resize(nk);
+        pattern_ = pattern_of(P, f);
+    }
+
+    // The sparsity pattern this system was built for: P's, E's and G's index arrays.
+    static std::vector<int> pattern_of(const SpMat& P, const StandardForm& f) {
+        std::vector<int> out;
+        for (const SpMat* m : {&P, &f.E, &f.G}) {
+            out.push_back(static_cast<int>(m->rows()));
+            out.push_back(static_cast<int>(m->cols()));
+            out.insert(out.end(), m->outerIndexPtr(), m->outerIndexPtr() + m->outerSize() + 1);
+            out.insert(out.end(), m->innerIndexPtr(), m->innerIndexPtr() + m->nonZeros());
+        }
+        return out;
+    }
+    bool matches(const SpMat& P, const StandardForm& f) const { return pattern_of(P, f) == pattern_; }
+
+    // The coefficients of a problem of this pattern (in the order the constructor visited them)
+    // and the solve's settings.
+    void set_problem(const SpMat& P, const StandardForm& f, double delta, int refinement_steps) {
+        delta_ = delta;
+        refinement_steps_ = refinement_steps;
+        std::size_t k = 0;
+        for (Eigen::Index c = 0; c < P.outerSize(); ++c)
+            for (SpMat::InnerIterator it(P, c); it; ++it)
+                if (it.row() <= it.col()) p_terms_[k++].value = it.value();
+        const SpMat Gt = f.G.transpose();
+        k = 0;
+        for (Eigen::Index r = 0; r < Gt.outerSize(); ++r)
+            for (SpMat::InnerIterator a(Gt, r); a; ++a)
+                for (SpMat::InnerIterator b(Gt, r); b; ++b)
+                    if (a.row() <= b.row()) g_terms_[k++].value = a.value() * b.value();
+        k = 0;
+        for (Eigen::Index c = 0; c < f.E.outerSize(); ++c)
+            for (SpMat::InnerIterator it(f.E, c); it; ++it) e_terms_[k++].value = it.value();
     }
 
     // Factorises with the regularisation delta; when the pivots break down (z/s spans many
@@ -206,8 +240,9 @@ private:
         int slot;      // index into K_'s values
         double value;  // the coefficient (times w_r for the inequality terms)
     };
-    double delta_;
-    int refinement_steps_;
+    double delta_ = 0.0;
+    int refinement_steps_ = 0;
+    std::vector<int> pattern_;
     Eigen::Index n_ = 0, me_ = 0;
     std::vector<int> perm_;  // permuted index of each original one
     SpMat K_;                // upper triangle of the permuted K
@@ -219,7 +254,21 @@ private:
 
 }  // namespace
 
+struct QpWorkspace::Impl {
+    std::unique_ptr<KktSystem> kkt;
+};
+
+QpWorkspace::QpWorkspace() : impl_(std::make_unique<Impl>()) {}
+QpWorkspace::~QpWorkspace() = default;
+QpWorkspace::QpWorkspace(QpWorkspace&&) noexcept = default;
+QpWorkspace& QpWorkspace::operator=(QpWorkspace&&) noexcept = default;
+
 QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
+    QpWorkspace workspace;
+    return solve_qp(p, settings, workspace);
+}
+
+QpResult solve_qp(const QpProblem& p, const QpSettings& settings, QpWorkspace& workspace) {
     const Eigen::Index n = p.P.rows();
     require(p.P.cols() == n && p.q.size() == n && p.A.cols() == n && p.l.size() == p.A.rows() && p.u.size() == p.A.rows(),
             "solve_qp: inconsistent problem dimensions");
@@ -233,7 +282,10 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings) {
     const Eigen::Index me = f.E.rows(), mi = f.G.rows();
     const double tol = settings.tolerance;
     require(settings.refinement_steps >= 0, "solve_qp: refinement_steps must not be negative");
-    KktSystem kkt(p.P, f, settings.regularisation, settings.refinement_steps);
+    std::unique_ptr<KktSystem>& kept = workspace.impl_->kkt;
+    if (!kept || !kept->matches(p.P, f)) kept = std::make_unique<KktSystem>(p.P, f);
+    KktSystem& kkt = *kept;
+    kkt.set_problem(p.P, f, settings.regularisation, settings.refinement_steps);
 
     // Start: the least-squares-like point of the KKT system with W = I, slacks pushed inside.
     Vec x(n), y(me), z = Vec::Ones(mi), s(mi);

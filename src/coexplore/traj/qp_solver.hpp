@@ -18,6 +18,7 @@
 #include <Eigen/Sparse>
 
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace coex {
@@ -59,5 +60,24 @@ struct QpResult {
 };
 
 QpResult solve_qp(const QpProblem& problem, const QpSettings& settings = {});
+
+/// What solve_qp keeps between problems with the same sparsity pattern (P, A and which rows are
+/// equalities or inequalities; the values may differ): the KKT pattern, its AMD order and the
+/// symbolic factorisation. The corridor QPs of one trajectory (every time allocation, both axes)
+/// share one. The results are those of solve_qp without a workspace, bit for bit.
+class QpWorkspace {
+public:
+    QpWorkspace();
+    ~QpWorkspace();
+    QpWorkspace(QpWorkspace&&) noexcept;
+    QpWorkspace& operator=(QpWorkspace&&) noexcept;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    friend QpResult solve_qp(const QpProblem&, const QpSettings&, QpWorkspace&);
+};
+
+QpResult solve_qp(const QpProblem& problem, const QpSettings& settings, QpWorkspace& workspace);
 
 }  // namespace coex

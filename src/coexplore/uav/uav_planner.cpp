@@ -74,23 +74,34 @@ bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec
 }
 
 void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from) {
+    // grid_route moves 8-connected without cutting corners: a diagonal step needs both cells
+    // beside it flyable, and then the 4-connected route through either reaches the same cell.
+    // So its component is the 4-connected one: one pass for the flyable mask, a 4-connected fill
+    // (the same cells as the 8-connected fill it replaces).
     const GridGeometry& g = belief.geometry();
+    const int w = g.width, h = g.height;
     reach_.assign(static_cast<std::size_t>(g.size()), 0);
     const Cell s = g.cell_at(from);
     if (!g.contains(s)) return;
-    auto ok = [&](int x, int y) { return flyable(belief, g.index(x, y)); };
-    stack_.assign(1, g.index(s));
-    reach_[g.index(s)] = 1;
+    flyable_.resize(static_cast<std::size_t>(g.size()));
+    for (int i = 0; i < g.size(); ++i) flyable_[i] = flyable(belief, i);
+    // The UAV's own cell counts as reached whatever it is (grid_route starts there).
+    const int start = g.index(s);
+    reach_[start] = 1;
+    stack_.assign(1, start);
     while (!stack_.empty()) {
-        const Cell c = g.cell_of_index(stack_.back());
+        const int i = stack_.back();
         stack_.pop_back();
-        for (int k = 0; k < 8; ++k) {
-            const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
-            if (!g.contains(nx, ny) || reach_[g.index(nx, ny)] || !ok(nx, ny)) continue;
-            if (k >= 4 && !(ok(nx, c.y) && ok(c.x, ny))) continue;
-            reach_[g.index(nx, ny)] = 1;
-            stack_.push_back(g.index(nx, ny));
-        }
+        const int x = i % w, y = i / w;
+        auto visit = [&](int j) {
+            if (reach_[j] || !flyable_[j]) return;
+            reach_[j] = 1;
+            stack_.push_back(j);
+        };
+        if (x > 0) visit(i - 1);
+        if (x + 1 < w) visit(i + 1);
+        if (y > 0) visit(i - w);
+        if (y + 1 < h) visit(i + w);
     }
 }
 
