@@ -4,8 +4,10 @@
 // stops early when visit returns false. With corners_both, a segment through a grid corner
 // also visits the two cells beside the corner (else it steps into one of them only): a point
 // exactly on the corner belongs to all four cells.
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "coexplore/map/grid.hpp"
 
@@ -87,9 +89,11 @@ std::vector<Vec2> shortcut_path(const std::vector<Vec2>& raw, Visible&& visible)
 /// cell centre (so that a full turn of rays covers the disk of the range); a cell outside the
 /// grid ends it. Calls visit(index, entry_m), entry_m the distance along the ray at which it
 /// enters the cell, and stops when visit returns false.
+/// The same ray given by its unit direction (cos angle, sin angle): callers casting the same
+/// fan of rays from many poses compute the directions once (ray_fan).
 template <typename Visit>
-void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, double angle, double range_m, Visit&& visit) {
-    const Vec2 end{p.x + range_m * std::cos(angle), p.y + range_m * std::sin(angle)};
+void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, Vec2 direction, double range_m, Visit&& visit) {
+    const Vec2 end{p.x + range_m * direction.x, p.y + range_m * direction.y};
     const double range2 = (range_m + 1e-9) * (range_m + 1e-9);
     traverse_segment(g, p, end, [&](Cell c, double t) {
         if (!g.contains(c)) return false;
@@ -100,11 +104,29 @@ void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, double angle, double 
     });
 }
 
+template <typename Visit>
+void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, double angle, double range_m, Visit&& visit) {
+    walk_laser_ray_entries(g, p, Vec2{std::cos(angle), std::sin(angle)}, range_m, visit);
+}
+
 /// The same walk calling visit(index). Shared by LaserScanner (over the ground truth) and
 /// preview_laser_view (over the belief map).
 template <typename Visit>
-void walk_laser_ray(const GridGeometry& g, Vec2 p, double angle, double range_m, Visit&& visit) {
-    walk_laser_ray_entries(g, p, angle, range_m, [&](int i, double) { return visit(i); });
+void walk_laser_ray(const GridGeometry& g, Vec2 p, Vec2 direction, double range_m, Visit&& visit) {
+    walk_laser_ray_entries(g, p, direction, range_m, [&](int i, double) { return visit(i); });
+}
+
+/// The unit directions of `rays` rays evenly around the circle, ray k at angle 2 pi k / rays
+/// (the same values as cos and sin of that angle at each cast).
+inline std::vector<Vec2> ray_fan(int rays) {
+    constexpr double kPi = 3.141592653589793238462643383279502884;  // std::numbers::pi (this header is also built as C++17)
+    std::vector<Vec2> out;
+    out.reserve(static_cast<std::size_t>(std::max(rays, 0)));
+    for (int k = 0; k < rays; ++k) {
+        const double angle = 2.0 * kPi * k / rays;
+        out.push_back({std::cos(angle), std::sin(angle)});
+    }
+    return out;
 }
 
 }  // namespace coex

@@ -12,10 +12,11 @@ void preview_laser_view(const BeliefMap& belief, const std::vector<Vec2>& poses,
     const GridGeometry& g = belief.geometry();
     require(params.range_m > 0 && params.rays >= 1 && params.max_unknown_m >= 0, "preview_laser_view: bad parameters");
     require(seen.size() == static_cast<std::size_t>(g.size()), "preview_laser_view: one flag per cell expected");
+    const std::vector<Vec2> fan = ray_fan(params.rays);
     for (const Vec2 p : poses)
         for (int k = 0; k < params.rays; ++k) {
             double unknown_m = 0;
-            walk_laser_ray(g, p, 2.0 * std::numbers::pi * k / params.rays, params.range_m, [&](int i) {
+            walk_laser_ray(g, p, fan[k], params.range_m, [&](int i) {
                 const CellState s = belief.state(i);
                 if (s == CellState::Occupied || s == CellState::Outside) return false;
                 if (s == CellState::Unknown && (unknown_m += g.resolution_m) > params.max_unknown_m) return false;

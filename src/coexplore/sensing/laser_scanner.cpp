@@ -25,8 +25,9 @@ Observation LaserScanner::scan(const World& world, Vec2 p) {
     }
     Observation out;
     const int rays = this->rays();
+    if (static_cast<int>(fan_.size()) != rays) fan_ = ray_fan(rays);
     for (int k = 0; k < rays; ++k)
-        walk_laser_ray(g, p, 2.0 * std::numbers::pi * k / rays, params_.range_m, [&](int i) {
+        walk_laser_ray(g, p, fan_[k], params_.range_m, [&](int i) {
             if (!world.explorable(i)) return false;
             const bool obstacle = world.is_obstacle(i);
             if (stamp_[i] != generation_) {

@@ -73,9 +73,10 @@ std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<V
     const double step_rad = std::min(reach.laser.angular_resolution_deg * std::numbers::pi / 180.0, g.resolution_m / reach.laser.range_m);
     const int rays = static_cast<int>(std::ceil(2.0 * std::numbers::pi / step_rad));
     std::vector<std::uint8_t> seen(static_cast<std::size_t>(n), 0);
+    const std::vector<Vec2> fan = ray_fan(rays);
     for (const Vec2& p : poses)
         for (int k = 0; k < rays; ++k)
-            walk_laser_ray(g, p, 2.0 * std::numbers::pi * k / rays, reach.laser.range_m, [&](int i) {
+            walk_laser_ray(g, p, fan[k], reach.laser.range_m, [&](int i) {
                 if (!world.explorable(i)) return false;
                 seen[i] = 1;
                 return !world.is_obstacle(i);

@@ -17,9 +17,10 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint
                     int generation, std::vector<int>& out) {
     const GridGeometry& g = belief.geometry();
     out.clear();
+    const std::vector<Vec2> fan = ray_fan(params.rays);
     for (int k = 0; k < params.rays; ++k) {
         double unknown_m = 0;
-        walk_laser_ray(g, p, 2.0 * std::numbers::pi * k / params.rays, params.laser_range_m, [&](int i) {
+        walk_laser_ray(g, p, fan[k], params.laser_range_m, [&](int i) {
             const CellState s = belief.state(i);
             if (s == CellState::Occupied || s == CellState::Outside) return false;
             if (s != CellState::Unknown) return true;

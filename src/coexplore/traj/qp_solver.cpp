@@ -301,16 +301,17 @@ QpResult solve_qp(const QpProblem& p, const QpSettings& settings, QpWorkspace& w
     int best_equality_at = 0;
     for (int it = 0; it < settings.max_iterations; ++it) {
         result.iterations = it;
-        const Vec rd = p.P * x + p.q + f.E.transpose() * y + f.G.transpose() * z;
-        const Vec re = f.E * x - f.b;
-        const Vec ri = f.G * x + s - f.h;
+        // Each product once per iteration (the sums in the same order as written out).
+        const Vec px = p.P * x, ety = f.E.transpose() * y, gtz = f.G.transpose() * z, ex = f.E * x, gx = f.G * x;
+        const Vec rd = px + p.q + ety + gtz;
+        const Vec re = ex - f.b;
+        const Vec ri = gx + s - f.h;
         const double gap = mi ? s.dot(z) : 0.0;
         const double mu = mi ? gap / static_cast<double>(mi) : 0.0;
-        const double pobj = 0.5 * x.dot(p.P * x) + p.q.dot(x);
+        const double pobj = 0.5 * x.dot(px) + p.q.dot(x);
         // Residuals relative to the size of the terms that make them up (as OSQP does): an
         // absolute dual tolerance is unreachable when P x and A'y are large and q is 0.
-        const double dual_scale = std::max({scale_q, inf_norm(p.P * x), inf_norm(f.E.transpose() * y), inf_norm(f.G.transpose() * z)});
-        const Vec ex = f.E * x, gx = f.G * x;
+        const double dual_scale = std::max({scale_q, inf_norm(px), inf_norm(ety), inf_norm(gtz)});
         if (inf_norm(re) <= tol * std::max(scale_b, inf_norm(ex)) && inf_norm(ri) <= tol * std::max(scale_h, inf_norm(gx)) &&
             inf_norm(rd) <= tol * dual_scale &&
             gap <= tol * std::max(1.0, std::abs(pobj))) {
