@@ -1,7 +1,7 @@
 // The UGV's whole planning call on recorded real calls (ugv/ugv_call_log.hpp): every call of a
 // run replayed in order on one planner, so warm starts are as in the run. Prints mean, p95 and
 // max per stage and per file; --plans FILE writes what each call decided (target, path length,
-// trajectory duration) to compare two builds' decisions.
+// trajectory duration, QP attempts, failed ones, stretch level) to compare two builds' decisions.
 //
 //   bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] CALLS.bin...
 #include <algorithm>
@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
                         field += plan.stats.ms_field;
                         path += plan.stats.ms_path + plan.stats.ms_corridor;
                     }
-                    double traj_ms = 0, duration = 0;
+                    double traj_ms = 0, duration = 0, level = -1;
+                    int attempts = 0, failed = 0;
                     bool ok = false;
                     if (plan.reached_frontier && !plan.corridor.empty()) {
 #ifdef COEX_HAS_BERNSTEIN_WARM_START
@@ -104,6 +105,9 @@ int main(int argc, char** argv) {
 #endif
                         traj_ms = r.solve_ms;
                         ok = r.ok;
+                        attempts = r.attempts - r.skipped;
+                        failed = r.retries - r.skipped;
+                        level = r.stretch_level;
                         if (ok) duration = r.trajectory.duration();
                         qp_attempts += r.retries - r.skipped + (ok ? 1 : 0);
                         qp_iterations += r.qp_iterations;
@@ -120,7 +124,8 @@ int main(int argc, char** argv) {
                     if (rep == 0 && plans_out)
                         plans_out << file << ' ' << call.t_s << ' ' << plan.reached_frontier << ' ' << plan.target.x << ' ' << plan.target.y << ' '
                                   << plan.path_length_m << ' ' << plan.descent_path.size() << ' ' << ok << ' ' << duration << ' ' << to_string(plan.stats.solver) << ' '
-                                  << plan.stats.direct.unknowns << ' ' << plan.stats.direct.factor_nonzeros << ' ' << field << ' ' << traj_ms << '\n';
+                                  << plan.stats.direct.unknowns << ' ' << plan.stats.direct.factor_nonzeros << ' ' << field << ' ' << traj_ms << ' ' << attempts << ' ' << failed
+                                  << ' ' << level << '\n';
                 }
             }
             auto col = [](const std::vector<double>& v) {

@@ -1,7 +1,9 @@
 #pragma once
 // Shortest grid paths (Dijkstra) over 8-connected cells, without cutting corners: a diagonal
 // step needs both cells beside it passable. Step lengths 1 and sqrt 2, in cells.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -63,6 +65,58 @@ GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& pass
 template <typename Passable, typename Settle>
 GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& passable, Settle&& settle) {
     return grid_astar_inline(g, start, passable, settle, [](int) { return 0.0; }, 0.0);
+}
+
+/// grid_distances_within's result and working memory, reused across calls.
+struct GridDistances {
+    std::vector<double> distance_cells;  ///< infinity where unreached
+    std::vector<std::uint8_t> settled;
+    std::vector<std::vector<int>> buckets;
+};
+
+/// The distances grid_dijkstra_inline gives with settle = (d <= max_cells), by Dial's bucket
+/// queue (Dial 1969) instead of a binary heap: buckets one cell wide. Every step is at least one
+/// cell long, so a cell never improves a cell of its own bucket: the cells of a bucket are final
+/// when it is reached, in any order, and each distance is the minimum of the same sums as in
+/// Dijkstra's algorithm, bit for bit (ties between equal sums give equal values). Cells beyond
+/// max_cells keep the tentative value their settled neighbours gave them (> max_cells), or
+/// infinity.
+template <typename Passable>
+void grid_distances_within(const GridGeometry& g, int start, Passable&& passable, double max_cells, GridDistances& out) {
+    std::vector<double>& distance = out.distance_cells;
+    distance.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<double>::infinity());
+    out.settled.assign(static_cast<std::size_t>(g.size()), 0);
+    const int last = static_cast<int>(std::floor(max_cells)) + 2;  // a step from the last settled bucket lands at most here
+    out.buckets.resize(static_cast<std::size_t>(last + 1));
+    for (auto& bucket : out.buckets) bucket.clear();
+    distance[start] = 0;
+    out.buckets[0].push_back(start);
+    const double diagonal = std::sqrt(2.0);
+    for (int b = 0; b <= last; ++b) {
+        std::vector<int>& bucket = out.buckets[b];
+        for (std::size_t q = 0; q < bucket.size(); ++q) {
+            const int i = bucket[q];
+            const double d = distance[i];
+            // An entry improved since (into an earlier bucket), a second entry of the same
+            // cell, or one beyond the range: nothing to settle.
+            if (out.settled[i] || static_cast<int>(std::floor(d)) != b || d > max_cells) continue;
+            out.settled[i] = 1;
+            const Cell c = g.cell_of_index(i);
+            for (int k = 0; k < 8; ++k) {
+                const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
+                if (!g.contains(nx, ny)) continue;
+                const int j = g.index(nx, ny);
+                if (!passable(j)) continue;
+                if (k >= 4 && !(passable(g.index(nx, c.y)) && passable(g.index(c.x, ny)))) continue;
+                const double nd = d + (k < 4 ? 1.0 : diagonal);
+                if (nd < distance[j]) {
+                    distance[j] = nd;
+                    const int nb = static_cast<int>(std::floor(nd));
+                    if (nb <= last) out.buckets[nb].push_back(j);
+                }
+            }
+        }
+    }
 }
 
 /// Settles cells in order of distance from start; settle(i, d) may return false to stop there.

@@ -1,0 +1,52 @@
+#include "coexplore/map/grid_dijkstra.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coexplore/util/rng.hpp"
+
+namespace coex {
+
+TEST(GridDijkstra, OpenGridDistancesAreOctile) {
+    const GridGeometry g{7, 5, 0.1, 0, 0};
+    const GridDijkstra d = grid_dijkstra(g, g.index(3, 2), [](int) { return true; });
+    EXPECT_DOUBLE_EQ(d.distance_cells[g.index(3, 2)], 0.0);
+    EXPECT_DOUBLE_EQ(d.distance_cells[g.index(6, 2)], 3.0);
+    EXPECT_DOUBLE_EQ(d.distance_cells[g.index(5, 4)], 2 * std::sqrt(2.0));
+    EXPECT_DOUBLE_EQ(d.distance_cells[g.index(0, 0)], 1 + 2 * std::sqrt(2.0));
+}
+
+TEST(GridDijkstra, DiagonalStepsDoNotCutCorners) {
+    // From (0, 0) to (1, 1) with (1, 0) blocked: the diagonal is refused, the way round via
+    // (0, 1) is 2 cells.
+    const GridGeometry g{3, 3, 0.1, 0, 0};
+    const int blocked = g.index(1, 0);
+    const GridDijkstra d = grid_dijkstra(g, g.index(0, 0), [&](int i) { return i != blocked; });
+    EXPECT_DOUBLE_EQ(d.distance_cells[g.index(1, 1)], 2.0);
+    EXPECT_TRUE(std::isinf(d.distance_cells[blocked]));
+}
+
+TEST(GridDijkstra, BucketDistancesWithinARangeEqualDijkstrasBitForBit) {
+    Rng rng(4);
+    GridDistances buckets;  // reused across the cases, as callers do
+    for (int trial = 0; trial < 6; ++trial) {
+        const GridGeometry g{40 + trial, 35, 0.1, 0, 0};
+        std::vector<std::uint8_t> free(static_cast<std::size_t>(g.size()));
+        for (auto& f : free) f = rng.uniform() > 0.25;
+        const int start = g.index(20, 17);
+        const double max_cells = 6.5 + 3 * trial;
+        auto passable = [&](int i) { return free[i] != 0; };
+        const GridDijkstra heap = grid_dijkstra_inline(g, start, passable, [&](int, double d) { return d <= max_cells; });
+        grid_distances_within(g, start, passable, max_cells, buckets);
+        int within = 0;
+        for (int i = 0; i < g.size(); ++i) {
+            // Settled cells and the tentative values around them alike.
+            EXPECT_EQ(buckets.distance_cells[i], heap.distance_cells[i]) << "trial " << trial << " cell " << i;
+            within += heap.distance_cells[i] <= max_cells;
+        }
+        EXPECT_GT(within, 20);
+    }
+}
+
+}  // namespace coex
