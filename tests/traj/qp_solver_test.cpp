@@ -28,6 +28,19 @@ Eigen::VectorXd vec(const nlohmann::json& j) {
     return v;
 }
 
+// One problem of tests/data/maros_meszaros.json.
+QpProblem load_problem(const nlohmann::json& pj) {
+    const Eigen::Index n = pj["n"], m = pj["m"];
+    QpProblem p;
+    p.P = triplets(pj["P"], n, n);
+    p.q = vec(pj["q"]);
+    p.A = triplets(pj["A"], m, n);
+    p.l = vec(pj["l"]);
+    p.u = vec(pj["u"]);
+    p.r = pj["r"];
+    return p;
+}
+
 }  // namespace
 
 TEST(QpSolver, MarosMeszarosProblemsReachTheirOptima) {
@@ -35,14 +48,7 @@ TEST(QpSolver, MarosMeszarosProblemsReachTheirOptima) {
     int solved = 0;
     for (const auto& pj : data["problems"]) {
         const std::string name = pj["name"];
-        const Eigen::Index n = pj["n"], m = pj["m"];
-        QpProblem p;
-        p.P = triplets(pj["P"], n, n);
-        p.q = vec(pj["q"]);
-        p.A = triplets(pj["A"], m, n);
-        p.l = vec(pj["l"]);
-        p.u = vec(pj["u"]);
-        p.r = pj["r"];
+        const QpProblem p = load_problem(pj);
         const double expected = pj["objective"];
         const QpResult r = solve_qp(p);
         EXPECT_EQ(r.status, QpStatus::Solved) << name << ": " << to_string(r.status) << " after " << r.iterations << " iterations, primal " << r.primal_residual << " dual " << r.dual_residual << " objective " << r.objective;
@@ -114,13 +120,7 @@ TEST(QpSolver, AWorkspaceSharedByProblemsOfOnePatternGivesTheirOwnSolutionsBitFo
     QpWorkspace workspace;
     int compared = 0;
     for (const auto& pj : data["problems"]) {
-        const Eigen::Index n = pj["n"], m = pj["m"];
-        QpProblem p;
-        p.P = triplets(pj["P"], n, n);
-        p.q = vec(pj["q"]);
-        p.A = triplets(pj["A"], m, n);
-        p.l = vec(pj["l"]);
-        p.u = vec(pj["u"]);
+        const QpProblem p = load_problem(pj);
         for (const double scale : {1.0, 1.5}) {
             QpProblem s = p;
             s.P *= scale;

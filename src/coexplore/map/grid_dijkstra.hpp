@@ -19,6 +19,21 @@ struct GridDijkstra {
     int stopped_at = -1;                 ///< the cell at which settle() returned false, if any
 };
 
+/// The steps of that graph from cell i: step(j, length) for every passable 8-neighbour j, a
+/// diagonal one only where both cells beside it are passable; lengths 1 and sqrt 2 [cells].
+template <typename Passable, typename Step>
+void for_each_grid_step(const GridGeometry& g, int i, Passable&& passable, Step&& step) {
+    const Cell c = g.cell_of_index(i);
+    for (int k = 0; k < 8; ++k) {
+        const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
+        if (!g.contains(nx, ny)) continue;
+        const int j = g.index(nx, ny);
+        if (!passable(j)) continue;
+        if (k >= 4 && !(passable(g.index(nx, c.y)) && passable(g.index(c.x, ny)))) continue;
+        step(j, k < 4 ? 1.0 : std::sqrt(2.0));
+    }
+}
+
 /// A* (Hart, Nilsson & Raphael 1968) over the same graph: settles cells in order of distance
 /// plus heuristic(i), an admissible and consistent estimate of the distance left [cells];
 /// settle(i, d) may return false to stop there (at the goal). An entry is stale when its key
@@ -42,20 +57,14 @@ GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& pass
             out.stopped_at = i;
             return out;
         }
-        const Cell c = g.cell_of_index(i);
-        for (int k = 0; k < 8; ++k) {
-            const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
-            if (!g.contains(nx, ny)) continue;
-            const int j = g.index(nx, ny);
-            if (!passable(j)) continue;
-            if (k >= 4 && !(passable(g.index(nx, c.y)) && passable(g.index(c.x, ny)))) continue;
-            const double nd = d + (k < 4 ? 1.0 : std::sqrt(2.0));
+        for_each_grid_step(g, i, passable, [&](int j, double step) {
+            const double nd = d + step;
             if (nd < out.distance_cells[j]) {
                 out.distance_cells[j] = nd;
                 out.parent[j] = i;
                 open.push({nd + heuristic(j), j});
             }
-        }
+        });
     }
     return out;
 }
@@ -91,7 +100,6 @@ void grid_distances_within(const GridGeometry& g, int start, Passable&& passable
     for (auto& bucket : out.buckets) bucket.clear();
     distance[start] = 0;
     out.buckets[0].push_back(start);
-    const double diagonal = std::sqrt(2.0);
     for (int b = 0; b <= last; ++b) {
         std::vector<int>& bucket = out.buckets[b];
         for (std::size_t q = 0; q < bucket.size(); ++q) {
@@ -101,20 +109,14 @@ void grid_distances_within(const GridGeometry& g, int start, Passable&& passable
             // cell, or one beyond the range: nothing to settle.
             if (out.settled[i] || static_cast<int>(std::floor(d)) != b || d > max_cells) continue;
             out.settled[i] = 1;
-            const Cell c = g.cell_of_index(i);
-            for (int k = 0; k < 8; ++k) {
-                const int nx = c.x + kDx8[k], ny = c.y + kDy8[k];
-                if (!g.contains(nx, ny)) continue;
-                const int j = g.index(nx, ny);
-                if (!passable(j)) continue;
-                if (k >= 4 && !(passable(g.index(nx, c.y)) && passable(g.index(c.x, ny)))) continue;
-                const double nd = d + (k < 4 ? 1.0 : diagonal);
+            for_each_grid_step(g, i, passable, [&](int j, double step) {
+                const double nd = d + step;
                 if (nd < distance[j]) {
                     distance[j] = nd;
                     const int nb = static_cast<int>(std::floor(nd));
                     if (nb <= last) out.buckets[nb].push_back(j);
                 }
-            }
+            });
         }
     }
 }
