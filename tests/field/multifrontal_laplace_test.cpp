@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "coexplore/util/error.hpp"
 #include "coexplore/util/rng.hpp"
 
 namespace coex {
@@ -158,6 +159,16 @@ TEST(MultifrontalLaplace, SmallValuesFarFromTheSourceKeepTheirRelativeAccuracy) 
         const double exact = log_sinh((n + 1 - i) * theta) - log_sinh((n + 1) * theta);
         EXPECT_NEAR(std::log(x[g.index(i, 1)]), exact, 1e-9) << i;
     }
+}
+
+TEST(MultifrontalLaplace, RefusesADomainCellOnTheBorder) {
+    const GridGeometry g{6, 5, 0.1, 0, 0};
+    std::vector<std::uint8_t> d(g.size(), 0);
+    d[g.index(5, 2)] = 1;
+    MultifrontalLaplace mf(g);
+    EXPECT_THROW(mf.factorise(d), PreconditionError);
+    std::vector<double> x;
+    EXPECT_THROW(mf.solve(std::vector<double>(g.size(), 0.0), x), PreconditionError);  // nothing factorised
 }
 
 TEST(MultifrontalLaplace, AnEmptyDomainSolvesToNothing) {

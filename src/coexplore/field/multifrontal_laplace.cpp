@@ -58,7 +58,13 @@ void MultifrontalLaplace::mark_forward(int cell) {
 
 MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>& domain) {
     require(static_cast<int>(domain.size()) == g_.size(), "MultifrontalLaplace: the domain mask differs from the grid");
-    const int w = g_.width;
+    const int w = g_.width, h = g_.height;
+    // The 5-point stencil reads all four neighbours of a domain cell without bounds checks.
+    auto on_border = [&](int x, int y) {
+        require(!domain[g_.index(x, y)], "MultifrontalLaplace: a domain cell lies on the grid border");
+    };
+    for (int x = 0; x < w; ++x) on_border(x, 0), on_border(x, h - 1);
+    for (int y = 0; y < h; ++y) on_border(0, y), on_border(w - 1, y);
     if (domain_.size() != domain.size()) {
         for (Node& n : nodes_) n.dirty = true;
     } else {
@@ -71,7 +77,7 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
             if (p.x > 0) mark(c - 1);
             if (p.x + 1 < w) mark(c + 1);
             if (p.y > 0) mark(c - w);
-            if (p.y + 1 < g_.height) mark(c + w);
+            if (p.y + 1 < h) mark(c + w);
         }
     }
     domain_ = domain;
