@@ -351,6 +351,26 @@ namespace coex {
 
 // The warm start: a second plan of the same kind starts its ladder where the first one's
 // feasible allocation was, so it tries fewer allocations and ends at about the same stretch.
+TEST(Bernstein, AllocationsWhoseStartPointsLeaveTheFirstBoxAreRefusedBeforeAQp) {
+    // One piece per box; the first box is 1 m high and the UGV starts 0.2 m below its top,
+    // moving along it at 0.3 m/s and up at 0.1 m/s. The start constraints fix
+    // c_2 = p0 + 2 v0 T / 6, above the box once the first piece lasts more than 6 s: those
+    // stretched allocations are refused without a QP, and the trajectory found stays inside.
+    BernsteinParams p;
+    p.max_piece_duration_s = 0.0;
+    const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 4, 4}};
+    const Vec2 start{0.5, 0.8}, v0{0.3, 0.1};
+    const BernsteinResult r = plan_bernstein_trajectory(boxes, start, v0, {0, 0}, {3.5, 3.5}, p);
+    ASSERT_TRUE(r.ok) << r.failure;
+    EXPECT_GE(r.skipped, 1);
+    EXPECT_LE(r.skipped, r.retries);
+    for (const Vec2& c : r.control_points.front()) EXPECT_TRUE(boxes.front().contains(c, 1e-7)) << c.x << ", " << c.y;
+    // At rest nothing is refused.
+    const BernsteinResult rest = plan_bernstein_trajectory(boxes, start, {0, 0}, {0, 0}, {3.5, 3.5}, p);
+    ASSERT_TRUE(rest.ok) << rest.failure;
+    EXPECT_EQ(rest.skipped, 0);
+}
+
 TEST(Bernstein, WarmStartBeginsTheLadderAtTheLastFeasibleLevel) {
     BernsteinParams p;
     p.allocation_fraction = 3.0;  // levels 0 and 1 are infeasible
