@@ -19,7 +19,7 @@ DirectField::DirectField(const GridGeometry& g)
       multifrontal_(g) {
 }
 
-double DirectField::psi(int i) const { return std::exp(log_psi_[i]); }
+double DirectField::psi(int i) const { return std::exp(log_psi(i)); }
 
 namespace {
 
@@ -116,17 +116,24 @@ bool DirectField::store_solution(const std::vector<FieldCellKind>& kind, Value v
     for (int k = 0; k < n; ++k) largest = std::max(largest, static_cast<Scalar>(value(k)));
     for (int k = 0; k < n; ++k) {
         const Scalar v = static_cast<Scalar>(value(k));
-        if (v > 0 && v < near_range * largest && !std::is_same_v<Scalar, long double>) return false;
-        log_psi_[order_[k]] = v > 0 ? static_cast<double>(std::log(v)) : kMinusInf;
+        if constexpr (std::is_same_v<Scalar, long double>) {
+            log_psi_[order_[k]] = v > 0 ? static_cast<double>(std::log(v)) : kMinusInf;
+        } else {
+            if (v > 0 && v < near_range * largest) return false;
+        }
     }
     // Underflow: a domain cell at 0 next to a positive one means the value fell out of range (a
     // harmonic function is 0 on a whole component or positive on all of it).
+    auto positive = [&](int c) {
+        if constexpr (std::is_same_v<Scalar, long double>) return log_psi_[c] != kMinusInf;
+        else return x_[c] > 0.0;  // the double solve's values (solve_multifrontal)
+    };
     underflow_ = false;
     for (int k = 0; k < n && !underflow_; ++k) {
         const int c = order_[k];
-        if (log_psi_[c] != kMinusInf) continue;
+        if (positive(c)) continue;
         for (const int j : {c - w, c - 1, c + 1, c + w})
-            if (kind[j] == FieldCellKind::Solved && log_psi_[j] != kMinusInf) underflow_ = true;
+            if (kind[j] == FieldCellKind::Solved && positive(j)) underflow_ = true;
     }
     return !underflow_ || std::is_same_v<Scalar, long double>;
 }
@@ -155,17 +162,22 @@ DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, cons
     DirectFieldStats stats;
     update_order(kind);
     kind_ = kind;
+    fixed_ = fixed_psi;
+    long_double_ = false;
     const int n = static_cast<int>(order_.size());
     stats.unknowns = n;
-    constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < g_.size(); ++i)
-        log_psi_[i] = kind[i] == FieldCellKind::Fixed && fixed_psi[i] > 0.0 ? std::log(fixed_psi[i]) : kMinusInf;
     underflow_ = false;
     if (n == 0) return stats;
     // Double precision first; long double when the field comes near the range of double (its
     // smallest values, or the factor's couplings between far ends, which are about as small).
     stats.long_double = !solve_multifrontal(kind, fixed_psi, stats);
-    if (stats.long_double) solve_in<long double>(kind, fixed_psi, stats);
+    if (stats.long_double) {
+        constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+        for (int i = 0; i < g_.size(); ++i)
+            log_psi_[i] = kind[i] == FieldCellKind::Fixed && fixed_psi[i] > 0.0 ? std::log(fixed_psi[i]) : kMinusInf;
+        solve_in<long double>(kind, fixed_psi, stats);
+        long_double_ = true;
+    }
     return stats;
 }
 

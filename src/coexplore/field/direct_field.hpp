@@ -27,7 +27,9 @@
 // map and restricted to each solve's domain, so a solve is the assembly, the symbolic analysis
 // with that order and the numeric factorisation (docs/experiments.md: AMD on every solve cost
 // more than it saved).
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/SparseCholesky>
@@ -61,7 +63,17 @@ public:
     FieldCellKind kind(int i) const { return kind_[i]; }
     /// ln psi; -infinity where psi is 0 (outside, a zero boundary value, a domain component
     /// without a positive boundary value, or beyond the range of long double).
-    double log_psi(int i) const { return log_psi_[i]; }
+    double log_psi(int i) const {
+        // Taken when asked (the descent reads a few hundred cells of tens of thousands): from
+        // the double solution, or the long-double one where that was needed.
+        if (long_double_) return log_psi_[i];
+        constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+        switch (kind_[i]) {
+            case FieldCellKind::Fixed: return fixed_[i] > 0.0 ? std::log(fixed_[i]) : kMinusInf;
+            case FieldCellKind::Solved: return x_[i] > 0.0 ? std::log(x_[i]) : kMinusInf;
+            default: return kMinusInf;
+        }
+    }
     /// psi itself, 0 where it lies below the range of double (use log_psi to compare there).
     double psi(int i) const;
     /// Whether domain cells connected to a positive boundary value came out as 0 (the field
@@ -83,13 +95,16 @@ private:
 
     GridGeometry g_;
     std::vector<FieldCellKind> kind_;
-    std::vector<double> log_psi_;
+    std::vector<double> fixed_;    // the boundary values of the last solve
+    std::vector<double> log_psi_;  // of the long-double solve (long_double_)
+    bool long_double_ = false;
     std::vector<int> order_;     // domain cells in elimination order
     std::vector<int> position_;  // of each cell in order_, -1 when not in the domain
     std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
     MultifrontalLaplace multifrontal_;
     std::vector<std::uint8_t> mask_;
-    std::vector<double> rhs_, x_;
+    std::vector<double> rhs_;
+    std::vector<double> x_;  // the double solve's psi per grid cell, valid at Solved cells
     bool underflow_ = false;
 };
 
