@@ -7,6 +7,7 @@
 
 #include "coexplore/map/claim.hpp"
 #include "coexplore/map/grid_dijkstra.hpp"
+#include "coexplore/map/inflation.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
 #include "coexplore/util/error.hpp"
@@ -76,33 +77,17 @@ bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec
 void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from) {
     // grid_route moves 8-connected without cutting corners: a diagonal step needs both cells
     // beside it flyable, and then the 4-connected route through either reaches the same cell.
-    // So its component is the 4-connected one: one pass for the flyable mask, a 4-connected fill
-    // (the same cells as the 8-connected fill it replaces).
+    // So its component is the 4-connected one (flood_fill) over the flyable mask.
     const GridGeometry& g = belief.geometry();
-    const int w = g.width, h = g.height;
-    reach_.assign(static_cast<std::size_t>(g.size()), 0);
     const Cell s = g.cell_at(from);
-    if (!g.contains(s)) return;
+    if (!g.contains(s)) {
+        reach_.assign(static_cast<std::size_t>(g.size()), 0);
+        return;
+    }
     flyable_.resize(static_cast<std::size_t>(g.size()));
     for (int i = 0; i < g.size(); ++i) flyable_[i] = flyable(belief, i);
-    // The UAV's own cell counts as reached whatever it is (grid_route starts there).
-    const int start = g.index(s);
-    reach_[start] = 1;
-    stack_.assign(1, start);
-    while (!stack_.empty()) {
-        const int i = stack_.back();
-        stack_.pop_back();
-        const int x = i % w, y = i / w;
-        auto visit = [&](int j) {
-            if (reach_[j] || !flyable_[j]) return;
-            reach_[j] = 1;
-            stack_.push_back(j);
-        };
-        if (x > 0) visit(i - 1);
-        if (x + 1 < w) visit(i + 1);
-        if (y > 0) visit(i - w);
-        if (y + 1 < h) visit(i + w);
-    }
+    flyable_[g.index(s)] = 1;  // grid_route starts at the UAV's cell whatever it is
+    reach_ = flood_fill(g, flyable_, g.index(s));
 }
 
 std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const {
