@@ -21,42 +21,11 @@ DirectField::DirectField(const GridGeometry& g)
 
 double DirectField::psi(int i) const { return std::exp(log_psi(i)); }
 
-namespace {
-
-// Nested dissection of the rectangle [x0, x1) x [y0, y1) of the grid (George 1973): the two
-// halves beside a one-cell line across the longer side first, that line last, recursively;
-// rectangles of at most kLeaf cells row by row.
-void dissect(const GridGeometry& g, int x0, int x1, int y0, int y1, std::vector<int>& out) {
-    constexpr int kLeaf = 16;
-    const int w = x1 - x0, h = y1 - y0;
-    if (w <= 0 || h <= 0) return;
-    if (w * h <= kLeaf || (w < 3 && h < 3)) {
-        for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) out.push_back(g.index(x, y));
-        return;
-    }
-    if (w >= h) {
-        const int xm = x0 + w / 2;
-        dissect(g, x0, xm, y0, y1, out);
-        dissect(g, xm + 1, x1, y0, y1, out);
-        for (int y = y0; y < y1; ++y) out.push_back(g.index(xm, y));
-    } else {
-        const int ym = y0 + h / 2;
-        dissect(g, x0, x1, y0, ym, out);
-        dissect(g, x0, x1, ym + 1, y1, out);
-        for (int x = x0; x < x1; ++x) out.push_back(g.index(x, ym));
-    }
-}
-
-}  // namespace
-
 void DirectField::update_order(const std::vector<FieldCellKind>& kind) {
     // The grid's nested-dissection order restricted to the domain: its separators restricted to
     // any domain are separators of that domain, so one order computed once serves every solve.
-    if (grid_order_.empty()) {
-        grid_order_.reserve(static_cast<std::size_t>(g_.size()));
-        dissect(g_, 0, g_.width, 0, g_.height, grid_order_);
-    }
+    // It is the multifrontal factorisation's dissection, so both solves eliminate alike.
+    if (grid_order_.empty()) grid_order_ = multifrontal_.elimination_order();
     order_.clear();
     for (const int c : grid_order_)
         if (kind[c] == FieldCellKind::Solved) {

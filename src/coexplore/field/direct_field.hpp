@@ -3,7 +3,9 @@
 // The Dirichlet problem is HarmonicField's (same cell kinds and boundary values, psi = -phi):
 // for every domain cell i, 4 psi_i - sum of its domain 4-neighbours = sum of its fixed
 // 4-neighbours' values (the 5-point Laplace equation, Eq. SOR at its fixed point). The matrix A
-// of that system is a symmetric M-matrix, factorised as P A P' = L D L' by a sparse LDL'.
+// of that system is a symmetric M-matrix, factorised in double as A = L L' by the multifrontal
+// method (multifrontal_laplace.hpp, fronts kept between solves), and where that is not enough
+// as P A P' = L D L' in long double by a sparse LDL'.
 //
 // Why this is exact over the whole range of the field (DESIGN "Numerical facts": it decays by
 // 0.27-0.71 per cell along corridors, to 1e-106 on the maze and below 1e-308 after ~90 m of a
@@ -23,10 +25,10 @@
 //   it rather than a missing frontier).
 // - Extended precision on x86-64 is x87 arithmetic without fused multiply-adds: the same bits on
 //   every processor.
-// Cost: the elimination order is the grid's nested dissection (George 1973), computed once per
-// map and restricted to each solve's domain, so a solve is the assembly, the symbolic analysis
-// with that order and the numeric factorisation (docs/experiments.md: AMD on every solve cost
-// more than it saved).
+// Cost: both eliminate in the grid's nested-dissection order (George 1973), the multifrontal
+// tree's, computed once per map and restricted to each solve's domain. The double solve
+// refactorises only the fronts around the cells that changed; the long-double one assembles,
+// analyses and factorises anew (docs/experiments.md: AMD on every solve cost more than it saved).
 #include <cmath>
 #include <cstdint>
 #include <limits>

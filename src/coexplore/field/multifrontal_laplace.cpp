@@ -7,7 +7,7 @@
 namespace coex {
 
 namespace {
-// Rectangles of at most this many cells are leaves (DirectField's dissection uses the same).
+// Rectangles of at most this many cells are leaves.
 constexpr int kLeafCells = 16;
 }  // namespace
 
@@ -46,6 +46,13 @@ int MultifrontalLaplace::build(int x0, int x1, int y0, int y1, int parent) {
     for (const int c : children)
         if (c >= 0) nodes_[c].parent = id;
     return id;
+}
+
+std::vector<int> MultifrontalLaplace::elimination_order() const {
+    std::vector<int> out;
+    out.reserve(static_cast<std::size_t>(g_.size()));
+    for (const Node& n : nodes_) out.insert(out.end(), n.own.begin(), n.own.end());  // children before parents
+    return out;
 }
 
 void MultifrontalLaplace::mark(int cell) {

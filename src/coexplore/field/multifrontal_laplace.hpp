@@ -51,6 +51,9 @@ public:
     int forward_computed() const { return forward_computed_; }
 
     const GridGeometry& geometry() const { return g_; }
+    /// Every cell of the grid in the dissection's elimination order (George 1973): the cells of
+    /// each rectangle's two halves first, its line last, recursively; a leaf's row by row.
+    std::vector<int> elimination_order() const;
 
 private:
     struct Node {
