@@ -85,12 +85,11 @@ std::vector<Vec2> shortcut_path(const std::vector<Vec2>& raw, Visible&& visible)
     return path;
 }
 
-/// One laser ray from p at `angle` [rad]: its cells in order up to `range_m`, measured to the
-/// cell centre (so that a full turn of rays covers the disk of the range); a cell outside the
-/// grid ends it. Calls visit(index, entry_m), entry_m the distance along the ray at which it
-/// enters the cell, and stops when visit returns false.
-/// The same ray given by its unit direction (cos angle, sin angle): callers casting the same
-/// fan of rays from many poses compute the directions once (ray_fan).
+/// One laser ray from p along the unit `direction` (cos angle, sin angle; ray_fan gives a fan of
+/// them once for every cast): its cells in order up to `range_m`, measured to the cell centre
+/// (so that a full turn of rays covers the disk of the range); a cell outside the grid ends it.
+/// Calls visit(index, entry_m), entry_m the distance along the ray at which it enters the cell,
+/// and stops when visit returns false.
 template <typename Visit>
 void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, Vec2 direction, double range_m, Visit&& visit) {
     const Vec2 end{p.x + range_m * direction.x, p.y + range_m * direction.y};
@@ -102,11 +101,6 @@ void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, Vec2 direction, doubl
         if (dx * dx + dy * dy > range2) return false;
         return visit(g.index(c), t * range_m);
     });
-}
-
-template <typename Visit>
-void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, double angle, double range_m, Visit&& visit) {
-    walk_laser_ray_entries(g, p, Vec2{std::cos(angle), std::sin(angle)}, range_m, visit);
 }
 
 /// The same walk calling visit(index). Shared by LaserScanner (over the ground truth) and

@@ -1,6 +1,5 @@
 #include "coexplore/sensing/laser_preview.hpp"
 
-#include <numbers>
 
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/util/error.hpp"

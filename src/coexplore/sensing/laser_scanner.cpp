@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <string>
 
 #include "coexplore/sensing/grid_ray.hpp"
@@ -14,6 +13,7 @@ LaserScanner::LaserScanner(LaserParams params) : params_(params) {
     require(params.range_m > 0.0, "LaserScanner: range must be positive");
     require(params.angular_resolution_deg > 0.0 && params.angular_resolution_deg <= 90.0,
             "LaserScanner: angular resolution must be in (0, 90] degrees");
+    fan_ = ray_fan(rays());
 }
 
 Observation LaserScanner::scan(const World& world, Vec2 p) {
@@ -25,7 +25,6 @@ Observation LaserScanner::scan(const World& world, Vec2 p) {
     }
     Observation out;
     const int rays = this->rays();
-    if (static_cast<int>(fan_.size()) != rays) fan_ = ray_fan(rays);
     for (int k = 0; k < rays; ++k)
         walk_laser_ray(g, p, fan_[k], params_.range_m, [&](int i) {
             if (!world.explorable(i)) return false;
@@ -64,7 +63,7 @@ LaserRanges LaserScanner::ranges(const World& world, Vec2 p) const {
         // The entry of the last cell observed and of the cell after it (where the ray stopped).
         double last = -1, after = std::numeric_limits<double>::infinity();
         bool stopped = false, hit = false;
-        walk_laser_ray_entries(g, p, 2.0 * std::numbers::pi * k / rays, params_.range_m, [&](int i, double entry) {
+        walk_laser_ray_entries(g, p, fan_[k], params_.range_m, [&](int i, double entry) {
             if (stopped) {
                 after = entry;
                 return false;
@@ -106,7 +105,7 @@ Observation LaserScanner::observe_ranges(const GridGeometry& g, Vec2 p, const La
         const double range = r.range_m[k];
         if (std::isnan(range)) continue;  // no reading
         cells.clear();
-        walk_laser_ray_entries(g, p, 2.0 * std::numbers::pi * k / rays, params_.range_m, [&](int i, double entry) {
+        walk_laser_ray_entries(g, p, fan_[k], params_.range_m, [&](int i, double entry) {
             if (!(entry < range)) return false;
             cells.push_back(i);
             return true;

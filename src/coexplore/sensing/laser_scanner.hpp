@@ -45,7 +45,7 @@ public:
 private:
     LaserParams params_;
     std::vector<std::uint32_t> stamp_;
-    std::vector<Vec2> fan_;  ///< ray_fan(rays()), computed at the first scan
+    std::vector<Vec2> fan_;  ///< ray_fan(rays()): the directions of the rays
     std::uint32_t generation_ = 0;
 };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
@@ -13,11 +12,11 @@ namespace coex {
 namespace {
 
 // The unknown cells a laser at p would reach on the belief (not dead), each once.
-void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint8_t>& dead, const ViewParams& params, std::vector<int>& stamp,
-                    int generation, std::vector<int>& out) {
+// fan: ray_fan(params.rays).
+void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint8_t>& dead, const ViewParams& params, const std::vector<Vec2>& fan,
+                    std::vector<int>& stamp, int generation, std::vector<int>& out) {
     const GridGeometry& g = belief.geometry();
     out.clear();
-    const std::vector<Vec2> fan = ray_fan(params.rays);
     for (int k = 0; k < params.rays; ++k) {
         double unknown_m = 0;
         walk_laser_ray(g, p, fan[k], params.laser_range_m, [&](int i) {
@@ -55,10 +54,11 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
             return static_cast<int>(candidates.size()) < params.max_candidates;
         });
     std::vector<int> stamp(static_cast<std::size_t>(g.size()), 0), cells;
+    const std::vector<Vec2> fan = ray_fan(params.rays);
     double best_score = 0;
     int generation = 0, chosen = -1;
     for (int i : candidates) {
-        promised_cells(belief, g.center(i), dead, params, stamp, ++generation, cells);
+        promised_cells(belief, g.center(i), dead, params, fan, stamp, ++generation, cells);
         if (static_cast<int>(cells.size()) < params.min_gain) continue;
         const double d_m = paths.distance_cells[i] * g.resolution_m;
         const double score = static_cast<double>(cells.size()) / (1.0 + d_m);
