@@ -88,18 +88,21 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
         }
     }
     domain_ = domain;
+    // Entries of L below the diagonal in a front: L_EE's strict lower triangle and L_BE.
+    auto entries = [](const Node& n) {
+        const long long e = static_cast<long long>(n.e.size()), b = static_cast<long long>(n.b.size());
+        return e * (e > 0 ? e - 1 : 0) / 2 + e * b;
+    };
     MultifrontalStats stats;
     for (Node& n : nodes_) {
         if (n.dirty) {
             factorise_node(n);
             n.forward_dirty = true;
             ++stats.factorised;
-            stats.factorised_entries += static_cast<long long>(n.e.size()) * static_cast<long long>(n.e.size() - 1) / 2 +
-                                        static_cast<long long>(n.e.size()) * static_cast<long long>(n.b.size());
+            stats.factorised_entries += entries(n);
         }
         if (!n.e.empty() || !n.b.empty()) ++stats.fronts;
-        stats.factor_entries += static_cast<long long>(n.e.size()) * static_cast<long long>(n.e.size() - (n.e.empty() ? 0 : 1)) / 2 +
-                                static_cast<long long>(n.e.size()) * static_cast<long long>(n.b.size());
+        stats.factor_entries += entries(n);
     }
     return stats;
 }
