@@ -103,18 +103,13 @@ public:
         const Eigen::Index nk = n_ + me_;
         // The entries of the symmetric K, in the original order (both triangles for AMD).
         std::vector<Eigen::Triplet<double>> t;
-        for (Eigen::Index k = 0; k < P.outerSize(); ++k)
-            for (SpMat::InnerIterator it(P, k); it; ++it) t.emplace_back(it.row(), it.col(), 1.0);
-        const SpMat Gt = f.G.transpose();  // column r of Gt is row r of G
-        for (Eigen::Index r = 0; r < Gt.outerSize(); ++r)
-            for (SpMat::InnerIterator a(Gt, r); a; ++a)
-                for (SpMat::InnerIterator b(Gt, r); b; ++b) t.emplace_back(a.row(), b.row(), 1.0);
+        std::vector<std::pair<int, int>> upper;  // (i, j), i <= j, of each term in visiting order
+        visit_terms(P, f, [&](Eigen::Index i, Eigen::Index j, Eigen::Index, double) {
+            upper.emplace_back(static_cast<int>(i), static_cast<int>(j));
+            t.emplace_back(i, j, 1.0);
+            if (i != j) t.emplace_back(j, i, 1.0);
+        });
         for (Eigen::Index k = 0; k < nk; ++k) t.emplace_back(k, k, 1.0);
-        for (Eigen::Index k = 0; k < f.E.outerSize(); ++k)
-            for (SpMat::InnerIterator it(f.E, k); it; ++it) {
-                t.emplace_back(n_ + it.row(), it.col(), 1.0);
-                t.emplace_back(it.col(), n_ + it.row(), 1.0);
-            }
         SpMat full(nk, nk);
         full.setFromTriplets(t.begin(), t.end());
         Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
@@ -139,19 +134,9 @@ public:
             const int* end = K_.innerIndexPtr() + K_.outerIndexPtr()[pj + 1];
             return static_cast<int>(std::lower_bound(rows, end, pi) - K_.innerIndexPtr());
         };
-        for (Eigen::Index k = 0; k < P.outerSize(); ++k)
-            for (SpMat::InnerIterator it(P, k); it; ++it)
-                if (it.row() <= it.col()) p_terms_.push_back({slot(it.row(), it.col()), 0.0});
-        g_start_.push_back(0);
-        for (Eigen::Index r = 0; r < Gt.outerSize(); ++r) {
-            for (SpMat::InnerIterator a(Gt, r); a; ++a)
-                for (SpMat::InnerIterator b(Gt, r); b; ++b)
-                    if (a.row() <= b.row()) g_terms_.push_back({slot(a.row(), b.row()), 0.0});
-            g_start_.push_back(static_cast<int>(g_terms_.size()));
-        }
+        terms_.reserve(upper.size());
+        for (const auto& [i, j] : upper) terms_.push_back({slot(i, j), -1, 0.0});
         for (Eigen::Index k = 0; k < nk; ++k) diag_slot_.push_back(slot(k, k));
-        for (Eigen::Index k = 0; k < f.E.outerSize(); ++k)
-            for (SpMat::InnerIterator it(f.E, k); it; ++it) e_terms_.push_back({slot(n_ + it.row(), it.col()), 0.0});
         ldlt_.analyzePattern(K_);
         reg_.resize(nk);
         pattern_ = pattern_of(P, f);
@@ -170,24 +155,15 @@ public:
     }
     bool matches(const SpMat& P, const StandardForm& f) const { return pattern_of(P, f) == pattern_; }
 
-    // The coefficients of a problem of this pattern (in the order the constructor visited them)
-    // and the solve's settings.
+    // The coefficients of a problem of this pattern and the solve's settings.
     void set_problem(const SpMat& P, const StandardForm& f, double delta, int refinement_steps) {
         delta_ = delta;
         refinement_steps_ = refinement_steps;
         std::size_t k = 0;
-        for (Eigen::Index c = 0; c < P.outerSize(); ++c)
-            for (SpMat::InnerIterator it(P, c); it; ++it)
-                if (it.row() <= it.col()) p_terms_[k++].value = it.value();
-        const SpMat Gt = f.G.transpose();
-        k = 0;
-        for (Eigen::Index r = 0; r < Gt.outerSize(); ++r)
-            for (SpMat::InnerIterator a(Gt, r); a; ++a)
-                for (SpMat::InnerIterator b(Gt, r); b; ++b)
-                    if (a.row() <= b.row()) g_terms_[k++].value = a.value() * b.value();
-        k = 0;
-        for (Eigen::Index c = 0; c < f.E.outerSize(); ++c)
-            for (SpMat::InnerIterator it(f.E, c); it; ++it) e_terms_[k++].value = it.value();
+        visit_terms(P, f, [&](Eigen::Index, Eigen::Index, Eigen::Index row, double value) {
+            terms_[k].row = static_cast<int>(row);
+            terms_[k++].value = value;
+        });
     }
 
     // Factorises with the regularisation delta; when the pivots break down (z/s spans many
@@ -202,15 +178,12 @@ public:
     bool factor_with(const Vec& w, double delta) {
         double* v = K_.valuePtr();
         std::fill(v, v + K_.nonZeros(), 0.0);
-        for (const Term& e : p_terms_) v[e.slot] += e.value;
-        for (std::size_t r = 0; r + 1 < g_start_.size(); ++r)
-            for (int k = g_start_[r]; k < g_start_[r + 1]; ++k) v[g_terms_[k].slot] += w[static_cast<Eigen::Index>(r)] * g_terms_[k].value;
+        for (const Term& e : terms_) v[e.slot] += e.row < 0 ? e.value : w[e.row] * e.value;
         for (Eigen::Index k = 0; k < n_ + me_; ++k) {
             const double d = k < n_ ? delta : -delta;
             v[diag_slot_[k]] += d;
             reg_[perm_[k]] = d;
         }
-        for (const Term& e : e_terms_) v[e.slot] += e.value;
         ldlt_.factorize(K_);
         return ldlt_.info() == Eigen::Success;
     }
@@ -236,9 +209,29 @@ public:
     }
 
 private:
+    // The terms of K's upper triangle in a fixed order (the diagonal regularisation apart):
+    // visit(i, j, r, value) for P's entries (i <= j), for each pair of entries a <= b of
+    // inequality row r of G (value g_ra g_rb, to be multiplied by w_r), then for E's entries
+    // (row n + r, column c; r = -1 where no w applies). The slots of E are off the diagonal and
+    // apart from P's and G's, so adding them before the regularisation changes no sum.
+    template <typename Visit>
+    static void visit_terms(const SpMat& P, const StandardForm& f, Visit&& visit) {
+        for (Eigen::Index c = 0; c < P.outerSize(); ++c)
+            for (SpMat::InnerIterator it(P, c); it; ++it)
+                if (it.row() <= it.col()) visit(it.row(), it.col(), -1, it.value());
+        const SpMat Gt = f.G.transpose();  // column r of Gt is row r of G
+        for (Eigen::Index r = 0; r < Gt.outerSize(); ++r)
+            for (SpMat::InnerIterator a(Gt, r); a; ++a)
+                for (SpMat::InnerIterator b(Gt, r); b; ++b)
+                    if (a.row() <= b.row()) visit(a.row(), b.row(), r, a.value() * b.value());
+        const Eigen::Index n = P.rows();
+        for (Eigen::Index c = 0; c < f.E.outerSize(); ++c)
+            for (SpMat::InnerIterator it(f.E, c); it; ++it) visit(it.col(), n + it.row(), -1, it.value());
+    }
     struct Term {
         int slot;      // index into K_'s values
-        double value;  // the coefficient (times w_r for the inequality terms)
+        int row;       // the inequality row whose w_r multiplies the value, -1 for none
+        double value;  // the coefficient
     };
     double delta_ = 0.0;
     int refinement_steps_ = 0;
@@ -246,8 +239,8 @@ private:
     Eigen::Index n_ = 0, me_ = 0;
     std::vector<int> perm_;  // permuted index of each original one
     SpMat K_;                // upper triangle of the permuted K
-    std::vector<Term> p_terms_, g_terms_, e_terms_;
-    std::vector<int> g_start_, diag_slot_;
+    std::vector<Term> terms_;
+    std::vector<int> diag_slot_;
     Vec reg_;  // the regularisation on the permuted diagonal
     Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
 };
