@@ -1,7 +1,6 @@
 #pragma once
 // Shortest grid paths (Dijkstra) over 8-connected cells, without cutting corners: a diagonal
 // step needs both cells beside it passable. Step lengths 1 and sqrt 2, in cells.
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
