@@ -57,6 +57,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] CALLS.bin...\n");
         return 2;
     }
+    FieldSolver field_solver = FieldSolver::Direct;
+    try {
+        field_solver = parse_field_solver(solver);  // before any output
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_ugv_calls: --solver: %s\n", e.what());
+        return 3;
+    }
     std::ofstream plans_out;
     if (!plans_path.empty()) plans_out.open(plans_path);
     std::printf("%-28s %6s | %-22s | %-22s | %-22s | %-22s | %-22s | %5s %5s %6s %6s\n", "calls (mean / p95 / max ms)", "n", "setup", "field",
@@ -70,7 +77,7 @@ int main(int argc, char** argv) {
                 UgvCallReader reader(file);
                 UgvPlannerParams pp;
                 pp.radius_m = reader.params().planning_radius_m;
-                pp.solver = parse_field_solver(solver);
+                pp.solver = field_solver;
                 UgvPlanner planner(pp);
                 BernsteinParams bp;
                 bp.max_speed_mps = reader.params().max_speed_mps;
