@@ -48,7 +48,10 @@ GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& pass
     out.distance_cells[start] = 0;
     open.push({heuristic(start), start});
     while (!open.empty()) {
-        const auto [f, i] = open.top();
+        // Plain copies, not a structured binding: the lambda below captures i, which clang
+        // before C++20 refuses for a binding (the fuzz build is clang).
+        const double f = open.top().first;
+        const int i = open.top().second;
         open.pop();
         const double d = out.distance_cells[i];
         if (f > d + heuristic(i) + tolerance) continue;
