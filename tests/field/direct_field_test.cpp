@@ -67,7 +67,6 @@ TEST(DirectField, MatchesADenseSolveOnARandomDomain) {
     DirectField f(g);
     const DirectFieldStats stats = f.solve(kind, fixed);
     EXPECT_EQ(stats.unknowns, n);
-    EXPECT_FALSE(stats.long_double);
     for (int i = 0; i < g.size(); ++i) {
         if (unknown[i] < 0) continue;
         if (x[unknown[i]] <= 1e-14) {  // components without a positive value are exactly 0
@@ -78,15 +77,16 @@ TEST(DirectField, MatchesADenseSolveOnARandomDomain) {
     }
     EXPECT_EQ(f.log_psi(g.index(3, 3)), std::log(2.0));
     EXPECT_FALSE(f.underflow());
+    EXPECT_FALSE(f.long_double());
 }
 
 TEST(DirectField, ResolvesACorridorFarBelowTheRangeOfDouble) {
     // 2000 cells of a one-cell corridor: the field falls to about 1e-1144.
     const Corridor c(2000);
     DirectField f(c.g);
-    const DirectFieldStats stats = f.solve(c.kind, c.fixed);
-    EXPECT_TRUE(stats.long_double);
+    f.solve(c.kind, c.fixed);
     EXPECT_FALSE(f.underflow());
+    EXPECT_TRUE(f.long_double());
     for (const int x : {1, 10, 500, 1000, 1500, 1990, 2000}) {
         const int i = c.g.index(x, 1);
         EXPECT_NEAR(f.log_psi(i), c.exact_log(x), 1e-9 * std::abs(c.exact_log(x)) + 1e-12) << x;
@@ -127,6 +127,47 @@ TEST(DirectField, SolvesAgainAfterTheDomainChangesAndIsReproducible) {
     g.solve(c.kind, c.fixed);
     for (int x = 1; x <= 300; ++x) ASSERT_EQ(f.log_psi(c.g.index(x, 1)), g.log_psi(c.g.index(x, 1))) << x;
     EXPECT_NEAR(f.psi(c.g.index(1, 1)), 3.0 * std::exp(c.exact_log(1)), 1e-3);
+}
+
+TEST(DirectField, ValuesWithinTheRangeOfDoubleComeFromTheDoubleSolveAndFarOnesFromLongDouble) {
+    // 2000 cells, read from the source end: the first 300 lie above 1e-280 of the source value
+    // (about 0.27 per cell), so the double solve answers them; reading the far end asks for
+    // the whole field, which then comes from the long-double solve.
+    const Corridor c(2000);
+    DirectField f(c.g);
+    f.solve(c.kind, c.fixed);
+    for (int x = 1; x <= 300; ++x) ASSERT_NEAR(f.log_psi(c.g.index(x, 1)), c.exact_log(x), 1e-9 * std::abs(c.exact_log(x)) + 1e-12) << x;
+    EXPECT_FALSE(f.long_double());
+    EXPECT_NEAR(f.log_psi(c.g.index(1800, 1)), c.exact_log(1800), 1e-9 * std::abs(c.exact_log(1800)));
+    EXPECT_TRUE(f.long_double());
+    // A new solve starts in double again.
+    Corridor shorter(2000);
+    shorter.kind[shorter.g.index(100, 1)] = FieldCellKind::Fixed;
+    f.solve(shorter.kind, shorter.fixed);
+    EXPECT_GT(f.log_psi(shorter.g.index(50, 1)), -200.0);
+    EXPECT_FALSE(f.long_double());
+}
+
+TEST(DirectField, LazyValuesHaveTheBitsOfTheWholeSolve) {
+    // The back substitution per front when a value is read gives what solving every front
+    // gives, read in any order, and again after a solve with other boundary values.
+    const GridGeometry g{40, 30, 0.1, 0.0, 0.0};
+    std::vector<FieldCellKind> kind(static_cast<std::size_t>(g.size()), FieldCellKind::Outside);
+    std::vector<double> fixed(static_cast<std::size_t>(g.size()), 0.0);
+    for (int y = 1; y < g.height - 1; ++y)
+        for (int x = 1; x < g.width - 1; ++x) kind[g.index(x, y)] = (x * 7 + y * 3) % 11 == 0 ? FieldCellKind::Fixed : FieldCellKind::Solved;
+    for (int i = 0; i < g.size(); ++i)
+        if (kind[i] == FieldCellKind::Fixed) fixed[i] = 1.0 + (i % 5);
+    DirectField lazy(g), whole(g);
+    for (int round = 0; round < 2; ++round) {
+        lazy.solve(kind, fixed);
+        whole.solve(kind, fixed);
+        whole.underflow();  // checks, hence back-substitutes, the whole field first
+        for (int i = g.size() - 1; i >= 0; i -= 7) ASSERT_EQ(lazy.log_psi(i), whole.log_psi(i)) << i;
+        for (int i = 0; i < g.size(); ++i) ASSERT_EQ(lazy.log_psi(i), whole.log_psi(i)) << i;
+        for (int i = 0; i < g.size(); ++i)
+            if (kind[i] == FieldCellKind::Fixed) fixed[i] *= 2.0;
+    }
 }
 
 TEST(DirectField, RefusesASolvedCellOnTheBorder) {

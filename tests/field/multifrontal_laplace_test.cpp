@@ -139,6 +139,36 @@ TEST(MultifrontalLaplace, AChangedRightHandSideRecomputesTheForwardSubstitutionA
     }
 }
 
+TEST(MultifrontalLaplace, ASolutionReadPerCellBackSubstitutesTheFrontsAboveItOnlyWithTheSameBits) {
+    const GridGeometry g{60, 50, 0.1, 0, 0};
+    Rng rng(13);
+    const std::vector<std::uint8_t> d = random_domain(g, rng, 0.1);
+    const std::vector<double> b = random_rhs(g, rng);
+    MultifrontalLaplace whole(g), lazy(g);
+    const MultifrontalStats s = whole.factorise(d);
+    std::vector<double> x;
+    whole.solve(b, x);
+    lazy.factorise(d);
+    lazy.forward(b);
+    EXPECT_EQ(lazy.back_computed(), 0);
+    // One cell: its front and those above it, a small part of all.
+    const int cell = g.index(7, 9);
+    ASSERT_TRUE(d[cell]);
+    EXPECT_EQ(lazy.solution(cell), x[cell]);
+    const int one = lazy.back_computed();
+    EXPECT_GT(one, 0);
+    EXPECT_LT(one * 5, s.fronts);
+    EXPECT_EQ(lazy.solution(cell), x[cell]);
+    EXPECT_EQ(lazy.back_computed(), one);  // once per forward
+    // Every cell, in an order against the tree's: the bits of the whole solve; 0 outside.
+    for (int i = g.size() - 1; i >= 0; --i) ASSERT_EQ(lazy.solution(i), d[i] ? x[i] : 0.0) << i;
+    // A new forward forgets the back substitution; a new factorisation asks for a forward.
+    lazy.forward(b);
+    EXPECT_EQ(lazy.back_computed(), 0);
+    lazy.factorise(d);
+    EXPECT_THROW(lazy.solution(cell), PreconditionError);
+}
+
 TEST(MultifrontalLaplace, SmallValuesFarFromTheSourceKeepTheirRelativeAccuracy) {
     // A one-cell corridor of 400 cells with 1 at one end: the solution decays by 2 - sqrt 3 per
     // cell, to about 1e-229 at the far end; every value comes out with a small relative error.

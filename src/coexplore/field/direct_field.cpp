@@ -36,8 +36,15 @@ void DirectField::update_order(const std::vector<FieldCellKind>& kind) {
         }
 }
 
+namespace {
+// Values this far below the largest one (double reaches 1e-308) go to long double.
+constexpr double kNearRange = 1e-280;
+}  // namespace
+
 template <class Scalar>
-bool DirectField::solve_in(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
+void DirectField::solve_in() const {
+    const std::vector<FieldCellKind>& kind = kind_;
+    const std::vector<double>& fixed_psi = fixed_;
     using Matrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
     using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
     const int w = g_.width, n = static_cast<int>(order_.size());
@@ -70,17 +77,16 @@ bool DirectField::solve_in(const std::vector<FieldCellKind>& kind, const std::ve
     ldlt.analyzePattern(a);
     ldlt.factorize(a);
     require(ldlt.info() == Eigen::Success, "DirectField: the LDL' factorisation failed (the Laplacian should be positive definite)");
-    stats.factor_nonzeros = ldlt.matrixL().nestedExpression().nonZeros();
     const Vector x = ldlt.solve(b);
-    return store_solution<Scalar>(kind, [&](int k) { return x[k]; });
+    store_solution<Scalar>([&](int k) { return x[k]; });
 }
 
 template <class Scalar, class Value>
-bool DirectField::store_solution(const std::vector<FieldCellKind>& kind, Value value) {
+bool DirectField::store_solution(Value value) const {
+    const std::vector<FieldCellKind>& kind = kind_;
     const int w = g_.width, n = static_cast<int>(order_.size());
     constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
-    // Values this far below the largest one (double reaches 1e-308) go to long double.
-    const Scalar near_range = static_cast<Scalar>(1e-280);
+    const Scalar near_range = static_cast<Scalar>(kNearRange);
     Scalar largest = 0;
     for (int k = 0; k < n; ++k) largest = std::max(largest, static_cast<Scalar>(value(k)));
     for (int k = 0; k < n; ++k) {
@@ -93,9 +99,11 @@ bool DirectField::store_solution(const std::vector<FieldCellKind>& kind, Value v
     }
     // Underflow: a domain cell at 0 next to a positive one means the value fell out of range (a
     // harmonic function is 0 on a whole component or positive on all of it).
+    const double* x = nullptr;  // the double solve's values, complete (ensure_exact)
+    if constexpr (!std::is_same_v<Scalar, long double>) x = multifrontal_.solution().data();
     auto positive = [&](int c) {
         if constexpr (std::is_same_v<Scalar, long double>) return log_psi_[c] != kMinusInf;
-        else return x_[c] > 0.0;  // the double solve's values (solve_multifrontal)
+        else return x[c] > 0.0;
     };
     underflow_ = false;
     for (int k = 0; k < n && !underflow_; ++k) {
@@ -107,23 +115,64 @@ bool DirectField::store_solution(const std::vector<FieldCellKind>& kind, Value v
     return !underflow_ || std::is_same_v<Scalar, long double>;
 }
 
-bool DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
+void DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
     const int w = g_.width;
     mask_.assign(kind.size(), 0);
     rhs_.assign(kind.size(), 0.0);
+    max_fixed_ = 0.0;
     for (const int c : order_) {
         mask_[c] = 1;
         double b = 0.0;
         for (const int j : {c - w, c - 1, c + 1, c + w})
-            if (kind[j] == FieldCellKind::Fixed) b += fixed_psi[j];
+            if (kind[j] == FieldCellKind::Fixed) {
+                b += fixed_psi[j];
+                max_fixed_ = std::max(max_fixed_, fixed_psi[j]);
+            }
         rhs_[c] = b;
     }
     const MultifrontalStats ms = multifrontal_.factorise(mask_);
     stats.factor_nonzeros = ms.factor_entries;
     stats.fronts = ms.fronts;
     stats.fronts_factorised = ms.factorised;
-    multifrontal_.solve(rhs_, x_);
-    return store_solution<double>(kind, [&](int k) { return x_[order_[k]]; });
+    multifrontal_.forward(rhs_);
+}
+
+void DirectField::ensure_exact() const {
+    if (exact_checked_) return;
+    exact_checked_ = true;
+    // Double precision first; long double when the field comes near the range of double (its
+    // smallest values, or the factor's couplings between far ends, which are about as small).
+    const std::vector<double>& x = multifrontal_.solution();
+    if (store_solution<double>([&](int k) { return x[order_[k]]; })) return;
+    constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < g_.size(); ++i) log_psi_[i] = kind_[i] == FieldCellKind::Fixed && fixed_[i] > 0.0 ? std::log(fixed_[i]) : kMinusInf;
+    solve_in<long double>();
+    long_double_ = true;
+}
+
+double DirectField::log_psi(int i) const {
+    constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+    if (long_double_) return log_psi_[i];
+    switch (kind_[i]) {
+        case FieldCellKind::Fixed: return fixed_[i] > 0.0 ? std::log(fixed_[i]) : kMinusInf;
+        case FieldCellKind::Solved: {
+            const double v = multifrontal_.solution(i);
+            // A value within range of the largest boundary value is exact in double whatever
+            // the rest of the field (the substitutions add non-negative terms: one lost below
+            // 1e-308 changes it by a relative 1e-28 at most). Others need the whole check.
+            if (!(v > 0.0 && v >= kNearRange * max_fixed_) && !exact_checked_) {
+                ensure_exact();
+                if (long_double_) return log_psi_[i];
+            }
+            return v > 0.0 ? std::log(v) : kMinusInf;
+        }
+        default: return kMinusInf;
+    }
+}
+
+bool DirectField::underflow() const {
+    ensure_exact();
+    return underflow_;
 }
 
 DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
@@ -133,20 +182,12 @@ DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, cons
     kind_ = kind;
     fixed_ = fixed_psi;
     long_double_ = false;
+    underflow_ = false;
     const int n = static_cast<int>(order_.size());
     stats.unknowns = n;
-    underflow_ = false;
+    exact_checked_ = n == 0;
     if (n == 0) return stats;
-    // Double precision first; long double when the field comes near the range of double (its
-    // smallest values, or the factor's couplings between far ends, which are about as small).
-    stats.long_double = !solve_multifrontal(kind, fixed_psi, stats);
-    if (stats.long_double) {
-        constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
-        for (int i = 0; i < g_.size(); ++i)
-            log_psi_[i] = kind[i] == FieldCellKind::Fixed && fixed_psi[i] > 0.0 ? std::log(fixed_psi[i]) : kMinusInf;
-        solve_in<long double>(kind, fixed_psi, stats);
-        long_double_ = true;
-    }
+    solve_multifrontal(kind, fixed_psi, stats);
     return stats;
 }
 

@@ -46,11 +46,11 @@ namespace coex {
 struct DirectFieldStats {
     int unknowns = 0;               ///< domain cells
     long long factor_nonzeros = 0;  ///< nonzeros of L below the diagonal
-    bool long_double = false;       ///< the field came near the range of double: solved again in long double
     int fronts = 0;                 ///< fronts of the multifrontal factorisation
     int fronts_factorised = 0;      ///< of those, factorised in this solve (the others were kept)
 };
 
+/// Not thread-safe, also through its const accessors: they back-substitute when asked.
 class DirectField {
 public:
     DirectField() = default;
@@ -58,56 +58,56 @@ public:
 
     /// Solves the Dirichlet problem for these cell kinds and fixed values (as
     /// HarmonicField::set_boundary takes them: a solved cell never on the grid border, fixed
-    /// values >= 0).
+    /// values >= 0). The factorisation and the forward substitution are done here; the back
+    /// substitution of each front when a value below it is first read.
     DirectFieldStats solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
 
     const GridGeometry& geometry() const { return g_; }
     FieldCellKind kind(int i) const { return kind_[i]; }
     /// ln psi; -infinity where psi is 0 (outside, a zero boundary value, a domain component
-    /// without a positive boundary value, or beyond the range of long double).
-    double log_psi(int i) const {
-        // Taken when asked (the descent reads a few hundred cells of tens of thousands): from
-        // the double solution, or the long-double one where that was needed.
-        if (long_double_) return log_psi_[i];
-        constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
-        switch (kind_[i]) {
-            case FieldCellKind::Fixed: return fixed_[i] > 0.0 ? std::log(fixed_[i]) : kMinusInf;
-            case FieldCellKind::Solved: return x_[i] > 0.0 ? std::log(x_[i]) : kMinusInf;
-            default: return kMinusInf;
-        }
-    }
+    /// without a positive boundary value, or beyond the range of long double). Taken when asked
+    /// (the descent reads a few hundred cells of tens of thousands): from the double solution
+    /// while the values read lie within 1e-280 of the largest boundary value (psi never exceeds
+    /// it), otherwise after the whole field was checked, as every value was before 2026-12-18,
+    /// and solved again in long double where that check asks for it.
+    double log_psi(int i) const;
     /// psi itself, 0 where it lies below the range of double (use log_psi to compare there).
     double psi(int i) const;
     /// Whether domain cells connected to a positive boundary value came out as 0 (the field
-    /// fell below the range of long double along the way).
-    bool underflow() const { return underflow_; }
+    /// fell below the range of long double along the way). Checks the whole field.
+    bool underflow() const;
+    /// Whether the values read since the last solve needed the long-double solve.
+    bool long_double() const { return long_double_; }
 
 private:
-    // Assembles, factorises and solves in this precision; false when the double solve came
-    // near the range of double (then long double is used).
-    // The double solve: the multifrontal factorisation, kept between solves.
-    bool solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
+    // The double solve: the multifrontal factorisation (kept between solves) and the forward
+    // substitution.
+    void solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
+    // Every value of the double solve checked for its range; where one came near it or
+    // underflowed, the long-double solve (log_psi_, underflow_). Once per solve.
+    void ensure_exact() const;
     // log_psi_ and underflow_ from the solution value(k) of order_[k]; false when it came near
     // the range of double (for Scalar = double).
     template <class Scalar, class Value>
-    bool store_solution(const std::vector<FieldCellKind>& kind, Value value);
+    bool store_solution(Value value) const;
     template <class Scalar>
-    bool solve_in(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
+    void solve_in() const;
     void update_order(const std::vector<FieldCellKind>& kind);  // order_ and position_ for this domain
 
     GridGeometry g_;
     std::vector<FieldCellKind> kind_;
     std::vector<double> fixed_;    // the boundary values of the last solve
-    std::vector<double> log_psi_;  // of the long-double solve (long_double_)
-    bool long_double_ = false;
+    double max_fixed_ = 0.0;       // the largest of them next to the domain: psi <= it (maximum principle)
+    mutable std::vector<double> log_psi_;  // of the long-double solve (long_double_)
+    mutable bool long_double_ = false;
+    mutable bool exact_checked_ = true;  // ensure_exact ran since the last solve
+    mutable bool underflow_ = false;
     std::vector<int> order_;     // domain cells in elimination order
     std::vector<int> position_;  // of each cell in order_, -1 when not in the domain
     std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
-    MultifrontalLaplace multifrontal_;
+    mutable MultifrontalLaplace multifrontal_;
     std::vector<std::uint8_t> mask_;
     std::vector<double> rhs_;
-    std::vector<double> x_;  // the double solve's psi per grid cell, valid at Solved cells
-    bool underflow_ = false;
 };
 
 }  // namespace coex

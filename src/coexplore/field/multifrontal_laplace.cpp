@@ -65,6 +65,7 @@ void MultifrontalLaplace::mark_forward(int cell) {
 
 MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>& domain) {
     require(static_cast<int>(domain.size()) == g_.size(), "MultifrontalLaplace: the domain mask differs from the grid");
+    back_done_.clear();  // solution() needs a forward() on the new factor
     const int w = g_.width, h = g_.height;
     // The 5-point stencil reads all four neighbours of a domain cell without bounds checks.
     auto on_border = [&](int x, int y) {
@@ -202,18 +203,19 @@ void lower_transpose_solve(const double* f, Eigen::Index ld, int n, double* y) {
 
 }  // namespace
 
-void MultifrontalLaplace::solve(const std::vector<double>& b, std::vector<double>& x) {
-    require(static_cast<int>(b.size()) == g_.size() && !domain_.empty(), "MultifrontalLaplace::solve: factorise first, b per grid cell");
-    x.assign(b.size(), 0.0);
+void MultifrontalLaplace::forward(const std::vector<double>& b) {
+    require(static_cast<int>(b.size()) == g_.size() && !domain_.empty(), "MultifrontalLaplace::forward: factorise first, b per grid cell");
+    x_.assign(b.size(), 0.0);
     const bool compare = last_b_.size() == b.size();
     for (int c = 0; c < g_.size(); ++c) {
         if (!domain_[c]) continue;
-        x[c] = b[c];
+        x_[c] = b[c];
         if (!compare || b[c] != last_b_[c]) mark_forward(c);
     }
     last_b_ = b;
     forward_computed_ = 0;
-    std::vector<double> y, z;
+    back_computed_ = 0;
+    back_done_.assign(nodes_.size(), 0);
     // Forward: y_E = L_EE^-1 (b_E - contributions of the eliminated cells), passed on to B.
     for (Node& n : nodes_) {
         const int ne = static_cast<int>(n.e.size()), nb = static_cast<int>(n.b.size());
@@ -222,40 +224,69 @@ void MultifrontalLaplace::solve(const std::vector<double>& b, std::vector<double
             continue;
         }
         if (!n.forward_dirty) {  // the subtree is as it was: so are y_E and its contribution to B
-            for (int k = 0; k < ne; ++k) x[n.e[k]] = n.y[k];
-            for (int k = 0; k < nb; ++k) x[n.b[k]] -= n.z[k];
+            for (int k = 0; k < ne; ++k) x_[n.e[k]] = n.y[k];
+            for (int k = 0; k < nb; ++k) x_[n.b[k]] -= n.z[k];
             continue;
         }
         ++forward_computed_;
         const double* f = n.front.data();
         const Eigen::Index ld = n.front.rows();
         n.y.resize(static_cast<std::size_t>(ne));
-        for (int k = 0; k < ne; ++k) n.y[k] = x[n.e[k]];
+        for (int k = 0; k < ne; ++k) n.y[k] = x_[n.e[k]];
         lower_solve(f, ld, ne, n.y.data());
-        for (int k = 0; k < ne; ++k) x[n.e[k]] = n.y[k];
+        for (int k = 0; k < ne; ++k) x_[n.e[k]] = n.y[k];
         n.z.assign(static_cast<std::size_t>(nb), 0.0);
         for (int j = 0; j < ne; ++j) {  // z = L_BE y
             const double* col = f + j * ld + ne;
             const double yj = n.y[j];
             for (int i = 0; i < nb; ++i) n.z[i] += col[i] * yj;
         }
-        for (int k = 0; k < nb; ++k) x[n.b[k]] -= n.z[k];
+        for (int k = 0; k < nb; ++k) x_[n.b[k]] -= n.z[k];
         n.forward_dirty = false;
     }
-    // Back: x_E = L_EE^-T (y_E - L_BE' x_B), the root first.
-    for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) {
-        const Node& n = *it;
+}
+
+void MultifrontalLaplace::back_substitute(int id) {
+    // x_E = L_EE^-T (y_E - L_BE' x_B). B lies in the ancestors' own cells, so their x comes
+    // first: the chain of nodes not yet back-substituted above this one, the topmost first (a
+    // node done implies its ancestors are).
+    chain_.clear();
+    for (int n = id; n >= 0 && !back_done_[n]; n = nodes_[n].parent) chain_.push_back(n);
+    for (auto it = chain_.rbegin(); it != chain_.rend(); ++it) {
+        const Node& n = nodes_[*it];
+        back_done_[*it] = 1;
         const int ne = static_cast<int>(n.e.size()), nb = static_cast<int>(n.b.size());
         if (ne == 0) continue;
+        ++back_computed_;
         const double* f = n.front.data();
         const Eigen::Index ld = n.front.rows();
-        y.resize(static_cast<std::size_t>(ne));
-        z.resize(static_cast<std::size_t>(nb));
-        for (int k = 0; k < nb; ++k) z[k] = x[n.b[k]];
-        for (int j = 0; j < ne; ++j) y[j] = x[n.e[j]] - dot(f + j * ld + ne, z.data(), nb);
-        lower_transpose_solve(f, ld, ne, y.data());
-        for (int k = 0; k < ne; ++k) x[n.e[k]] = y[k];
+        back_y_.resize(static_cast<std::size_t>(ne));
+        back_z_.resize(static_cast<std::size_t>(nb));
+        for (int k = 0; k < nb; ++k) back_z_[k] = x_[n.b[k]];
+        for (int j = 0; j < ne; ++j) back_y_[j] = x_[n.e[j]] - dot(f + j * ld + ne, back_z_.data(), nb);
+        lower_transpose_solve(f, ld, ne, back_y_.data());
+        for (int k = 0; k < ne; ++k) x_[n.e[k]] = back_y_[k];
     }
+}
+
+double MultifrontalLaplace::solution(int cell) {
+    require(cell >= 0 && cell < g_.size() && !back_done_.empty(), "MultifrontalLaplace::solution: forward first, a cell of the grid");
+    if (!domain_[cell]) return 0.0;
+    const int id = owner_[cell];
+    if (!back_done_[id]) back_substitute(id);
+    return x_[cell];
+}
+
+const std::vector<double>& MultifrontalLaplace::solution() {
+    require(!back_done_.empty(), "MultifrontalLaplace::solution: forward first");
+    for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id)  // the root first
+        if (!back_done_[id]) back_substitute(id);
+    return x_;
+}
+
+void MultifrontalLaplace::solve(const std::vector<double>& b, std::vector<double>& x) {
+    forward(b);
+    x = solution();
 }
 
 }  // namespace coex

@@ -43,12 +43,24 @@ public:
     /// Factorises for this domain (1 = domain cell; never on the grid border), reusing every
     /// front whose rectangle and ring did not change since the last call.
     MultifrontalStats factorise(const std::vector<std::uint8_t>& domain);
-    /// Solves A x = b for the last factorised domain: b and x are per grid cell, read and
-    /// written at domain cells only. The forward substitution of a subtree whose fronts and
-    /// right-hand side did not change since the last solve is reused (the same bits).
+    /// Solves A x = b for the last factorised domain: b and x are per grid cell (x is 0 outside
+    /// the domain). forward(b), then every front's back substitution.
     void solve(const std::vector<double>& b, std::vector<double>& x);
-    /// Fronts whose forward substitution the last solve computed (the rest were reused).
+    /// The forward substitution L y = b for the last factorised domain (b per grid cell, read at
+    /// domain cells). That of a subtree whose fronts and right-hand side did not change since
+    /// the last solve is reused (the same bits). The back substitution waits for solution().
+    void forward(const std::vector<double>& b);
+    /// x at a cell (0 outside the domain) of the last forward(): back-substitutes the fronts
+    /// from the root down to the cell's own front that are not yet, each once per forward. The
+    /// same operations in the same order as solve(), so the same bits; a descent that reads a
+    /// few hundred cells pays for the fronts above them only.
+    double solution(int cell);
+    /// x per grid cell (0 outside the domain), every front back-substituted.
+    const std::vector<double>& solution();
+    /// Fronts whose forward substitution the last forward computed (the rest were reused).
     int forward_computed() const { return forward_computed_; }
+    /// Fronts back-substituted since the last forward.
+    int back_computed() const { return back_computed_; }
 
     const GridGeometry& geometry() const { return g_; }
     /// Every cell of the grid in the dissection's elimination order (George 1973): the cells of
@@ -75,6 +87,7 @@ private:
     void factorise_node(Node& node);
     void mark(int cell);  // the node owning this cell and its ancestors become dirty
     void mark_forward(int cell);  // the same for the forward substitution
+    void back_substitute(int id);  // this node's x_E, and its ancestors' first where not yet
 
     GridGeometry g_;
     std::vector<Node> nodes_;        // children before parents (post-order); the root last
@@ -82,7 +95,12 @@ private:
     std::vector<std::uint8_t> domain_;
     std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
     std::vector<double> last_b_;     // the right-hand side of the last solve
+    std::vector<double> x_;          // per grid cell: y after forward(), x where back_done_
+    std::vector<std::uint8_t> back_done_;  // per node, since the last forward()
+    std::vector<int> chain_;         // scratch of back_substitute
+    std::vector<double> back_y_, back_z_;
     int forward_computed_ = 0;
+    int back_computed_ = 0;
 };
 
 }  // namespace coex
