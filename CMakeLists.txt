@@ -68,6 +68,9 @@ if(COEXPLORE_BUILD_TESTS)
   add_dependencies(coexplore_tests coexplore)
   include(GoogleTest)
   gtest_discover_tests(coexplore_tests DISCOVERY_TIMEOUT 60)
+  # The experiment scripts' own logic on hand-made inputs (tests/scripts/, Python's unittest).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME Scripts.Teams COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/scripts/teams_test.py)
   # The short form of the soak (scripts/soak.sh runs 200): six explorations covering every world,
   # mode and planner, 15 simulated seconds each, two of them repeated for determinism.
   add_test(NAME Soak.SixShortRunsEveryWorldModeAndPlanner

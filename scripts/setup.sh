@@ -8,7 +8,7 @@ packages=(
   libpng-dev libcairo2-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
   clang libclang-rt-14-dev libfuzzer-14-dev
-  jq
+  jq python3  # python3: scripts/teams.py, eta_experiment.py and tests/scripts/
   # ROS 1 (Debian's): the nodes in ros/, run --bag, and the closed-loop test's roscore and roslaunch.
   ros-core ros-core-dev python3-roslaunch python3-rosbag python3-nav-msgs python3-sensor-msgs python3-geometry-msgs
   libnav-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
