@@ -6,13 +6,14 @@
 # DIR/corpus.tsv (one row per run); prints the table as Markdown.
 #
 #   scripts/corpus.sh [--bin build/coexplore] [--out out/corpus] [--jobs N] [--quick]
-#                     [--max-time S] [--resolutions "0.1 0.2 0.3"] [--no-airspace-free] [--check]
+#                     [--max-time S] [--resolutions "0.1 0.2 0.3"] [--no-airspace-free] [--ros-only] [--check]
 # --quick: the ROS maps and two MovingAI maps at 0.2 m, team and UGV alone, no --airspace-free.
-# --max-time: the cap of the time limit (1200 s); --no-airspace-free: only the runs without it.
+# --max-time: the cap of the time limit (1200 s); --no-airspace-free: only the runs without it;
+# --ros-only: only the ROS maps (the SLAM-built and simulator maps of tests/data/maps/ros).
 # --check: exit 1 when a run collides or fails (make test runs --quick --check).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 check=0 max_time=1200 resolutions="0.1 0.2 0.3" both_air=1
+bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 check=0 max_time=1200 resolutions="0.1 0.2 0.3" both_air=1 ros_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --bin) bin=$2; shift 2 ;;
@@ -22,6 +23,7 @@ while [ $# -gt 0 ]; do
     --max-time) max_time=$2; shift 2 ;;
     --resolutions) resolutions=$2; shift 2 ;;
     --no-airspace-free) both_air=0; shift ;;
+    --ros-only) ros_only=1; shift ;;
     --check) check=1; shift ;;
     *) echo "corpus: unknown option $1" >&2; exit 2 ;;
   esac
@@ -37,6 +39,7 @@ cases() {
   [ "$both_air" = 1 ] || air=("")
   movingai=$(ls tests/data/maps/movingai/*.map)
   if [ "$quick" = 1 ]; then modes=(collab ugv) air=("") res=(0.2); movingai="tests/data/maps/movingai/room-64-64-8.map tests/data/maps/movingai/random-64-64-10.map"; fi
+  [ "$ros_only" = 0 ] || movingai=""
   for m in tests/data/maps/ros/*/*.yaml; do
     for mode in "${modes[@]}"; do for a in "${air[@]}"; do
       printf '%s\t%s\t%s\t%s\n' "$(basename "$(dirname "$m")")" "--map $m" "$mode" "$a"
