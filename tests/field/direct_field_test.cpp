@@ -170,6 +170,27 @@ TEST(DirectField, LazyValuesHaveTheBitsOfTheWholeSolve) {
     }
 }
 
+TEST(DirectField, AWindowAroundTheNonOutsideCellsGivesTheBitsOfTheWholeGrid) {
+    // A known region growing from a corner of a large grid, as exploration makes it; the
+    // planner's window is its box. Every value agrees bit for bit with solves over the grid.
+    const GridGeometry g{90, 70, 0.1, 0.0, 0.0};
+    DirectField windowed(g), whole(g);
+    for (const int size : {10, 25, 26, 50, 68}) {
+        std::vector<FieldCellKind> kind(static_cast<std::size_t>(g.size()), FieldCellKind::Outside);
+        std::vector<double> fixed(static_cast<std::size_t>(g.size()), 0.0);
+        for (int y = 1; y < size; ++y)
+            for (int x = 1; x < size; ++x) {
+                const int i = g.index(x, y);
+                const bool frontier = x == size - 1 || y == size - 1;
+                kind[i] = frontier || (x * 5 + y * 3) % 13 == 0 ? FieldCellKind::Fixed : FieldCellKind::Solved;
+                fixed[i] = frontier ? 1.0 + 0.1 * (x % 7) : 0.0;
+            }
+        windowed.solve(kind, fixed, GridBox{1, 1, size, size});
+        whole.solve(kind, fixed);
+        for (int i = 0; i < g.size(); ++i) ASSERT_EQ(windowed.log_psi(i), whole.log_psi(i)) << size << " " << i;
+    }
+}
+
 TEST(DirectField, RefusesASolvedCellOnTheBorder) {
     Corridor c(10);
     c.kind[c.g.index(3, 0)] = FieldCellKind::Solved;

@@ -169,6 +169,39 @@ TEST(MultifrontalLaplace, ASolutionReadPerCellBackSubstitutesTheFrontsAboveItOnl
     EXPECT_THROW(lazy.solution(cell), PreconditionError);
 }
 
+TEST(MultifrontalLaplace, AGrowingWindowGivesTheBitsOfTheWholeGrid) {
+    // Domains that grow from one corner of a 70 x 60 grid, each inside its window; windowed and
+    // whole-grid factorisations and solves agree bit for bit, also when a window stops holding
+    // the last one (then the whole grid is compared again).
+    const GridGeometry g{70, 60, 0.1, 0, 0};
+    Rng rng(21);
+    MultifrontalLaplace windowed(g), whole(g);
+    const std::vector<std::uint8_t> full = random_domain(g, rng, 0.1);
+    const std::vector<GridBox> windows{{1, 1, 12, 9}, {1, 1, 30, 20}, {1, 1, 31, 40}, {5, 5, 25, 25}, {1, 1, 69, 59}};
+    for (const GridBox& w : windows) {
+        std::vector<std::uint8_t> d(g.size(), 0);
+        for (int y = w.y0; y < w.y1; ++y)
+            for (int x = w.x0; x < w.x1; ++x) d[g.index(x, y)] = full[g.index(x, y)];
+        const std::vector<double> b = random_rhs(g, rng);
+        const MultifrontalStats sw = windowed.factorise(d, w), sa = whole.factorise(d);
+        EXPECT_EQ(sw.factorised, sa.factorised);
+        EXPECT_EQ(sw.factor_entries, sa.factor_entries);
+        std::vector<double> xw, xa;
+        windowed.solve(b, xw);
+        whole.solve(b, xa);
+        ASSERT_EQ(xw, xa) << w.x1 << " x " << w.y1;
+        std::vector<int> order;
+        windowed.elimination_order(w, order);
+        std::vector<int> in_domain, all_in_domain;
+        for (const int c : order)
+            if (d[c]) in_domain.push_back(c);
+        for (const int c : windowed.elimination_order())
+            if (d[c]) all_in_domain.push_back(c);
+        EXPECT_EQ(in_domain, all_in_domain);  // the same order of the domain, fewer cells walked
+        EXPECT_LE(order.size(), static_cast<std::size_t>(g.size()));
+    }
+}
+
 TEST(MultifrontalLaplace, SmallValuesFarFromTheSourceKeepTheirRelativeAccuracy) {
     // A one-cell corridor of 400 cells with 1 at one end: the solution decays by 2 - sqrt 3 per
     // cell, to about 1e-229 at the far end; every value comes out with a small relative error.

@@ -48,4 +48,39 @@ TEST(BeliefMap, OutsideCellsStayOutside) {
     EXPECT_EQ(m.state(5), CellState::Outside);
 }
 
+TEST(BeliefMap, TheKnownBoxHoldsEveryCellThatWasFreeOrOccupied) {
+    World w(GridGeometry{20, 10, 0.1, 0, 0});
+    for (int x = 0; x < 20; ++x) w.set_outside(w.geometry().index(x, 0));
+    BeliefMap m = BeliefMap::for_world(w);
+    const GridGeometry& g = m.geometry();
+    EXPECT_TRUE(m.known_box().empty());  // Outside cells are not known
+    m.integrate({{g.index(5, 3), CellState::Free, -1}}, Observer::Ugv);
+    EXPECT_EQ(m.known_box(), (GridBox{5, 3, 6, 4}));
+    m.integrate({{g.index(2, 7), CellState::Occupied, 1.0f}, {g.index(9, 4), CellState::Free, -1}}, Observer::Ugv);
+    EXPECT_EQ(m.known_box(), (GridBox{2, 3, 10, 8}));
+    m.integrate({{g.index(15, 0), CellState::Free, -1}}, Observer::Ugv);  // Outside: not integrated
+    EXPECT_EQ(m.known_box(), (GridBox{2, 3, 10, 8}));
+    m.set(g.index(12, 9), CellState::Occupied);
+    EXPECT_EQ(m.known_box(), (GridBox{2, 3, 13, 10}));
+    m.set(g.index(12, 9), CellState::Unknown);  // it only grows
+    EXPECT_EQ(m.known_box(), (GridBox{2, 3, 13, 10}));
+}
+
+TEST(GridBox, GrowsUnitesAndContains) {
+    const GridGeometry g{10, 8, 0.1, 0, 0};
+    const GridBox a{2, 2, 4, 5};
+    EXPECT_TRUE(GridBox{}.empty());
+    EXPECT_EQ(GridBox{}.with(3, 1), (GridBox{3, 1, 4, 2}));
+    EXPECT_EQ(a.with(7, 0), (GridBox{2, 0, 8, 5}));
+    EXPECT_EQ(a.united(GridBox{}), a);
+    EXPECT_EQ(GridBox{}.united(a), a);
+    EXPECT_EQ(a.united(GridBox{6, 1, 7, 3}), (GridBox{2, 1, 7, 5}));
+    EXPECT_EQ(a.grown(3, g), (GridBox{0, 0, 7, 8}));
+    EXPECT_TRUE(GridBox::all(g).contains(a));
+    EXPECT_FALSE(a.contains(GridBox::all(g)));
+    EXPECT_TRUE(a.contains(GridBox{}));
+    EXPECT_TRUE(a.contains(3, 4));
+    EXPECT_FALSE(a.contains(4, 4));
+}
+
 }  // namespace coex

@@ -83,6 +83,50 @@ TEST(UgvPlanner, FollowsA200MetreCorridorOneMetreWideToItsEnd) {
     EXPECT_GT(plan.path_length_m, 195.0);
 }
 
+TEST(UgvPlanner, AKeptPlannerOnALargeMapPlansAsAFreshOneWhileTheKnownPartGrowsAndOtherUgvsComeAndGo) {
+    // A 120 x 100 m map of which a room in one corner is known; the known part grows, and a
+    // disk of occupied cells (another UGV, as Coordinator::planning_view marks it) appears on
+    // unknown cells just beyond the room and goes again before they are seen. The kept
+    // planner, whose passes stop at the box of what it has known, plans the same paths, bit
+    // for bit, as a fresh planner over the whole grid (the disk's inflation must be undone
+    // although the belief's own known box never held it).
+    const GridGeometry g{1200, 1000, 0.1, 0.0, 0.0};
+    BeliefMap belief(g);
+    auto known_room = [&](int x1, int y1) {
+        for (int y = 5; y < y1; ++y)
+            for (int x = 5; x < x1; ++x) {
+                const bool wall = y == 5 || x == 5 || ((x == 40 || x == 80) && y % 17 > 3);
+                belief.set(g.index(x, y), wall ? CellState::Occupied : CellState::Free, wall ? 1.0f : -1.0f);
+            }
+    };
+    UgvPlannerParams p;
+    p.radius_m = 0.45;
+    UgvPlanner kept(p);
+    const Vec2 start{2.0, 2.0};
+    const int rooms[4][2] = {{60, 50}, {90, 70}, {90, 90}, {150, 110}};
+    for (int step = 0; step < 4; ++step) {
+        known_room(rooms[step][0], rooms[step][1]);
+        BeliefMap view = belief;
+        if (step == 1)  // another UGV's disk on unknown cells two cells beyond the room's edge
+            for (int y = 30; y < 38; ++y)
+                for (int x = 92; x < 100; ++x) view.set(g.index(x, y), CellState::Occupied);
+        FrontierMap f;
+        f.recompute(view);
+        const UgvPlan a = kept.plan(view, f, start);
+        UgvPlanner fresh(p);
+        const UgvPlan b = fresh.plan(view, f, start);
+        ASSERT_TRUE(a.reached_frontier) << step << ": " << to_string(a.failure);
+        EXPECT_EQ(a.descent_path, b.descent_path) << step;
+        EXPECT_EQ(a.path, b.path) << step;
+        EXPECT_EQ(a.target, b.target) << step;
+        for (int y = 5; y < rooms[step][1]; ++y)
+            for (int x = 5; x < rooms[step][0]; ++x) {
+                ASSERT_EQ(kept.traversable(g.index(x, y)), fresh.traversable(g.index(x, y))) << step << " " << x << "," << y;
+                ASSERT_EQ(kept.field_log_psi(g.index(x, y)), fresh.field_log_psi(g.index(x, y))) << step << " " << x << "," << y;
+            }
+    }
+}
+
 TEST(UgvPlanner, ParsesFieldSolverNames) {
     for (const FieldSolver s : {FieldSolver::Auto, FieldSolver::Direct, FieldSolver::Multigrid, FieldSolver::Sor})
         EXPECT_EQ(parse_field_solver(to_string(s)), s);

@@ -21,13 +21,22 @@ DirectField::DirectField(const GridGeometry& g)
 
 double DirectField::psi(int i) const { return std::exp(log_psi(i)); }
 
-void DirectField::update_order(const std::vector<FieldCellKind>& kind) {
+void DirectField::update_order(const std::vector<FieldCellKind>& kind, bool nested, const GridBox& window) {
     // The grid's nested-dissection order restricted to the domain: its separators restricted to
     // any domain are separators of that domain, so one order computed once serves every solve.
-    // It is the multifrontal factorisation's dissection, so both solves eliminate alike.
-    if (grid_order_.empty()) grid_order_ = multifrontal_.elimination_order();
+    // It is the multifrontal factorisation's dissection, so both solves eliminate alike. Nested
+    // in the last window: the rectangles that miss this window hold no domain cell, now or at
+    // the last solve (their positions are -1 already), so they are left out.
+    const std::vector<int>* cells = &grid_order_;
+    if (nested) {
+        multifrontal_.elimination_order(window, window_order_);
+        cells = &window_order_;
+    } else if (grid_order_.empty()) {
+        grid_order_ = multifrontal_.elimination_order();
+    }
+    previous_order_.swap(order_);
     order_.clear();
-    for (const int c : grid_order_)
+    for (const int c : *cells)
         if (kind[c] == FieldCellKind::Solved) {
             position_[c] = static_cast<int>(order_.size());
             order_.push_back(c);
@@ -117,8 +126,14 @@ bool DirectField::store_solution(Value value) const {
 
 void DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
     const int w = g_.width;
-    mask_.assign(kind.size(), 0);
-    rhs_.assign(kind.size(), 0.0);
+    if (mask_.size() != kind.size()) {
+        mask_.assign(kind.size(), 0);
+        rhs_.assign(kind.size(), 0.0);
+    }
+    for (const int c : previous_order_) {  // 0 outside the domain: cleared where it was
+        mask_[c] = 0;
+        rhs_[c] = 0.0;
+    }
     max_fixed_ = 0.0;
     for (const int c : order_) {
         mask_[c] = 1;
@@ -130,7 +145,7 @@ void DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, con
             }
         rhs_[c] = b;
     }
-    const MultifrontalStats ms = multifrontal_.factorise(mask_);
+    const MultifrontalStats ms = multifrontal_.factorise(mask_, window_);
     stats.factor_nonzeros = ms.factor_entries;
     stats.fronts = ms.fronts;
     stats.fronts_factorised = ms.factorised;
@@ -175,12 +190,24 @@ bool DirectField::underflow() const {
     return underflow_;
 }
 
-DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
+DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, const GridBox& window) {
     require_valid_boundary(g_, kind, fixed_psi);
     DirectFieldStats stats;
-    update_order(kind);
-    kind_ = kind;
-    fixed_ = fixed_psi;
+    // Nested: outside this window every cell is Outside with value 0, now and at the last solve
+    // (whose window this one holds), so kind_ and fixed_ need copying inside it only.
+    const bool nested = kind_.size() == kind.size() && fixed_.size() == fixed_psi.size() && window.contains(window_);
+    window_ = window;
+    update_order(kind, nested, window);
+    if (nested) {
+        for (int y = window.y0; y < window.y1; ++y) {
+            const int a = g_.index(window.x0, y), b = a + (window.x1 - window.x0);
+            std::copy(kind.begin() + a, kind.begin() + b, kind_.begin() + a);
+            std::copy(fixed_psi.begin() + a, fixed_psi.begin() + b, fixed_.begin() + a);
+        }
+    } else {
+        kind_ = kind;
+        fixed_ = fixed_psi;
+    }
     long_double_ = false;
     underflow_ = false;
     const int n = static_cast<int>(order_.size());

@@ -60,7 +60,13 @@ public:
     /// HarmonicField::set_boundary takes them: a solved cell never on the grid border, fixed
     /// values >= 0). The factorisation and the forward substitution are done here; the back
     /// substitution of each front when a value below it is first read.
-    DirectFieldStats solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
+    DirectFieldStats solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
+        return solve(kind, fixed_psi, GridBox::all(g_));
+    }
+    /// The same, told that every cell whose kind is not Outside lies in `window` (a
+    /// precondition, not checked; the planner passes the box of the known cells): when the
+    /// window holds the last solve's, the work outside it is skipped (the same bits).
+    DirectFieldStats solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, const GridBox& window);
 
     const GridGeometry& geometry() const { return g_; }
     FieldCellKind kind(int i) const { return kind_[i]; }
@@ -92,7 +98,8 @@ private:
     bool store_solution(Value value) const;
     template <class Scalar>
     void solve_in() const;
-    void update_order(const std::vector<FieldCellKind>& kind);  // order_ and position_ for this domain
+    // order_ and position_ for this domain, over the grid or (nested) the window's rectangles.
+    void update_order(const std::vector<FieldCellKind>& kind, bool nested, const GridBox& window);
 
     GridGeometry g_;
     std::vector<FieldCellKind> kind_;
@@ -102,9 +109,12 @@ private:
     mutable bool long_double_ = false;
     mutable bool exact_checked_ = true;  // ensure_exact ran since the last solve
     mutable bool underflow_ = false;
+    GridBox window_;             // of the last solve
     std::vector<int> order_;     // domain cells in elimination order
+    std::vector<int> previous_order_;  // of the solve before: where mask_ and rhs_ are cleared
     std::vector<int> position_;  // of each cell in order_, -1 when not in the domain
     std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
+    std::vector<int> window_order_;  // the cells of the rectangles meeting the window, in that order
     mutable MultifrontalLaplace multifrontal_;
     std::vector<std::uint8_t> mask_;
     std::vector<double> rhs_;

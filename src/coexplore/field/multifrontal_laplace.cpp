@@ -55,6 +55,21 @@ std::vector<int> MultifrontalLaplace::elimination_order() const {
     return out;
 }
 
+void MultifrontalLaplace::elimination_order(const GridBox& window, std::vector<int>& out) const {
+    out.clear();
+    if (!nodes_.empty() && !window.empty()) append_order(static_cast<int>(nodes_.size()) - 1, window, out);
+}
+
+void MultifrontalLaplace::append_order(int id, const GridBox& window, std::vector<int>& out) const {
+    // The tree in the order it was built (child 0, child 1, the node), pruned where the
+    // rectangle misses the window: the order of nodes_ with those subtrees left out.
+    const Node& n = nodes_[id];
+    if (n.x1 <= window.x0 || n.x0 >= window.x1 || n.y1 <= window.y0 || n.y0 >= window.y1) return;
+    for (const int c : n.child)
+        if (c >= 0) append_order(c, window, out);
+    out.insert(out.end(), n.own.begin(), n.own.end());
+}
+
 void MultifrontalLaplace::mark(int cell) {
     for (int n = owner_[cell]; n >= 0 && !nodes_[n].dirty; n = nodes_[n].parent) nodes_[n].dirty = true;
 }
@@ -63,7 +78,7 @@ void MultifrontalLaplace::mark_forward(int cell) {
     for (int n = owner_[cell]; n >= 0 && !nodes_[n].forward_dirty; n = nodes_[n].parent) nodes_[n].forward_dirty = true;
 }
 
-MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>& domain) {
+MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>& domain, const GridBox& window) {
     require(static_cast<int>(domain.size()) == g_.size(), "MultifrontalLaplace: the domain mask differs from the grid");
     back_done_.clear();  // solution() needs a forward() on the new factor
     const int w = g_.width, h = g_.height;
@@ -73,22 +88,28 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     };
     for (int x = 0; x < w; ++x) on_border(x, 0), on_border(x, h - 1);
     for (int y = 0; y < h; ++y) on_border(0, y), on_border(w - 1, y);
-    if (domain_.size() != domain.size()) {
+    // Outside the last window and this one the domain is empty in both, so the comparison and
+    // the copy can stop at this window when it holds the last.
+    const bool fresh = domain_.size() != domain.size();
+    region_ = !fresh && window.contains(window_) ? window : GridBox::all(g_);
+    window_ = window;
+    if (fresh) {
         for (Node& n : nodes_) n.dirty = true;
+        domain_ = domain;
     } else {
         // A changed cell changes the fronts whose rectangle holds it (its owner and the owner's
         // ancestors) and those whose ring holds it (ancestors of its neighbours' owners).
-        for (int c = 0; c < g_.size(); ++c) {
-            if (domain[c] == domain_[c]) continue;
-            const Cell p = g_.cell_of_index(c);
-            mark(c);
-            if (p.x > 0) mark(c - 1);
-            if (p.x + 1 < w) mark(c + 1);
-            if (p.y > 0) mark(c - w);
-            if (p.y + 1 < h) mark(c + w);
-        }
+        for (int y = region_.y0; y < region_.y1; ++y)
+            for (int x = region_.x0, c = g_.index(region_.x0, y); x < region_.x1; ++x, ++c) {
+                if (domain[c] == domain_[c]) continue;
+                mark(c);
+                if (x > 0) mark(c - 1);
+                if (x + 1 < w) mark(c + 1);
+                if (y > 0) mark(c - w);
+                if (y + 1 < h) mark(c + w);
+                domain_[c] = domain[c];
+            }
     }
-    domain_ = domain;
     // Entries of L below the diagonal in a front: L_EE's strict lower triangle and L_BE.
     auto entries = [](const Node& n) {
         const long long e = static_cast<long long>(n.e.size()), b = static_cast<long long>(n.b.size());
@@ -205,14 +226,23 @@ void lower_transpose_solve(const double* f, Eigen::Index ld, int n, double* y) {
 
 void MultifrontalLaplace::forward(const std::vector<double>& b) {
     require(static_cast<int>(b.size()) == g_.size() && !domain_.empty(), "MultifrontalLaplace::forward: factorise first, b per grid cell");
-    x_.assign(b.size(), 0.0);
-    const bool compare = last_b_.size() == b.size();
-    for (int c = 0; c < g_.size(); ++c) {
-        if (!domain_[c]) continue;
-        x_[c] = b[c];
-        if (!compare || b[c] != last_b_[c]) mark_forward(c);
+    // x_ is 0 outside the domain; the domain, this one and every earlier one since the region
+    // was last the whole grid, lies in the region.
+    const bool compare = last_b_.size() == b.size() && x_.size() == b.size();
+    if (!compare) {
+        x_.assign(b.size(), 0.0);
+        last_b_.assign(b.size(), 0.0);
     }
-    last_b_ = b;
+    for (int y = region_.y0; y < region_.y1; ++y)
+        for (int c = g_.index(region_.x0, y), end = c + (region_.x1 - region_.x0); c < end; ++c) {
+            if (!domain_[c]) {
+                x_[c] = 0.0;
+                continue;
+            }
+            x_[c] = b[c];
+            if (!compare || b[c] != last_b_[c]) mark_forward(c);
+            last_b_[c] = b[c];
+        }
     forward_computed_ = 0;
     back_computed_ = 0;
     back_done_.assign(nodes_.size(), 0);

@@ -42,7 +42,11 @@ public:
 
     /// Factorises for this domain (1 = domain cell; never on the grid border), reusing every
     /// front whose rectangle and ring did not change since the last call.
-    MultifrontalStats factorise(const std::vector<std::uint8_t>& domain);
+    MultifrontalStats factorise(const std::vector<std::uint8_t>& domain) { return factorise(domain, GridBox::all(g_)); }
+    /// The same, told that every domain cell lies in `window` (a precondition, not checked):
+    /// when the window holds the last call's, only its cells are compared, copied and
+    /// substituted (work that follows the explored part of a large map, not the map).
+    MultifrontalStats factorise(const std::vector<std::uint8_t>& domain, const GridBox& window);
     /// Solves A x = b for the last factorised domain: b and x are per grid cell (x is 0 outside
     /// the domain). forward(b), then every front's back substitution.
     void solve(const std::vector<double>& b, std::vector<double>& x);
@@ -66,6 +70,9 @@ public:
     /// Every cell of the grid in the dissection's elimination order (George 1973): the cells of
     /// each rectangle's two halves first, its line last, recursively; a leaf's row by row.
     std::vector<int> elimination_order() const;
+    /// The cells of the rectangles that meet `window`, in the same order (the others are left
+    /// out whole: the order restricted to a domain inside the window is that of all cells).
+    void elimination_order(const GridBox& window, std::vector<int>& out) const;
 
 private:
     struct Node {
@@ -94,6 +101,9 @@ private:
     std::vector<int> owner_;         // node owning each cell
     std::vector<std::uint8_t> domain_;
     std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
+    void append_order(int id, const GridBox& window, std::vector<int>& out) const;
+    GridBox window_;                 // the last factorisation's window (GridBox::all when none)
+    GridBox region_;                 // where it compared, copied and where forward() works
     std::vector<double> last_b_;     // the right-hand side of the last solve
     std::vector<double> x_;          // per grid cell: y after forward(), x where back_done_
     std::vector<std::uint8_t> back_done_;  // per node, since the last forward()

@@ -24,6 +24,7 @@ bool BeliefMap::set(int i, CellState s, float height_m) {
     checked(i);
     const bool changed = state_[i] != s || height_m_[i] != height_m;
     state_[i] = s;
+    note_known(i, s);
     height_m_[i] = height_m;
     return changed;
 }
@@ -42,6 +43,7 @@ std::vector<int> BeliefMap::integrate(const Observation& observation, Observer w
         bool cell_changed = false;
         if (state_[i] != o.state) {
             state_[i] = o.state;
+            note_known(i, o.state);
             cell_changed = true;
         }
         if (o.height_m >= 0.0f && height_m_[i] != o.height_m) {

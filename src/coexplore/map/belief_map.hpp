@@ -50,6 +50,9 @@ public:
 
     int count(CellState s) const;
     const std::vector<CellState>& states() const { return state_; }
+    /// A box holding every cell that has been Free or Occupied (it only grows): outside it all
+    /// is Unknown or Outside, so the planners' passes over the map can stop at it.
+    const GridBox& known_box() const { return known_box_; }
 
 private:
     int checked(int i) const {
@@ -62,6 +65,13 @@ private:
     std::vector<Observer> observer_;
     std::vector<std::uint32_t> stamp_;  // de-duplication of changed cells per integrate()
     std::uint32_t generation_ = 0;
+    GridBox known_box_;
+    void note_known(int i, CellState s) {
+        if (s == CellState::Free || s == CellState::Occupied) {
+            const Cell c = geometry_.cell_of_index(i);
+            if (!known_box_.contains(c.x, c.y)) known_box_ = known_box_.with(c.x, c.y);
+        }
+    }
 };
 
 }  // namespace coex

@@ -57,6 +57,35 @@ struct GridGeometry {
     friend bool operator!=(const GridGeometry& a, const GridGeometry& b) { return !(a == b); }
 };
 
+/// A rectangle of cells [x0, x1) x [y0, y1): where work over a grid can stop (GridBox::all for
+/// the whole grid). Empty when x0 >= x1 or y0 >= y1.
+struct GridBox {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    static GridBox all(const GridGeometry& g) { return {0, 0, g.width, g.height}; }
+    bool empty() const { return x0 >= x1 || y0 >= y1; }
+    bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+    /// Whether every cell of b lies in this box (an empty b lies in any box).
+    bool contains(const GridBox& b) const { return b.empty() || (x0 <= b.x0 && y0 <= b.y0 && b.x1 <= x1 && b.y1 <= y1); }
+    /// The smallest box holding this one and cell (x, y).
+    GridBox with(int x, int y) const {
+        if (empty()) return {x, y, x + 1, y + 1};
+        return {x < x0 ? x : x0, y < y0 ? y : y0, x + 1 > x1 ? x + 1 : x1, y + 1 > y1 ? y + 1 : y1};
+    }
+    /// The smallest box holding both.
+    GridBox united(const GridBox& b) const {
+        if (b.empty()) return *this;
+        if (empty()) return b;
+        return {x0 < b.x0 ? x0 : b.x0, y0 < b.y0 ? y0 : b.y0, x1 > b.x1 ? x1 : b.x1, y1 > b.y1 ? y1 : b.y1};
+    }
+    /// Grown by `cells` on every side and clipped to g (empty stays empty).
+    GridBox grown(int cells, const GridGeometry& g) const {
+        if (empty()) return *this;
+        auto clamp = [](int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; };
+        return {clamp(x0 - cells, 0, g.width), clamp(y0 - cells, 0, g.height), clamp(x1 + cells, 0, g.width), clamp(y1 + cells, 0, g.height)};
+    }
+    friend bool operator==(const GridBox& a, const GridBox& b) { return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1; }
+};
+
 /// The largest grid any loader accepts, an image in a file or a planning grid: 2^25 cells (for
 /// example 5792 x 5792, a 579 m square at 0.1 m). The sizes are checked before anything is
 /// allocated, so a header that claims a huge image costs nothing.

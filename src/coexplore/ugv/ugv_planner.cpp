@@ -68,22 +68,26 @@ void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
         border_cells_ = static_cast<int>(std::floor(params_.radius_m / g_.resolution_m + 1e-9));
         kind_.assign(static_cast<std::size_t>(g_.size()), FieldCellKind::Outside);
         fixed_.assign(static_cast<std::size_t>(g_.size()), 0.0);
+        box_ = GridBox{};
+        ugv_cell_ = -1;
     }
     // Incremental inflation: count occupied cells within the radius of each cell, updated
-    // only where the occupancy changed since the previous call.
+    // only where the occupancy changed since the previous call. A changed cell is known now or
+    // was known before: it lies in the box of both.
+    box_ = box_.united(belief.known_box());
     const auto& states = belief.states();
-    for (int i = 0; i < g_.size(); ++i) {
-        if (states[i] == known_[i]) continue;
-        const bool was = known_[i] == CellState::Occupied, is = states[i] == CellState::Occupied;
-        if (was != is) {
-            const Cell c = g_.cell_of_index(i);
-            for (const Cell& d : disk_) {
-                const int nx = c.x + d.x, ny = c.y + d.y;
-                if (g_.contains(nx, ny)) occ_near_[g_.index(nx, ny)] += is ? 1 : -1;
-            }
+    for (int y = box_.y0; y < box_.y1; ++y)
+        for (int x = box_.x0, i = g_.index(box_.x0, y); x < box_.x1; ++x, ++i) {
+            const CellState s = states[i] == CellState::Outside ? CellState::Unknown : states[i];
+            if (s == known_[i]) continue;
+            const bool was = known_[i] == CellState::Occupied, is = s == CellState::Occupied;
+            if (was != is)
+                for (const Cell& d : disk_) {
+                    const int nx = x + d.x, ny = y + d.y;
+                    if (g_.contains(nx, ny)) occ_near_[g_.index(nx, ny)] += is ? 1 : -1;
+                }
+            known_[i] = s;
         }
-        known_[i] = states[i];
-    }
 }
 
 void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
@@ -96,9 +100,17 @@ void UgvPlanner::set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, con
     // Boundary conditions of the paper: occupied (and inflated) cells and the UGV 0, frontier-A
     // cells minus the length of their line (psi = +length), unknown cells outside the domain.
     // One pass over the grid by rows: traversable_at needs no index division.
+    // Outside box_ every cell is unknown: Outside, as set once (and the UGV's last cell again).
     const auto& lines = frontiers.lines();
-    for (int y = 0; y < g_.height; ++y) {
-        for (int x = 0, i = y * g_.width; x < g_.width; ++x, ++i) {
+    const Cell uc = g_.cell_at(ugv);
+    if (g_.contains(uc)) box_ = box_.with(uc.x, uc.y);
+    if (ugv_cell_ >= 0) {
+        kind_[ugv_cell_] = FieldCellKind::Outside;
+        fixed_[ugv_cell_] = 0.0;
+        ugv_cell_ = -1;
+    }
+    for (int y = box_.y0; y < box_.y1; ++y) {
+        for (int x = box_.x0, i = g_.index(box_.x0, y); x < box_.x1; ++x, ++i) {
             const CellState s = known_[i];
             if (s == CellState::Unknown || s == CellState::Outside) {
                 kind_[i] = FieldCellKind::Outside;
@@ -115,10 +127,10 @@ void UgvPlanner::set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, con
             }
         }
     }
-    const Cell uc = g_.cell_at(ugv);
     if (g_.contains(uc)) {
-        kind_[g_.index(uc)] = FieldCellKind::Fixed;
-        fixed_[g_.index(uc)] = 0.0;
+        ugv_cell_ = g_.index(uc);
+        kind_[ugv_cell_] = FieldCellKind::Fixed;
+        fixed_[ugv_cell_] = 0.0;
     }
 }
 
@@ -131,7 +143,7 @@ double UgvPlanner::field_log_psi(int i) const {
 FieldCellKind UgvPlanner::field_kind(int i) const { return used_ == FieldSolver::Direct ? direct_.kind(i) : field_.kind(i); }
 
 DirectFieldStats UgvPlanner::solve_direct() {
-    const DirectFieldStats ds = direct_.solve(kind_, fixed_);
+    const DirectFieldStats ds = direct_.solve(kind_, fixed_, box_);
     used_ = FieldSolver::Direct;
     return ds;
 }

@@ -111,7 +111,13 @@ private:
     DirectField direct_;
     FieldSolver used_ = FieldSolver::Sor;  // the solver of the current field
     std::vector<double> warm_;             // the direct field as the SOR field's warm start
-    std::vector<CellState> known_;       // belief states at the last update
+    std::vector<CellState> known_;       // belief states at the last update (Unknown for Outside
+                                         // cells outside box_: both are Outside to the field)
+    // Every cell that was ever known here (the beliefs' known boxes, united: the multi-UGV view
+    // adds and removes other UGVs' disks) and the UGV's cells: outside it known_ is Unknown and
+    // kind_ Outside, so the passes of a plan stop at it.
+    GridBox box_;
+    int ugv_cell_ = -1;  // the cell set Fixed for the UGV by the last set_boundary_values
     std::vector<int> occ_near_;      // occupied cells within the radius, per cell
     std::vector<Cell> disk_;
     int border_cells_ = 0;           // cells within radius_m of the map border are blocked
