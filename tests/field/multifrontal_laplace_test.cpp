@@ -184,7 +184,7 @@ TEST(MultifrontalLaplace, AGrowingWindowGivesTheBitsOfTheWholeGrid) {
             for (int x = w.x0; x < w.x1; ++x) d[g.index(x, y)] = full[g.index(x, y)];
         const std::vector<double> b = random_rhs(g, rng);
         const MultifrontalStats sw = windowed.factorise(d, w), sa = whole.factorise(d);
-        EXPECT_EQ(sw.factorised, sa.factorised);
+        EXPECT_EQ(sw.fronts, sa.fronts);
         EXPECT_EQ(sw.factor_entries, sa.factor_entries);
         std::vector<double> xw, xa;
         windowed.solve(b, xw);
@@ -199,6 +199,34 @@ TEST(MultifrontalLaplace, AGrowingWindowGivesTheBitsOfTheWholeGrid) {
             if (d[c]) all_in_domain.push_back(c);
         EXPECT_EQ(in_domain, all_in_domain);  // the same order of the domain, fewer cells walked
         EXPECT_LE(order.size(), static_cast<std::size_t>(g.size()));
+    }
+}
+
+TEST(MultifrontalLaplace, RandomChangesAlongTheEdgeOfAGrowingWindowGiveTheBitsOfTheWholeGrid) {
+    // Many small steps: the window grows by a cell or two now and then, and cells flip in and
+    // out of the domain, most of them on the window's edge (whose neighbours outside mark
+    // fronts that are not walked). Windowed and whole-grid solves agree bit for bit throughout.
+    const GridGeometry g{64, 48, 0.1, 0, 0};
+    Rng rng(33);
+    MultifrontalLaplace windowed(g), whole(g);
+    GridBox w{1, 1, 6, 5};
+    std::vector<std::uint8_t> d(g.size(), 0);
+    for (int step = 0; step < 150; ++step) {
+        if (rng.uniform() < 0.3) w = {1, 1, std::min(g.width - 1, w.x1 + 1 + static_cast<int>(rng.uniform() * 2)), std::min(g.height - 1, w.y1 + (rng.uniform() < 0.5 ? 1 : 0))};
+        for (int k = 0; k < 12; ++k) {
+            const bool edge = rng.uniform() < 0.7;
+            int x = w.x0 + static_cast<int>(rng.uniform() * (w.x1 - w.x0)), y = w.y0 + static_cast<int>(rng.uniform() * (w.y1 - w.y0));
+            if (edge && rng.uniform() < 0.5) x = w.x1 - 1;  // the right edge
+            else if (edge) y = w.y1 - 1;                    // the top edge
+            d[g.index(x, y)] ^= 1;
+        }
+        const std::vector<double> b = random_rhs(g, rng);
+        windowed.factorise(d, w);
+        whole.factorise(d);
+        std::vector<double> xw, xa;
+        windowed.solve(b, xw);
+        whole.solve(b, xa);
+        ASSERT_EQ(xw, xa) << "step " << step;
     }
 }
 

@@ -70,7 +70,18 @@ void MultifrontalLaplace::append_order(int id, const GridBox& window, std::vecto
     out.insert(out.end(), n.own.begin(), n.own.end());
 }
 
+void MultifrontalLaplace::append_active(int id) {
+    const Node& n = nodes_[id];
+    if (n.x1 <= region_.x0 || n.x0 >= region_.x1 || n.y1 <= region_.y0 || n.y0 >= region_.y1) return;
+    for (const int c : n.child)
+        if (c >= 0) append_active(c);
+    active_.push_back(id);
+}
+
 void MultifrontalLaplace::mark(int cell) {
+    // Stopping at a node marked already is right although a node outside the region stays
+    // marked (it is not walked): an ancestor of it that meets the region, a box, also holds
+    // the changed cell inside the region beside it, so that cell's own mark reaches it.
     for (int n = owner_[cell]; n >= 0 && !nodes_[n].dirty; n = nodes_[n].parent) nodes_[n].dirty = true;
 }
 
@@ -93,6 +104,15 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     const bool fresh = domain_.size() != domain.size();
     region_ = !fresh && window.contains(window_) ? window : GridBox::all(g_);
     window_ = window;
+    // The fronts to walk: those whose rectangle meets the region, in the tree's order. The
+    // others hold no domain cell now or since they were last walked (their fronts are empty),
+    // and a rectangle meets the region whenever one of its children's does.
+    active_.clear();
+    if (region_ == GridBox::all(g_)) {
+        for (int id = 0; id < static_cast<int>(nodes_.size()); ++id) active_.push_back(id);
+    } else if (!nodes_.empty()) {
+        append_active(static_cast<int>(nodes_.size()) - 1);
+    }
     if (fresh) {
         for (Node& n : nodes_) n.dirty = true;
         domain_ = domain;
@@ -116,7 +136,8 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
         return e * (e > 0 ? e - 1 : 0) / 2 + e * b;
     };
     MultifrontalStats stats;
-    for (Node& n : nodes_) {
+    for (const int id : active_) {
+        Node& n = nodes_[id];
         if (n.dirty) {
             factorise_node(n);
             n.forward_dirty = true;
@@ -247,7 +268,8 @@ void MultifrontalLaplace::forward(const std::vector<double>& b) {
     back_computed_ = 0;
     back_done_.assign(nodes_.size(), 0);
     // Forward: y_E = L_EE^-1 (b_E - contributions of the eliminated cells), passed on to B.
-    for (Node& n : nodes_) {
+    for (const int id : active_) {
+        Node& n = nodes_[id];
         const int ne = static_cast<int>(n.e.size()), nb = static_cast<int>(n.b.size());
         if (ne == 0) {  // nothing to substitute; clean, so that marks pass on to its ancestors
             n.forward_dirty = false;
@@ -309,8 +331,8 @@ double MultifrontalLaplace::solution(int cell) {
 
 const std::vector<double>& MultifrontalLaplace::solution() {
     require(!back_done_.empty(), "MultifrontalLaplace::solution: forward first");
-    for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id)  // the root first
-        if (!back_done_[id]) back_substitute(id);
+    for (auto it = active_.rbegin(); it != active_.rend(); ++it)  // the root first
+        if (!back_done_[*it]) back_substitute(*it);
     return x_;
 }
 

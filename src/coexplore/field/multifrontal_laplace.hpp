@@ -102,6 +102,8 @@ private:
     std::vector<std::uint8_t> domain_;
     std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
     void append_order(int id, const GridBox& window, std::vector<int>& out) const;
+    void append_active(int id);      // active_ from this node's subtree
+    std::vector<int> active_;        // nodes meeting region_, children before parents
     GridBox window_;                 // the last factorisation's window (GridBox::all when none)
     GridBox region_;                 // where it compared, copied and where forward() works
     std::vector<double> last_b_;     // the right-hand side of the last solve
