@@ -66,7 +66,7 @@ TEST(BeliefMap, TheKnownBoxHoldsEveryCellThatWasFreeOrOccupied) {
     EXPECT_EQ(m.known_box(), (GridBox{2, 3, 13, 10}));
 }
 
-TEST(GridBox, GrowsUnitesAndContains) {
+TEST(GridBox, UnitesAndContains) {
     const GridGeometry g{10, 8, 0.1, 0, 0};
     const GridBox a{2, 2, 4, 5};
     EXPECT_TRUE(GridBox{}.empty());
@@ -75,7 +75,6 @@ TEST(GridBox, GrowsUnitesAndContains) {
     EXPECT_EQ(a.united(GridBox{}), a);
     EXPECT_EQ(GridBox{}.united(a), a);
     EXPECT_EQ(a.united(GridBox{6, 1, 7, 3}), (GridBox{2, 1, 7, 5}));
-    EXPECT_EQ(a.grown(3, g), (GridBox{0, 0, 7, 8}));
     EXPECT_TRUE(GridBox::all(g).contains(a));
     EXPECT_FALSE(a.contains(GridBox::all(g)));
     EXPECT_TRUE(a.contains(GridBox{}));

@@ -57,25 +57,8 @@ std::vector<int> MultifrontalLaplace::elimination_order() const {
 
 void MultifrontalLaplace::elimination_order(const GridBox& window, std::vector<int>& out) const {
     out.clear();
-    if (!nodes_.empty() && !window.empty()) append_order(static_cast<int>(nodes_.size()) - 1, window, out);
-}
-
-void MultifrontalLaplace::append_order(int id, const GridBox& window, std::vector<int>& out) const {
-    // The tree in the order it was built (child 0, child 1, the node), pruned where the
-    // rectangle misses the window: the order of nodes_ with those subtrees left out.
-    const Node& n = nodes_[id];
-    if (n.x1 <= window.x0 || n.x0 >= window.x1 || n.y1 <= window.y0 || n.y0 >= window.y1) return;
-    for (const int c : n.child)
-        if (c >= 0) append_order(c, window, out);
-    out.insert(out.end(), n.own.begin(), n.own.end());
-}
-
-void MultifrontalLaplace::append_active(int id) {
-    const Node& n = nodes_[id];
-    if (n.x1 <= region_.x0 || n.x0 >= region_.x1 || n.y1 <= region_.y0 || n.y0 >= region_.y1) return;
-    for (const int c : n.child)
-        if (c >= 0) append_active(c);
-    active_.push_back(id);
+    if (nodes_.empty()) return;
+    for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, window, [&](int id) { out.insert(out.end(), nodes_[id].own.begin(), nodes_[id].own.end()); });
 }
 
 void MultifrontalLaplace::mark(int cell) {
@@ -108,11 +91,7 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     // others hold no domain cell now or since they were last walked (their fronts are empty),
     // and a rectangle meets the region whenever one of its children's does.
     active_.clear();
-    if (region_ == GridBox::all(g_)) {
-        for (int id = 0; id < static_cast<int>(nodes_.size()); ++id) active_.push_back(id);
-    } else if (!nodes_.empty()) {
-        append_active(static_cast<int>(nodes_.size()) - 1);
-    }
+    if (!nodes_.empty()) for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, region_, [&](int id) { active_.push_back(id); });
     if (fresh) {
         for (Node& n : nodes_) n.dirty = true;
         domain_ = domain;

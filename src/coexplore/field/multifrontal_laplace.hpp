@@ -95,16 +95,25 @@ private:
     void mark(int cell);  // the node owning this cell and its ancestors become dirty
     void mark_forward(int cell);  // the same for the forward substitution
     void back_substitute(int id);  // this node's x_E, and its ancestors' first where not yet
+    // visit(id) for the nodes of id's subtree whose rectangle meets the window, in the tree's
+    // order (child 0, child 1, the node: the order of nodes_ with the other subtrees left out;
+    // a rectangle meets the window whenever one of its children's does).
+    template <typename Visit>
+    void for_each_node_meeting(int id, const GridBox& window, Visit&& visit) const {
+        const Node& n = nodes_[id];
+        if (window.empty() || n.x1 <= window.x0 || n.x0 >= window.x1 || n.y1 <= window.y0 || n.y0 >= window.y1) return;
+        for (const int c : n.child)
+            if (c >= 0) for_each_node_meeting(c, window, visit);
+        visit(id);
+    }
 
     GridGeometry g_;
     std::vector<Node> nodes_;        // children before parents (post-order); the root last
     std::vector<int> owner_;         // node owning each cell
     std::vector<std::uint8_t> domain_;
     std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
-    void append_order(int id, const GridBox& window, std::vector<int>& out) const;
-    void append_active(int id);      // active_ from this node's subtree
     std::vector<int> active_;        // nodes meeting region_, children before parents
-    GridBox window_;                 // the last factorisation's window (GridBox::all when none)
+    GridBox window_;                 // the last factorisation's window
     GridBox region_;                 // where it compared, copied and where forward() works
     std::vector<double> last_b_;     // the right-hand side of the last solve
     std::vector<double> x_;          // per grid cell: y after forward(), x where back_done_

@@ -77,12 +77,6 @@ struct GridBox {
         if (empty()) return b;
         return {x0 < b.x0 ? x0 : b.x0, y0 < b.y0 ? y0 : b.y0, x1 > b.x1 ? x1 : b.x1, y1 > b.y1 ? y1 : b.y1};
     }
-    /// Grown by `cells` on every side and clipped to g (empty stays empty).
-    GridBox grown(int cells, const GridGeometry& g) const {
-        if (empty()) return *this;
-        auto clamp = [](int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; };
-        return {clamp(x0 - cells, 0, g.width), clamp(y0 - cells, 0, g.height), clamp(x1 + cells, 0, g.width), clamp(y1 + cells, 0, g.height)};
-    }
     friend bool operator==(const GridBox& a, const GridBox& b) { return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1; }
 };
 
