@@ -108,7 +108,7 @@ void BM_FarFromUgvWeights(benchmark::State& state) {
     for (int i = 0; i < g.size(); ++i) drivable[i] = belief.state(i) == CellState::Free || belief.state(i) == CellState::Unknown;
     std::vector<float> weights;
     for (auto _ : state) {
-        far_from_ugv_weights(g, g.index(g.cell_at({9.0, 1.5})), drivable, frontiers, FarFromUgvParams{}, weights);
+        far_from_ugv_weights(g, g.index(g.cell_at({9.0, 1.5})), [&](int i) { return drivable[i] != 0; }, frontiers, FarFromUgvParams{}, weights);
         benchmark::DoNotOptimize(weights.data());
     }
 }

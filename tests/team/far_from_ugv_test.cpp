@@ -21,8 +21,9 @@ TEST(FarFromUgv, WeightsGrowWithTheDrivingDistanceAndSpareObstacleTops) {
     frontiers.recompute(belief);
     ASSERT_EQ(frontiers.type(g.index(20, 29)), FrontierType::B);
     std::vector<float> w;
+    const auto is_drivable = [&](int i) { return drivable[i] != 0; };
     const FarFromUgvParams p{2.0, 8.0};
-    far_from_ugv_weights(g, g.index(5, 5), drivable, frontiers, p, w);
+    far_from_ugv_weights(g, g.index(5, 5), is_drivable, frontiers, p, w);
     ASSERT_EQ(w.size(), static_cast<std::size_t>(g.size()));
     EXPECT_FLOAT_EQ(w[g.index(5, 5)], 1.0f);                      // under the UGV
     EXPECT_NEAR(w[g.index(15, 5)], 1.0 + 2.0 * 1.0 / 8.0, 1e-6);  // 1 m straight ahead
@@ -34,7 +35,7 @@ TEST(FarFromUgv, WeightsGrowWithTheDrivingDistanceAndSpareObstacleTops) {
     EXPECT_FLOAT_EQ(w[g.index(20, 29)], 1.0f);   // the obstacle top
     EXPECT_FLOAT_EQ(w[g.index(20, 10)], 3.0f);   // a wall cell the UGV cannot reach
     // Gain 0: every weight is 1.
-    far_from_ugv_weights(g, g.index(5, 5), drivable, frontiers, FarFromUgvParams{0.0, 8.0}, w);
+    far_from_ugv_weights(g, g.index(5, 5), is_drivable, frontiers, FarFromUgvParams{0.0, 8.0}, w);
     for (float x : w) ASSERT_FLOAT_EQ(x, 1.0f);
 }
 

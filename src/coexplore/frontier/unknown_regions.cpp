@@ -1,10 +1,13 @@
 #include "coexplore/frontier/unknown_regions.hpp"
 
 #include "coexplore/map/grid.hpp"
+#include "coexplore/map/span_fill.hpp"
 
 namespace coex {
 
 void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded) {
+    // Regions are numbered in the order of their first cell by index, whatever the order of the
+    // fill (span_fill).
     const GridGeometry& g = belief.geometry();
     label_.assign(static_cast<std::size_t>(g.size()), -1);
     cell_count_.clear();
@@ -12,23 +15,15 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
     for (int seed = 0; seed < g.size(); ++seed) {
         if (!open(seed)) continue;
         const int id = static_cast<int>(cell_count_.size());
-        cell_count_.push_back(0);
-        label_[seed] = id;
-        stack_.assign(1, seed);
-        while (!stack_.empty()) {
-            const int i = stack_.back();
-            stack_.pop_back();
-            ++cell_count_[id];
-            const Cell c = g.cell_of_index(i);
-            for (int k = 0; k < 4; ++k) {
-                const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
-                if (!g.contains(nx, ny)) continue;
-                const int j = g.index(nx, ny);
-                if (!open(j)) continue;
-                label_[j] = id;
-                stack_.push_back(j);
-            }
-        }
+        int count = 0;
+        span_fill(
+            g, seed, [&](int i, int, int) { return open(i); },
+            [&](int i) {
+                label_[i] = id;
+                ++count;
+            },
+            stack_);
+        cell_count_.push_back(count);
     }
 }
 

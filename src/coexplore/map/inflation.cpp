@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "coexplore/map/span_fill.hpp"
+
 namespace coex {
 
 std::vector<Cell> disk_offsets(double radius_m, double resolution_m) {
@@ -34,21 +36,8 @@ std::vector<std::uint8_t> inflate(const GridGeometry& g, const std::vector<std::
 
 std::vector<std::uint8_t> flood_fill(const GridGeometry& g, const std::vector<std::uint8_t>& passable, int start) {
     std::vector<std::uint8_t> reached(passable.size(), 0);
-    if (start < 0 || start >= g.size() || !passable[start]) return reached;
-    std::vector<int> queue{start};
-    reached[start] = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-        const Cell c = g.cell_of_index(queue[head]);
-        for (int k = 0; k < 4; ++k) {
-            const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
-            if (!g.contains(nx, ny)) continue;
-            const int j = g.index(nx, ny);
-            if (passable[j] && !reached[j]) {
-                reached[j] = 1;
-                queue.push_back(j);
-            }
-        }
-    }
+    std::vector<int> stack;
+    span_fill(g, start, [&](int i, int, int) { return passable[i] && !reached[i]; }, [&](int i) { reached[i] = 1; }, stack);
     return reached;
 }
 

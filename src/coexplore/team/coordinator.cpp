@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "coexplore/map/inflation.hpp"
+#include "coexplore/map/span_fill.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/laser_preview.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
@@ -375,21 +376,24 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
     left_to_others_.assign(static_cast<std::size_t>(g.size()), 0);
     if (!ground_.empty() && c_.team.ground_frontiers_to_ugv) {
         any = true;
-        std::vector<std::uint8_t> drivable(static_cast<std::size_t>(g.size()), 0);
         for (const Ground& u : ground_) {
             const Cell uc = g.cell_at(state[u.index].p);
             // A UGV whose field reached no frontier (and no view) cannot take any: leaving them
             // to it would leave the UAV without a target while the UGV has none (a deadlock).
             if (!g.contains(uc) || u.no_frontier) continue;
-            for (int i = 0; i < g.size(); ++i) drivable[i] = u.planner.traversable(i) ? 1 : 0;
-            drivable[g.index(uc)] = 1;
-            const std::vector<std::uint8_t> reach = flood_fill(g, drivable, g.index(uc));
-            for (int i = 0; i < g.size(); ++i) left_to_others_[i] |= reach[i];
+            // Its traversable component (from its own cell, whatever that is). Cells the UGVs
+            // have given up on (one arrived and its laser could not resolve them) go back to the
+            // UAV, else no one would take them.
+            const int start = g.index(uc);
+            reached_.assign(static_cast<std::size_t>(g.size()), 0);
+            span_fill(
+                g, start, [&](int i, int x, int y) { return !reached_[i] && (i == start || u.planner.traversable_at(x, y, i)); },
+                [&](int i) {
+                    reached_[i] = 1;
+                    if (frontiers_.type(i) == FrontierType::A && !ugv_ignored_[i]) left_to_others_[i] = 1;
+                },
+                fill_stack_);
         }
-        // Cells the UGVs have given up on (one arrived and its laser could not resolve them) go
-        // back to the UAV, else no one would take them.
-        for (int i = 0; i < g.size(); ++i)
-            if (frontiers_.type(i) != FrontierType::A || ugv_ignored_[i]) left_to_others_[i] = 0;
     }
     if (!ground_.empty() && preview) {
         any = true;
@@ -422,12 +426,12 @@ const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belie
     for (const Ground& u : ground_) {
         const Cell uc = g.cell_at(state[u.index].p);
         if (!g.contains(uc)) continue;
-        drivable_.assign(static_cast<std::size_t>(g.size()), 0);
-        for (int i = 0; i < g.size(); ++i) {
+        // Where the UGV may drive, unknown cells included.
+        const auto drivable = [&](int i) {
             const CellState st = belief.state(i);
-            drivable_[i] = st == CellState::Unknown || (st == CellState::Free && u.planner.traversable(i));
-        }
-        far_from_ugv_weights(g, g.index(uc), drivable_, frontiers_, FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m},
+            return st == CellState::Unknown || (st == CellState::Free && u.planner.traversable(i));
+        };
+        far_from_ugv_weights(g, g.index(uc), drivable, frontiers_, FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m},
                              any ? weights_k_ : far_weights_);
         if (any)
             for (int i = 0; i < g.size(); ++i) far_weights_[i] = std::min(far_weights_[i], weights_k_[i]);

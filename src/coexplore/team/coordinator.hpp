@@ -182,7 +182,8 @@ private:
     std::vector<std::uint8_t> passable_;        // per view plan: the UGV's configuration space
     std::vector<int> owner_;                    // per UGV plan (team.ugv_partition): the nearest UGV of each free cell
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan
-    std::vector<std::uint8_t> drivable_;        // per UAV plan: where a UGV may drive (unknown cells included)
+    std::vector<std::uint8_t> reached_;         // per UAV plan: a UGV's traversable component
+    std::vector<int> fill_stack_;               // span_fill's seeds
     std::vector<float> far_weights_, weights_k_;  // far_from_ugv_weights, per UAV plan (the nearest UGV's)
     std::vector<std::uint8_t> left_to_others_;  // per UAV plan: cells whose gain is left to others
     double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;

@@ -7,7 +7,7 @@
 
 #include "coexplore/map/claim.hpp"
 #include "coexplore/map/grid_dijkstra.hpp"
-#include "coexplore/map/inflation.hpp"
+#include "coexplore/map/span_fill.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/sensing/surface_heights.hpp"
 #include "coexplore/util/error.hpp"
@@ -77,17 +77,17 @@ bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec
 void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from) {
     // grid_route moves 8-connected without cutting corners: a diagonal step needs both cells
     // beside it flyable, and then the 4-connected route through either reaches the same cell.
-    // So its component is the 4-connected one (flood_fill) over the flyable mask.
+    // So its component is the 4-connected one over the flyable cells.
     const GridGeometry& g = belief.geometry();
     const Cell s = g.cell_at(from);
     if (!g.contains(s)) {
         reach_.assign(static_cast<std::size_t>(g.size()), 0);
         return;
     }
-    flyable_.resize(static_cast<std::size_t>(g.size()));
-    for (int i = 0; i < g.size(); ++i) flyable_[i] = flyable(belief, i);
-    flyable_[g.index(s)] = 1;  // grid_route starts at the UAV's cell whatever it is
-    reach_ = flood_fill(g, flyable_, g.index(s));
+    const int start = g.index(s);  // grid_route starts at the UAV's cell whatever it is
+    reach_.assign(static_cast<std::size_t>(g.size()), 0);
+    span_fill(
+        g, start, [&](int i, int, int) { return !reach_[i] && (i == start || flyable(belief, i)); }, [&](int i) { reach_[i] = 1; }, fill_stack_);
 }
 
 std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const {
@@ -156,11 +156,14 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     // Gain along each path, counting every cell once (a cell counts on its first sighting on the
     // way from the root), and the LQMT cost (Eq. cost) of constant-acceleration pieces.
     // Eq. UAV_info_gain weight of every cell, looked up once per plan.
+    // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
+    // rest are weighted by gain_weights (one pass over the grid).
     gain_.resize(static_cast<std::size_t>(g.size()));
-    for (int i = 0; i < g.size(); ++i) gain_[i] = cell_gain(belief, frontiers, i);
+    for (int i = 0; i < g.size(); ++i) {
+        const bool none = (hopeless && (*hopeless)[i]) || (left_to_ugv && (*left_to_ugv)[i]);
+        gain_[i] = none ? 0.0 : gain_weights ? cell_gain(belief, frontiers, i) * (*gain_weights)[i] : cell_gain(belief, frontiers, i);
+    }
     if (hopeless) {
-        for (int i = 0; i < g.size(); ++i)
-            if ((*hopeless)[i]) gain_[i] = 0.0;
         // A frontier cell of either type whose unknown neighbours are all hopeless cannot be
         // resolved by flying over it (else the UAV shuttles over it for ever).
         for (int i : frontiers.cells()) {
@@ -183,11 +186,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         for (int i = 0; i < g.size(); ++i)
             if (claim_[i]) gain_[i] = 0.0;
     }
-    if (left_to_ugv)
-        for (int i = 0; i < g.size(); ++i)
-            if ((*left_to_ugv)[i]) gain_[i] = 0.0;
-    if (gain_weights)
-        for (int i = 0; i < g.size(); ++i) gain_[i] *= (*gain_weights)[i];
     const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {
         expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), surface_m_);

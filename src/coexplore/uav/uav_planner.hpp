@@ -126,7 +126,7 @@ private:
     UnknownRegions regions_;        ///< with region_rate_targets
     std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
     std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach
-    std::vector<std::uint8_t> flyable_;  ///< flood_flyable: flyable() of every cell (the UAV's own cell set)
+    std::vector<int> fill_stack_;  ///< flood_flyable: span_fill's seeds
     std::vector<std::uint8_t> claim_;  ///< mark_ugv_claim of the plan's ugv_target
 };
 

@@ -48,11 +48,6 @@ bool UgvPlanner::traversable(int i) const {
     return traversable_at(c.x, c.y, i);
 }
 
-bool UgvPlanner::traversable_at(int x, int y, int i) const {
-    const int r = border_cells_;
-    return known_[i] == CellState::Free && occ_near_[i] == 0 && x >= r && y >= r && x < g_.width - r && y < g_.height - r;
-}
-
 void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
     if (!(g_ == belief.geometry()) || known_.empty()) {
         g_ = belief.geometry();

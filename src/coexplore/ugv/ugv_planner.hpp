@@ -90,6 +90,11 @@ public:
     /// Whether a vehicle centre may be in cell i (free, known, not within the radius of an
     /// obstacle or of the map border).
     bool traversable(int i) const;
+    /// traversable(i) with i's cell (x, y) given (no division).
+    bool traversable_at(int x, int y, int i) const {
+        const int r = border_cells_;
+        return known_[i] == CellState::Free && occ_near_[i] == 0 && x >= r && y >= r && x < g_.width - r && y < g_.height - r;
+    }
     const UgvPlannerParams& params() const { return params_; }
 
     /// Descent, shortcut and corridor on the current field (no solve).
@@ -101,7 +106,6 @@ public:
     void update_configuration_space(const BeliefMap& belief);
 
 private:
-    bool traversable_at(int x, int y, int i) const;  // traversable(i), with i's cell (x, y) given
     DirectFieldStats solve_direct();  // direct_ from kind_, fixed_; used_ = Direct
     void set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored);  // fills kind_, fixed_
 
