@@ -282,6 +282,43 @@ TEST(Coordinator, ACellHiddenBehindAKnownWallIsNotGivenUpAtOnce) {
     EXPECT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
 }
 
+TEST(Coordinator, AnUnknownPatchThatMayBeAnUnseenTopIsNotGivenUpFromBesideIt) {
+    // Everything known but a 0.3 m patch with nothing known beside it (its expected surface is
+    // the ground), 0.7-1.0 m beside the UAV: in the flat footprint (1.15 m at 2 m, 60 deg), but
+    // the top of a 1 m wall there (uav.unseen_obstacle_height_m) would be seen only within
+    // (2 - 1) tan(30 deg) = 0.58 m. Misses from here count as occluded ones: after three times
+    // kHopelessAfter frames the patch is not given up.
+    BeliefMap b = strip(0.0, 10.0);
+    const GridGeometry& g = b.geometry();
+    for (int y = 14; y <= 16; ++y)
+        for (int x = 42; x <= 44; ++x) b.set(g.index(x, y), CellState::Unknown);
+    Coordinator team(b, {VehicleKind::Aerial}, params());
+    const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {3.5, 1.55})};
+    for (int k = 0; k < 3 * Coordinator::kHopelessAfter; ++k) team.observe(b, {}, uav, 0.1 * k);
+    for (int y = 14; y <= 16; ++y)
+        for (int x = 42; x <= 44; ++x) EXPECT_EQ(team.hopeless()[g.index(x, y)], 0) << x << ", " << y;
+    const Decision d = team.decide(b, uav, 2.0)[0];
+    ASSERT_TRUE(d.plan);
+    EXPECT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
+}
+
+TEST(Coordinator, AnUnknownPatchRightBelowThatStaysUnseenIsGivenUp) {
+    // The same patch straight below the UAV: a top up to 1 m would be in view, so each frame
+    // counts in full; after kHopelessAfter frames it is given up and the UAV has no target.
+    BeliefMap b = strip(0.0, 10.0);
+    const GridGeometry& g = b.geometry();
+    for (int y = 14; y <= 16; ++y)
+        for (int x = 42; x <= 44; ++x) b.set(g.index(x, y), CellState::Unknown);
+    Coordinator team(b, {VehicleKind::Aerial}, params());
+    const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {4.35, 1.55})};
+    for (int k = 0; k < Coordinator::kHopelessAfter; ++k) team.observe(b, {}, uav, 0.1 * k);
+    for (int y = 14; y <= 16; ++y)
+        for (int x = 42; x <= 44; ++x) EXPECT_EQ(team.hopeless()[g.index(x, y)], 1) << x << ", " << y;
+    const Decision d = team.decide(b, uav, 1.0)[0];
+    ASSERT_TRUE(d.plan);
+    EXPECT_EQ(d.plan->failure, PlanFailure::NoTarget);
+}
+
 TEST(Coordinator, AFailedPlanIsRetriedOnlyAfterTheRetryDelay) {
     // Everything known: no target for the UAV.
     BeliefMap b = strip(0.0, 10.0);

@@ -234,6 +234,34 @@ TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
     EXPECT_EQ(planner.plan(m, f, uav).selector, UavSelector::Primitive);
 }
 
+TEST(UavPlanner, GlobalOnlyTakesTheGlobalTargetWhereAPrimitiveWouldWin) {
+    // An unknown cell near the UAV (a primitive scores) and a pocket far away: Any takes the
+    // primitive, GlobalOnly a global target (here the pocket's frontier).
+    BeliefMap m = free_map_with_unknown({{150, 20, 154, 24}});
+    const GridGeometry& g = m.geometry();
+    m.set(g.index(35, 35), CellState::Unknown);
+    FrontierMap f;
+    f.recompute(m);
+    UavPlanner planner;
+    const UavState uav{{2, 2}, {0, 0}};
+    EXPECT_EQ(planner.plan(m, f, uav).selector, UavSelector::Primitive);
+    const UavPlan global = planner.plan(m, f, uav, nullptr, nullptr, nullptr, nullptr, UavTargets::GlobalOnly);
+    ASSERT_TRUE(global.ok) << to_string(global.failure);
+    EXPECT_EQ(global.selector, UavSelector::Global);
+    EXPECT_LT(global.best, 0);
+    EXPECT_FALSE(global.tree.empty());  // the tree is still grown and scored
+    EXPECT_GT(global.target.x, 14.0);  // the pocket
+    // Only the near cell unknown: GlobalOnly flies to a frontier cell beside it.
+    m.set(g.index(150, 20), CellState::Free);
+    for (int y = 20; y < 24; ++y)
+        for (int x = 150; x < 154; ++x) m.set(g.index(x, y), CellState::Free);
+    f.recompute(m);
+    const UavPlan near = planner.plan(m, f, uav, nullptr, nullptr, nullptr, nullptr, UavTargets::GlobalOnly);
+    ASSERT_TRUE(near.ok) << to_string(near.failure);
+    EXPECT_EQ(near.selector, UavSelector::Global);
+    EXPECT_LT(std::hypot(near.target.x - 3.55, near.target.y - 3.55), 0.15);
+}
+
 TEST(UavPlanner, GlobalRateFactorLeavesALeftoverCellForALargeUnknownArea) {
     // One unknown cell beside the UAV and a large unknown square far away: the paper's rule
     // takes the leftover cell; with global_rate_factor the far square wins when its gain per

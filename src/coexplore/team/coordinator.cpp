@@ -121,7 +121,12 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
                 if (belief.state(j) != CellState::Occupied) return -std::numeric_limits<double>::infinity();
                 return static_cast<double>(belief.height_m(j) >= 0 ? belief.height_m(j) : unseen);
             });
-            camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded ? 1 : kOccludedMissWeight));
+            // A miss counts in full only where even an unseen top of `unseen` would have been in
+            // view: farther out it may be such a top (a wall the camera has not yet been over,
+            // seen only within (altitude - z) tan(fov / 2)), and it counts as an occluded one.
+            const bool top_in_view = m.camera.predicted_in_view(p, g.center(i), std::max(z, unseen));
+            camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded || !top_in_view ? 1 : kOccludedMissWeight));
+            any_miss_ = true;
             if (camera_misses_[i] >= kHopelessAfter * kOccludedMissWeight) hopeless_[i] = 1;
         }
     }
@@ -440,11 +445,27 @@ const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belie
     return any ? &far_weights_ : nullptr;
 }
 
-Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now) {
+const std::vector<float>* Coordinator::discounted_by_misses(const std::vector<float>* weights) {
+    // The expected gain of a cell falls with the evidence that it is hard to see: a cell the
+    // camera missed weighs 1 / (1 + misses), misses counted in full ones (kOccludedMissWeight
+    // units), until it is given up (kHopelessAfter). The UAV sees the easy cells first and comes
+    // back for the hard ones, instead of hovering beside them.
+    if (!any_miss_) return weights;
+    miss_weights_.resize(camera_misses_.size());
+    for (std::size_t i = 0; i < camera_misses_.size(); ++i) {
+        const float w = weights ? (*weights)[i] : 1.0f;
+        miss_weights_[i] = camera_misses_[i] == 0 ? w : static_cast<float>(w / (1.0 + static_cast<double>(camera_misses_[i]) / kOccludedMissWeight));
+    }
+    return &miss_weights_;
+}
+
+Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now,
+                                                    UavTargets targets) {
     const VehicleState& uav = state[m.index];
     const std::vector<std::uint8_t>* left = cells_left_to_others(belief, m, state, now);
     const std::vector<float>* gain_weights = far_from_ugv_gains(belief, state);
-    const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, left, gain_weights);
+    gain_weights = discounted_by_misses(gain_weights);
+    const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, left, gain_weights, targets);
     UavRoute route;
     for (const TimedWaypoint& w : plan.path) route.waypoints.push_back(w.p);
     route.global = plan.selector == UavSelector::Global;
@@ -547,8 +568,19 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     if (uav.moving() && !periodic) return {};
     if (!uav.moving() && now < me.next_attempt_s) return {};
     const auto t0 = std::chrono::steady_clock::now();
-    UavRoute route = c_.planner == PlannerKind::Paper ? uav_paper_route(belief, m, state, now) : uav_nearest_route(belief, m, uav);
+    const bool paper = c_.planner == PlannerKind::Paper;
+    UavRoute route = paper ? uav_paper_route(belief, m, state, now, UavTargets::Any) : uav_nearest_route(belief, m, uav);
     std::optional<PiecewisePolynomial> trajectory = uav_trajectory(belief, m, uav, route);
+    // The best primitive's path gives no flyable trajectory (its smooth curve cuts a no-fly
+    // corner): the global target instead, whose grid route has fallbacks of its own; else the
+    // same primitive would fail at every attempt.
+    if (!trajectory && paper && !route.global && route.waypoints.size() >= 2) {
+        UavRoute global = uav_paper_route(belief, m, state, now, UavTargets::GlobalOnly);
+        if (std::optional<PiecewisePolynomial> t = uav_trajectory(belief, m, uav, global)) {
+            route = std::move(global);
+            trajectory = std::move(t);
+        }
+    }
     me.last_plan_s = now;
     const std::vector<Vec2>& waypoints = route.waypoints;
     const PlanFailure failure = waypoints.size() < 2 ? PlanFailure::NoTarget : PlanFailure::NotFlyable;

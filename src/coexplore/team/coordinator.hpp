@@ -114,6 +114,8 @@ public:
     const UgvPlanner& ugv_planner(int k) const { return ground_.at(static_cast<std::size_t>(k)).planner; }
     /// Frontier-A cells the UGV has given up on: it stood at them and they stayed frontiers.
     const std::vector<std::uint8_t>& ugv_ignored() const { return ugv_ignored_; }
+    /// Unknown cells the UAVs have given up on (a flag per cell): their camera missed them too often.
+    const std::vector<std::uint8_t>& hopeless() const { return hopeless_; }
     /// Mean SOR sweeps and multigrid CG iterations per UGV field solve (0 before any).
     double field_iterations_mean() const { return field_solves_ > 0 ? field_iterations_ / field_solves_ : 0.0; }
     double field_cg_iterations_mean() const { return field_solves_ > 0 ? field_cg_iterations_ / field_solves_ : 0.0; }
@@ -160,10 +162,12 @@ private:
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
     Decision decide_uav(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now);
-    UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now);
+    UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now, UavTargets targets);
     UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
     const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now);
     const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
+    /// weights (nullptr: all 1) times 1 / (1 + the cell's camera misses), or weights when no cell was missed.
+    const std::vector<float>* discounted_by_misses(const std::vector<float>* weights);
     std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const;
     bool uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
     std::vector<Vec2> ugv_preview_poses(const VehicleState& ugv, double now) const;
@@ -184,6 +188,8 @@ private:
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan
     std::vector<std::uint8_t> reached_;         // per UAV plan: a UGV's traversable component
     std::vector<int> fill_stack_;               // span_fill's seeds
+    std::vector<float> miss_weights_;           // discounted_by_misses, per UAV plan
+    bool any_miss_ = false;                     // whether any camera_misses_ entry is above 0
     std::vector<float> far_weights_, weights_k_;  // far_from_ugv_weights, per UAV plan (the nearest UGV's)
     std::vector<std::uint8_t> left_to_others_;  // per UAV plan: cells whose gain is left to others
     double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;

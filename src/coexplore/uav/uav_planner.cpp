@@ -112,7 +112,7 @@ std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec
 
 UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target,
                          const std::vector<std::uint8_t>* hopeless, const std::vector<std::uint8_t>* left_to_ugv,
-                         const std::vector<float>* gain_weights) {
+                         const std::vector<float>* gain_weights, UavTargets targets) {
     const auto t0 = std::chrono::steady_clock::now();
     const GridGeometry& g = belief.geometry();
     if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
@@ -224,6 +224,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         const Primitive& p = out.tree[id];
         if (p.trimmed == TrimReason::None && p.score > 0 && (out.best < 0 || p.score > out.tree[out.best].score)) out.best = id;
     }
+    if (targets == UavTargets::GlobalOnly) out.best = -1;
     // Global target selector: every frontier cell; gain as if hovering above it, cost the
     // Euclidean distance from the UAV; the best score wins (lowest index on ties).
     double best_score = 0;

@@ -77,6 +77,10 @@ enum class UavFailure {
 };
 const char* to_string(UavFailure f);  ///< the message ("" for None)
 
+/// Which targets plan() may choose: any (the paper's rule), or only a global frontier target (the
+/// fallback when the best primitive's path gives no flyable trajectory).
+enum class UavTargets { Any, GlobalOnly };
+
 struct UavPlan {
     bool ok = false;
     UavFailure failure = UavFailure::None;
@@ -100,10 +104,10 @@ public:
     /// left_to_ugv: optional per-cell flags of cells the team leaves to the UGV (frontier cells
     /// it can drive to, cells its laser is expected to see soon): they count nothing for the UAV.
     /// gain_weights: optional per-cell factors on the Eq. UAV_info_gain weights (the team's
-    /// far_from_ugv_weights).
+    /// far_from_ugv_weights). targets: GlobalOnly scores the tree but takes no primitive.
     UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target = nullptr,
                  const std::vector<std::uint8_t>* hopeless = nullptr, const std::vector<std::uint8_t>* left_to_ugv = nullptr,
-                 const std::vector<float>* gain_weights = nullptr);
+                 const std::vector<float>* gain_weights = nullptr, UavTargets targets = UavTargets::Any);
     /// Whether the UAV may fly over cell i.
     bool flyable(const BeliefMap& belief, int i) const;
     /// Weight of one cell in Eq. UAV_info_gain.
