@@ -76,4 +76,18 @@ void BM_MinimumJerkTenWaypoints(benchmark::State& state) {
 }
 BENCHMARK(BM_MinimumJerkTenWaypoints)->Unit(benchmark::kMicrosecond);
 
+// The fixed-duration solve alone on a grid route of N cells 0.1 m apart (the UAV's last global
+// fallback flies through every cell of its route).
+void BM_MinimumJerkGridRoute(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    std::vector<Vec2> wp;
+    for (int k = 0; k < n; ++k) wp.push_back({0.1 * k, (k / 7) % 2 == 0 ? 0.0 : 0.1});
+    const std::vector<double> durations(wp.size() - 1, 0.1);
+    for (auto _ : state) {
+        const PiecewisePolynomial t = minimum_jerk_for_durations(wp, durations, {0.0, 0.0}, {0, 0});
+        benchmark::DoNotOptimize(t.duration());
+    }
+}
+BENCHMARK(BM_MinimumJerkGridRoute)->Arg(10)->Arg(40)->Arg(300)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

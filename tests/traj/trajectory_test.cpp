@@ -345,6 +345,35 @@ TEST(MinimumJerk, TenWaypointsThroughEveryOneWithinLimitsAndC4) {
     EXPECT_NEAR(t.jerk_cost(), numeric, 1e-6 * numeric);
 }
 
+TEST(MinimumJerk, AGridRouteOf300CellsPassesThroughEveryCellAndIsC4) {
+    // The UAV's last global fallback: a waypoint at every cell centre of a grid route, 0.1 s a
+    // piece. The sparse solve gives the same conditions as on ten waypoints, at any length.
+    std::vector<Vec2> wp;
+    for (int k = 0; k < 300; ++k) wp.push_back({0.1 * k, (k / 7) % 2 == 0 ? 0.0 : 0.1});
+    const std::vector<double> durations(wp.size() - 1, 0.1);
+    const PiecewisePolynomial t = minimum_jerk_for_durations(wp, durations, {0.2, 0.0}, {0.0, 0.1});
+    ASSERT_EQ(t.pieces(), 299);
+    const Vec2 v0 = t.evaluate_piece(0, 0.0, 1), a0 = t.evaluate_piece(0, 0.0, 2);
+    EXPECT_NEAR(v0.x, 0.2, 1e-9);
+    EXPECT_NEAR(a0.y, 0.1, 1e-9);
+    for (int k = 0; k < t.pieces(); ++k) {
+        const Vec2 q = t.evaluate_piece(k, 0.0, 0), e = t.evaluate_piece(k, 0.1, 0);
+        ASSERT_NEAR(q.x, wp[k].x, 1e-9);
+        ASSERT_NEAR(q.y, wp[k].y, 1e-9);
+        ASSERT_NEAR(e.x, wp[k + 1].x, 1e-9);
+        ASSERT_NEAR(e.y, wp[k + 1].y, 1e-9);
+        if (k + 1 < t.pieces())
+            for (int d = 1; d <= 4; ++d) {
+                const Vec2 end = t.evaluate_piece(k, 0.1, d), begin = t.evaluate_piece(k + 1, 0.0, d);
+                ASSERT_NEAR(end.x, begin.x, 1e-6 * (1 + std::abs(end.x))) << k << " " << d;
+                ASSERT_NEAR(end.y, begin.y, 1e-6 * (1 + std::abs(end.y))) << k << " " << d;
+            }
+    }
+    const Vec2 v_end = t.evaluate_piece(298, 0.1, 1), a_end = t.evaluate_piece(298, 0.1, 2);
+    EXPECT_NEAR(std::hypot(v_end.x, v_end.y), 0.0, 1e-9);
+    EXPECT_NEAR(std::hypot(a_end.x, a_end.y), 0.0, 1e-9);
+}
+
 }  // namespace coex
 
 namespace coex {

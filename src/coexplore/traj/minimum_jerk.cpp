@@ -1,6 +1,9 @@
 #include "coexplore/traj/minimum_jerk.hpp"
 
-#include <Eigen/LU>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <vector>
 
 #include <algorithm>
 #include <cmath>
@@ -24,38 +27,50 @@ Eigen::Matrix<double, 1, 6> derivative_row(double t, int d) {
 }
 
 // Both axes share the system matrix (it depends on the durations only): one factorisation,
-// one right-hand side column per axis.
+// one right-hand side column per axis. The matrix is sparse (each row touches one or two
+// pieces' 6 coefficients), so a sparse LU costs about linear time in the number of pieces;
+// a dense one took seconds on a grid route of 300 cells (a fallback of the UAV's global flight).
 Eigen::MatrixXd solve_axes(const std::vector<Vec2>& w, const std::vector<double>& T, Vec2 v0, Vec2 a0) {
     const int m = static_cast<int>(T.size()), n = 6 * m;
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(static_cast<std::size_t>(n) * 9);
     Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 2);
     int row = 0;
+    auto put = [&](int piece, const Eigen::Matrix<double, 1, 6>& r, double sign) {
+        for (int j = 0; j < 6; ++j)
+            if (r[j] != 0.0) entries.emplace_back(row, 6 * piece + j, sign * r[j]);
+    };
     auto rhs = [&](double x, double y) {
         b(row, 0) = x;
         b(row, 1) = y;
         ++row;
     };
     for (int k = 0; k < m; ++k) {
-        a.block<1, 6>(row, 6 * k) = derivative_row(0.0, 0);
+        put(k, derivative_row(0.0, 0), 1.0);
         rhs(w[k].x, w[k].y);
-        a.block<1, 6>(row, 6 * k) = derivative_row(T[k], 0);
+        put(k, derivative_row(T[k], 0), 1.0);
         rhs(w[k + 1].x, w[k + 1].y);
     }
-    a.block<1, 6>(row, 0) = derivative_row(0.0, 1);
+    put(0, derivative_row(0.0, 1), 1.0);
     rhs(v0.x, v0.y);
-    a.block<1, 6>(row, 0) = derivative_row(0.0, 2);
+    put(0, derivative_row(0.0, 2), 1.0);
     rhs(a0.x, a0.y);
-    a.block<1, 6>(row, 6 * (m - 1)) = derivative_row(T[m - 1], 1);
+    put(m - 1, derivative_row(T[m - 1], 1), 1.0);
     rhs(0.0, 0.0);
-    a.block<1, 6>(row, 6 * (m - 1)) = derivative_row(T[m - 1], 2);
+    put(m - 1, derivative_row(T[m - 1], 2), 1.0);
     rhs(0.0, 0.0);
     for (int k = 0; k + 1 < m; ++k)
         for (int d = 1; d <= 4; ++d) {
-            a.block<1, 6>(row, 6 * k) = derivative_row(T[k], d);
-            a.block<1, 6>(row, 6 * (k + 1)) = -derivative_row(0.0, d);
+            put(k, derivative_row(T[k], d), 1.0);
+            put(k + 1, derivative_row(0.0, d), -1.0);
             rhs(0.0, 0.0);
         }
-    return a.partialPivLu().solve(b);
+    Eigen::SparseMatrix<double> a(n, n);
+    a.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    lu.compute(a);
+    require(lu.info() == Eigen::Success, "minimum_jerk: singular system (a zero duration?)");
+    return lu.solve(b);
 }
 
 }  // namespace
