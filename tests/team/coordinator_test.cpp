@@ -319,6 +319,28 @@ TEST(Coordinator, AnUnknownPatchRightBelowThatStaysUnseenIsGivenUp) {
     EXPECT_EQ(d.plan->failure, PlanFailure::NoTarget);
 }
 
+TEST(Coordinator, TheUavTurnsToTheUnknownPatchItHasNotMissed) {
+    // Two equal unknown patches 3.2 m apart, the UAV halfway. The camera missed one of them
+    // from beside it (as an unseen top could explain) for 6 frames: that patch weighs
+    // 1 / (1 + kMissDiscount), and the UAV heads for the other; the other way round likewise.
+    for (const bool miss_left : {true, false}) {
+        BeliefMap b = strip(0.0, 10.0);
+        const GridGeometry& g = b.geometry();
+        for (int y = 14; y <= 16; ++y)
+            for (int x : {30, 31, 32, 62, 63, 64}) b.set(g.index(x, y), CellState::Unknown);
+        Coordinator team(b, {VehicleKind::Aerial}, params());
+        const std::vector<VehicleState> beside{at_rest(VehicleKind::Aerial, {miss_left ? 2.35 : 7.15, 1.55})};
+        for (int k = 0; k < Coordinator::kOccludedMissWeight; ++k) team.observe(b, {}, beside, 0.1 * k);
+        for (int x : {30, 62}) EXPECT_EQ(team.hopeless()[g.index(x, 15)], 0);
+        const std::vector<VehicleState> halfway{at_rest(VehicleKind::Aerial, {4.75, 1.55})};
+        const Decision d = team.decide(b, halfway, 1.0)[0];
+        ASSERT_TRUE(d.plan);
+        ASSERT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
+        if (miss_left) EXPECT_GT(d.plan->target.x, 4.9);
+        else EXPECT_LT(d.plan->target.x, 4.6);
+    }
+}
+
 TEST(Coordinator, AFailedPlanIsRetriedOnlyAfterTheRetryDelay) {
     // Everything known: no target for the UAV.
     BeliefMap b = strip(0.0, 10.0);

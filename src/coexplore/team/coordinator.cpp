@@ -447,14 +447,14 @@ const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belie
 
 const std::vector<float>* Coordinator::discounted_by_misses(const std::vector<float>* weights) {
     // The expected gain of a cell falls with the evidence that it is hard to see: a cell the
-    // camera missed weighs 1 / (1 + misses), misses counted in full ones (kOccludedMissWeight
-    // units), until it is given up (kHopelessAfter). The UAV sees the easy cells first and comes
-    // back for the hard ones, instead of hovering beside them.
+    // camera missed m times (in full misses, kOccludedMissWeight units each) weighs
+    // 1 / (1 + kMissDiscount m), until it is given up (kHopelessAfter). The UAV sees the easy
+    // cells first and comes back for the hard ones, instead of hovering beside them.
     if (!any_miss_) return weights;
     miss_weights_.resize(camera_misses_.size());
     for (std::size_t i = 0; i < camera_misses_.size(); ++i) {
         const float w = weights ? (*weights)[i] : 1.0f;
-        miss_weights_[i] = camera_misses_[i] == 0 ? w : static_cast<float>(w / (1.0 + static_cast<double>(camera_misses_[i]) / kOccludedMissWeight));
+        miss_weights_[i] = camera_misses_[i] == 0 ? w : static_cast<float>(w / (1.0 + kMissDiscount * camera_misses_[i] / kOccludedMissWeight));
     }
     return &miss_weights_;
 }

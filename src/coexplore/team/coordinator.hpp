@@ -92,6 +92,11 @@ public:
     static constexpr int kHopelessAfter = 5;
     /// A miss explained by a known obstacle on the line of sight counts this many times less.
     static constexpr int kOccludedMissWeight = 6;
+    /// A cell missed m times (full misses) weighs 1 / (1 + kMissDiscount m) in the UAV's gains.
+    /// Chosen among 1, 4 and 16 on seeds 101-106 and the map corpus (docs/experiments.md,
+    /// 2026-12-18): 1 made the UAV alone slower on the big corpus maps, 16 left two ROS maps below
+    /// 0.99 coverage.
+    static constexpr double kMissDiscount = 4.0;
     /// Rays of the laser preview (team.laser_preview_m): 1.5 degrees apart.
     static constexpr int kPreviewRays = 240;
 
@@ -166,7 +171,7 @@ private:
     UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
     const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now);
     const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
-    /// weights (nullptr: all 1) times 1 / (1 + the cell's camera misses), or weights when no cell was missed.
+    /// weights (nullptr: all 1) times 1 / (1 + kMissDiscount x the cell's full misses), or weights when no cell was missed.
     const std::vector<float>* discounted_by_misses(const std::vector<float>* weights);
     std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const;
     bool uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
