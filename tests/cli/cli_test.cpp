@@ -344,8 +344,9 @@ TEST(Cli, HeightAwarePredictionLetsTheUavFinishTheTurtlebotWorld) {
 TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     // MovingAI rooms at 0.2 m per character: 0.2 m doors stop the UGV, and unknown airspace is
     // no-fly unless declared free. Without the flag the UAV gets from room to room only by
-    // hopping onto the (1 m) walls it has seen from above: on 2026-12-17 95 % at 258.5 s against
-    // 157 s with it (before the rules of issue 18 it never got there: 0.93).
+    // hopping onto the (1 m) walls it has seen from above: on 2026-12-18 95 % at 270.7 s against
+    // 138.5 s with it, and both finish (0.99 observed, the stop) at 426.5 s against 220.6 s
+    // (before the rules of issue 18 it never got there: 0.93).
     test::TempDir dir;
     const std::string base = "run --map " + test::data_path("maps/movingai/room-64-64-8.map") + " --map-resolution 0.2 --mode collab --out ";
     const Result closed = run_cli(base + dir.file("closed"));
@@ -357,7 +358,7 @@ TEST(Cli, AirspaceFreeLetsTheUavFlyOverTheUnknownRoomsOfA2dMap) {
     ASSERT_FALSE(o["t95_s"].is_null());
     EXPECT_TRUE(c["t95_s"].is_null() || c["t95_s"].get<double>() > o["t95_s"].get<double>());
     EXPECT_GT(o["final_progress"].get<double>(), 0.95);
-    EXPECT_GT(o["final_progress"].get<double>(), c["final_progress"].get<double>());
+    EXPECT_LT(o["sim_time_s"].get<double>(), c["sim_time_s"].get<double>());
     EXPECT_EQ(c["collisions"], 0);
     EXPECT_EQ(o["collisions"], 0);
 }
