@@ -282,21 +282,36 @@ TEST(Coordinator, ACellHiddenBehindAKnownWallIsNotGivenUpAtOnce) {
     EXPECT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
 }
 
+namespace {
+// strip(0, 10) with an unknown 0.3 m patch, cells x 42-44 and y 14-16 (4.2-4.5 m, 1.4-1.7 m).
+BeliefMap strip_with_patch() {
+    BeliefMap b = strip(0.0, 10.0);
+    const GridGeometry& g = b.geometry();
+    for (int y = 14; y <= 16; ++y)
+        for (int x = 42; x <= 44; ++x) b.set(g.index(x, y), CellState::Unknown);
+    return b;
+}
+
+// How many of the patch's 9 cells the team has given up.
+int patch_hopeless(const Coordinator& team, const BeliefMap& b) {
+    int n = 0;
+    for (int y = 14; y <= 16; ++y)
+        for (int x = 42; x <= 44; ++x) n += team.hopeless()[b.geometry().index(x, y)];
+    return n;
+}
+}  // namespace
+
 TEST(Coordinator, AnUnknownPatchThatMayBeAnUnseenTopIsNotGivenUpFromBesideIt) {
     // Everything known but a 0.3 m patch with nothing known beside it (its expected surface is
     // the ground), 0.7-1.0 m beside the UAV: in the flat footprint (1.15 m at 2 m, 60 deg), but
     // the top of a 1 m wall there (uav.unseen_obstacle_height_m) would be seen only within
     // (2 - 1) tan(30 deg) = 0.58 m. Misses from here count as occluded ones: after three times
     // kHopelessAfter frames the patch is not given up.
-    BeliefMap b = strip(0.0, 10.0);
-    const GridGeometry& g = b.geometry();
-    for (int y = 14; y <= 16; ++y)
-        for (int x = 42; x <= 44; ++x) b.set(g.index(x, y), CellState::Unknown);
+    const BeliefMap b = strip_with_patch();
     Coordinator team(b, {VehicleKind::Aerial}, params());
     const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {3.5, 1.55})};
     for (int k = 0; k < 3 * Coordinator::kHopelessAfter; ++k) team.observe(b, {}, uav, 0.1 * k);
-    for (int y = 14; y <= 16; ++y)
-        for (int x = 42; x <= 44; ++x) EXPECT_EQ(team.hopeless()[g.index(x, y)], 0) << x << ", " << y;
+    EXPECT_EQ(patch_hopeless(team, b), 0);
     const Decision d = team.decide(b, uav, 2.0)[0];
     ASSERT_TRUE(d.plan);
     EXPECT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
@@ -305,15 +320,11 @@ TEST(Coordinator, AnUnknownPatchThatMayBeAnUnseenTopIsNotGivenUpFromBesideIt) {
 TEST(Coordinator, AnUnknownPatchRightBelowThatStaysUnseenIsGivenUp) {
     // The same patch straight below the UAV: a top up to 1 m would be in view, so each frame
     // counts in full; after kHopelessAfter frames it is given up and the UAV has no target.
-    BeliefMap b = strip(0.0, 10.0);
-    const GridGeometry& g = b.geometry();
-    for (int y = 14; y <= 16; ++y)
-        for (int x = 42; x <= 44; ++x) b.set(g.index(x, y), CellState::Unknown);
+    const BeliefMap b = strip_with_patch();
     Coordinator team(b, {VehicleKind::Aerial}, params());
     const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {4.35, 1.55})};
     for (int k = 0; k < Coordinator::kHopelessAfter; ++k) team.observe(b, {}, uav, 0.1 * k);
-    for (int y = 14; y <= 16; ++y)
-        for (int x = 42; x <= 44; ++x) EXPECT_EQ(team.hopeless()[g.index(x, y)], 1) << x << ", " << y;
+    EXPECT_EQ(patch_hopeless(team, b), 9);
     const Decision d = team.decide(b, uav, 1.0)[0];
     ASSERT_TRUE(d.plan);
     EXPECT_EQ(d.plan->failure, PlanFailure::NoTarget);
