@@ -60,6 +60,8 @@ team:
   uav_altitude_step_m: 0.5 # several UAVs: the k-th (from 0) flies k times this above uav.altitude_m
   ugv_partition: false     # several UGVs: each frontier-A cell is the nearest UGV's by driving over
                            # known free cells; a UGV plans to its own cells first (README)
+  uav_partition: true      # several UAVs: a cell nearer (straight line) to another UAV gives a UAV no
+                           # gain, unless that leaves it without a target (README)
 outdoor:                   # the outdoor site of Sec. 6.1
   ugv_max_speed_mps: 0.5
   camera_footprint_m: 2.0

@@ -352,6 +352,31 @@ TEST(Coordinator, TheUavTurnsToTheUnknownPatchItHasNotMissed) {
     }
 }
 
+TEST(Coordinator, WithTheUavPartitionAUavLeavesTheCellsNearerAnotherOne) {
+    // UAV A at x = 1.5 m, UAV B at 6.0 m: the partition's border is x = 3.75 m. A large unknown
+    // patch at x = 4.0-4.5 m (B's part) and one unknown cell at x = 0.5 m (A's). Without the
+    // partition A heads for the large patch; with it, for the single cell. With only the large
+    // patch left, A is left without a target of its own and takes it after all.
+    for (const bool partition : {false, true})
+        for (const bool single_cell : {true, false}) {
+            BeliefMap b = strip(0.0, 10.0);
+            const GridGeometry& g = b.geometry();
+            for (int y = 12; y <= 16; ++y)
+                for (int x = 40; x <= 44; ++x) b.set(g.index(x, y), CellState::Unknown);
+            if (single_cell) b.set(g.index(5, 15), CellState::Unknown);
+            CoordinatorParams p = params();
+            p.team.uav_partition = partition;
+            Coordinator team(b, {VehicleKind::Aerial, VehicleKind::Aerial}, p);
+            const std::vector<VehicleState> uavs{at_rest(VehicleKind::Aerial, {1.5, 1.5}), at_rest(VehicleKind::Aerial, {6.0, 1.5})};
+            team.observe(b, {}, uavs, 0.0);
+            const Decision a = team.decide(b, uavs, 0.0)[0];
+            ASSERT_TRUE(a.plan);
+            ASSERT_EQ(a.plan->outcome, Outcome::Followed) << to_string(a.plan->failure);
+            if (partition && single_cell) EXPECT_LT(a.plan->target.x, 1.5) << "partition " << partition;
+            else EXPECT_GT(a.plan->target.x, 2.5) << "partition " << partition << ", single cell " << single_cell;
+        }
+}
+
 TEST(Coordinator, AFailedPlanIsRetriedOnlyAfterTheRetryDelay) {
     // Everything known: no target for the UAV.
     BeliefMap b = strip(0.0, 10.0);

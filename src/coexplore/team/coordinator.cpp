@@ -367,7 +367,7 @@ std::vector<Vec2> Coordinator::ugv_preview_poses(const VehicleState& ugv, double
 }
 
 const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state,
-                                                                    double now) {
+                                                                    double now, bool partition) {
     // Cells whose gain the UAV leaves to others:
     // - team.ground_frontiers_to_ugv, the paper's division of labour: ground frontiers a UGV can
     //   drive to are the UGVs'; the UAV takes obstacle tops, unknown space and the frontiers
@@ -414,6 +414,25 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
                 g, intent_[u.index].target, m.config.ugv_claim_radius_m,
                 [&](int i) { return frontiers_.type(i) == FrontierType::A || belief.state(i) == CellState::Unknown; }, left_to_others_);
         }
+    if (partition && aerial_.size() >= 2) {
+        // The airspace's Voronoi partition among the UAVs (team.uav_partition): a cell nearer
+        // to another UAV is that one's.
+        any = true;
+        const Vec2 me = state[m.index].p;
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) {
+                const Vec2 c = g.center(Cell{x, y});
+                const double d_me = (c.x - me.x) * (c.x - me.x) + (c.y - me.y) * (c.y - me.y);
+                for (const Aerial& o : aerial_) {
+                    if (o.index == m.index) continue;
+                    const Vec2 q = state[o.index].p;
+                    if ((c.x - q.x) * (c.x - q.x) + (c.y - q.y) * (c.y - q.y) < d_me) {
+                        left_to_others_[g.index(x, y)] = 1;
+                        break;
+                    }
+                }
+            }
+    }
     const double r = c_.team.same_kind_claim_radius_m;
     for (const Aerial& o : aerial_) {
         if (o.index == m.index || !state[o.index].moving() || r <= 0) continue;
@@ -460,9 +479,9 @@ const std::vector<float>* Coordinator::discounted_by_misses(const std::vector<fl
 }
 
 Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now,
-                                                    UavTargets targets) {
+                                                    UavTargets targets, bool partition) {
     const VehicleState& uav = state[m.index];
-    const std::vector<std::uint8_t>* left = cells_left_to_others(belief, m, state, now);
+    const std::vector<std::uint8_t>* left = cells_left_to_others(belief, m, state, now, partition);
     const std::vector<float>* gain_weights = far_from_ugv_gains(belief, state);
     gain_weights = discounted_by_misses(gain_weights);
     const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, left, gain_weights, targets);
@@ -569,13 +588,19 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     if (!uav.moving() && now < me.next_attempt_s) return {};
     const auto t0 = std::chrono::steady_clock::now();
     const bool paper = c_.planner == PlannerKind::Paper;
-    UavRoute route = paper ? uav_paper_route(belief, m, state, now, UavTargets::Any) : uav_nearest_route(belief, m, uav);
+    bool partition = paper && c_.team.uav_partition && aerial_.size() >= 2;
+    UavRoute route = paper ? uav_paper_route(belief, m, state, now, UavTargets::Any, partition) : uav_nearest_route(belief, m, uav);
+    if (partition && route.waypoints.size() < 2) {
+        // Nothing to explore in its own part of the airspace: the whole map.
+        partition = false;
+        route = uav_paper_route(belief, m, state, now, UavTargets::Any, false);
+    }
     std::optional<PiecewisePolynomial> trajectory = uav_trajectory(belief, m, uav, route);
     // The best primitive's path gives no flyable trajectory (its smooth curve cuts a no-fly
     // corner): the global target instead, whose grid route has fallbacks of its own; else the
     // same primitive would fail at every attempt.
     if (!trajectory && paper && !route.global && route.waypoints.size() >= 2) {
-        UavRoute global = uav_paper_route(belief, m, state, now, UavTargets::GlobalOnly);
+        UavRoute global = uav_paper_route(belief, m, state, now, UavTargets::GlobalOnly, partition);
         if (std::optional<PiecewisePolynomial> t = uav_trajectory(belief, m, uav, global)) {
             route = std::move(global);
             trajectory = std::move(t);

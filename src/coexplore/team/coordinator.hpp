@@ -167,9 +167,11 @@ private:
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
     Decision decide_uav(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now);
-    UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now, UavTargets targets);
+    UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now, UavTargets targets,
+                             bool partition);
     UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
-    const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now);
+    const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now,
+                                                          bool partition);
     const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
     /// weights (nullptr: all 1) times 1 / (1 + kMissDiscount x the cell's full misses), or weights when no cell was missed.
     const std::vector<float>* discounted_by_misses(const std::vector<float>* weights);

@@ -82,6 +82,11 @@ struct TeamConfig {
     /// field uses its own cells first and all of them only when its own are out of reach. Off by
     /// default: on 40 m worlds it was faster on the maze and slower on random (README, teams).
     bool ugv_partition = false;
+    /// Teams with several UAVs: every cell nearer (straight line) to another UAV than to this
+    /// one gives this one no gain (a Voronoi partition of the airspace, recomputed at every
+    /// plan); a UAV left without a target plans over the whole map instead. On by default: on
+    /// 40 m worlds, seeds 101-103, 2 + 2 and 3 + 3 were 4 % faster in all (README, teams).
+    bool uav_partition = true;
     /// Teams with several UAVs: the k-th (from 0) flies this much above uav.altitude_m, so that
     /// no two share an altitude.
     double uav_altitude_step_m = 0.5;
