@@ -414,7 +414,7 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
                 g, intent_[u.index].target, m.config.ugv_claim_radius_m,
                 [&](int i) { return frontiers_.type(i) == FrontierType::A || belief.state(i) == CellState::Unknown; }, left_to_others_);
         }
-    if (partition && aerial_.size() >= 2) {
+    if (partition) {
         // The airspace's Voronoi partition among the UAVs (team.uav_partition): a cell nearer
         // to another UAV is that one's.
         any = true;
@@ -478,13 +478,9 @@ const std::vector<float>* Coordinator::discounted_by_misses(const std::vector<fl
     return &miss_weights_;
 }
 
-Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now,
-                                                    UavTargets targets, bool partition) {
-    const VehicleState& uav = state[m.index];
-    const std::vector<std::uint8_t>* left = cells_left_to_others(belief, m, state, now, partition);
-    const std::vector<float>* gain_weights = far_from_ugv_gains(belief, state);
-    gain_weights = discounted_by_misses(gain_weights);
-    const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, left, gain_weights, targets);
+Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in,
+                                                    UavTargets targets) {
+    const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, in.left, in.weights, targets);
     UavRoute route;
     for (const TimedWaypoint& w : plan.path) route.waypoints.push_back(w.p);
     route.global = plan.selector == UavSelector::Global;
@@ -588,19 +584,28 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     if (!uav.moving() && now < me.next_attempt_s) return {};
     const auto t0 = std::chrono::steady_clock::now();
     const bool paper = c_.planner == PlannerKind::Paper;
-    bool partition = paper && c_.team.uav_partition && aerial_.size() >= 2;
-    UavRoute route = paper ? uav_paper_route(belief, m, state, now, UavTargets::Any, partition) : uav_nearest_route(belief, m, uav);
-    if (partition && route.waypoints.size() < 2) {
-        // Nothing to explore in its own part of the airspace: the whole map.
-        partition = false;
-        route = uav_paper_route(belief, m, state, now, UavTargets::Any, false);
+    const bool partition = paper && c_.team.uav_partition && aerial_.size() >= 2;
+    // The cells left to others and the gain weights, computed once per plan (the fallbacks
+    // below reuse them).
+    UavGainInputs in;
+    UavRoute route;
+    if (paper) {
+        in = {cells_left_to_others(belief, m, state, now, partition), discounted_by_misses(far_from_ugv_gains(belief, state))};
+        route = uav_paper_route(belief, m, uav, in, UavTargets::Any);
+        if (partition && route.waypoints.size() < 2) {
+            // Nothing to explore in its own part of the airspace: the whole map.
+            in.left = cells_left_to_others(belief, m, state, now, false);
+            route = uav_paper_route(belief, m, uav, in, UavTargets::Any);
+        }
+    } else {
+        route = uav_nearest_route(belief, m, uav);
     }
     std::optional<PiecewisePolynomial> trajectory = uav_trajectory(belief, m, uav, route);
     // The best primitive's path gives no flyable trajectory (its smooth curve cuts a no-fly
     // corner): the global target instead, whose grid route has fallbacks of its own; else the
     // same primitive would fail at every attempt.
     if (!trajectory && paper && !route.global && route.waypoints.size() >= 2) {
-        UavRoute global = uav_paper_route(belief, m, state, now, UavTargets::GlobalOnly, partition);
+        UavRoute global = uav_paper_route(belief, m, uav, in, UavTargets::GlobalOnly);
         if (std::optional<PiecewisePolynomial> t = uav_trajectory(belief, m, uav, global)) {
             route = std::move(global);
             trajectory = std::move(t);

@@ -167,9 +167,15 @@ private:
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
     Decision decide_uav(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now);
-    UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now, UavTargets targets,
-                             bool partition);
+    /// What the UAV planner takes besides the belief: the cells whose gain is left to others and
+    /// the per-cell gain weights (nullptr: none).
+    struct UavGainInputs {
+        const std::vector<std::uint8_t>* left = nullptr;
+        const std::vector<float>* weights = nullptr;
+    };
+    UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in, UavTargets targets);
     UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
+    /// partition: with team.uav_partition's Voronoi cells of the other UAVs (the caller checks that there are some).
     const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now,
                                                           bool partition);
     const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
