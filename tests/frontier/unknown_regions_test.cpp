@@ -37,4 +37,38 @@ TEST(UnknownRegions, LabelsFourConnectedUnknownCellsAndTheirNeighbours) {
     EXPECT_GE(r.region_next_to(d.geometry(), d.geometry().index(0, 1)), 0);
 }
 
+// Within a window, a region is the part of an unknown area inside it: counted up to the edge,
+// two parts joined only beyond it are two regions, and cells outside belong to none. A later
+// call on a smaller window leaves nothing of the earlier labels outside it; the whole grid as
+// the window labels as label(belief, excluded) does.
+TEST(UnknownRegions, LabelsWithinAWindowOnly) {
+    BeliefMap m(GridGeometry{12, 8, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    // Known: a U of free cells (x 2..9, y 2..6 without its inside x 4..7, y 4..6); the inside
+    // pocket opens to the top row (y 7) above the U.
+    for (int y = 2; y < 7; ++y)
+        for (int x = 2; x < 10; ++x)
+            if (!(x >= 4 && x < 8 && y >= 4)) m.set(g.index(x, y), CellState::Free);
+    UnknownRegions r;
+    r.label(m, nullptr, GridBox{1, 1, 11, 7});  // rows 1..6: the pocket is cut off from the top row
+    const int pocket = r.region_of(g.index(5, 5)), ring = r.region_of(g.index(1, 1));
+    ASSERT_GE(pocket, 0);
+    ASSERT_GE(ring, 0);
+    EXPECT_NE(pocket, ring);
+    EXPECT_EQ(r.cell_count(pocket), 4 * 3);
+    EXPECT_EQ(r.cell_count(ring), 10 * 6 - 8 * 5 + 4 * 3 - 4 * 3);  // the window's rim outside the U
+    EXPECT_EQ(r.region_of(g.index(0, 0)), -1);
+    EXPECT_EQ(r.region_of(g.index(5, 7)), -1);
+    r.label(m, nullptr, GridBox{4, 4, 8, 7});  // the pocket alone
+    EXPECT_EQ(r.count(), 1);
+    EXPECT_EQ(r.region_of(g.index(1, 1)), -1);
+    EXPECT_EQ(r.cell_count(r.region_of(g.index(5, 5))), 12);
+    UnknownRegions whole;
+    whole.label(m, nullptr);
+    r.label(m, nullptr, GridBox::all(g));
+    ASSERT_EQ(r.count(), whole.count());
+    EXPECT_EQ(r.count(), 1);  // through the top row the pocket joins the rest
+    for (int i = 0; i < g.size(); ++i) ASSERT_EQ(r.region_of(i), whole.region_of(i));
+}
+
 }  // namespace coex

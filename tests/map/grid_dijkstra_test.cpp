@@ -29,12 +29,14 @@ TEST(GridDijkstra, DiagonalStepsDoNotCutCorners) {
 
 TEST(GridDijkstra, BucketDistancesWithinARangeEqualDijkstrasBitForBit) {
     Rng rng(4);
-    GridDistances buckets;  // reused across the cases, as callers do
+    // Reused across the cases, as callers do; pairs of trials share a grid size (then only the
+    // cells the last call touched are reset).
+    GridDistances buckets;
     for (int trial = 0; trial < 6; ++trial) {
-        const GridGeometry g{40 + trial, 35, 0.1, 0, 0};
+        const GridGeometry g{40 + trial / 2, 35, 0.1, 0, 0};
         std::vector<std::uint8_t> free(static_cast<std::size_t>(g.size()));
         for (auto& f : free) f = rng.uniform() > 0.25;
-        const int start = g.index(20, 17);
+        const int start = g.index(20 - 6 * (trial % 2), 17);
         const double max_cells = 6.5 + 3 * trial;
         auto passable = [&](int i) { return free[i] != 0; };
         const GridDijkstra heap = grid_dijkstra_inline(g, start, passable, [&](int, double d) { return d <= max_cells; });
@@ -49,4 +51,32 @@ TEST(GridDijkstra, BucketDistancesWithinARangeEqualDijkstrasBitForBit) {
     }
 }
 
+// A* into a reused result equals a fresh search, whatever the previous search reached.
+TEST(GridDijkstra, AStarIntoAReusedResultEqualsAFreshOne) {
+    Rng rng(7);
+    const GridGeometry g{50, 40, 0.1, 0, 0};
+    GridDijkstra reused;
+    for (int trial = 0; trial < 5; ++trial) {
+        std::vector<std::uint8_t> free(static_cast<std::size_t>(g.size()));
+        for (auto& f : free) f = rng.uniform() > 0.2;
+        const int start = g.index(2 + 9 * trial, 3 + 7 * trial), goal = g.index(47 - 9 * trial, 36 - 6 * trial);
+        free[start] = free[goal] = 1;
+        auto passable = [&](int i) { return free[i] != 0; };
+        auto settle = [&](int i, double) { return i != goal; };
+        const Cell gc = g.cell_of_index(goal);
+        auto h = [&](int i) {
+            const Cell a = g.cell_of_index(i);
+            return std::hypot(a.x - gc.x, a.y - gc.y);
+        };
+        const GridDijkstra fresh = grid_astar_inline(g, start, passable, settle, h, 1e-9);
+        grid_astar_into(g, start, passable, settle, h, 1e-9, reused);
+        EXPECT_EQ(reused.stopped_at, fresh.stopped_at);
+        for (int i = 0; i < g.size(); ++i) {
+            ASSERT_EQ(reused.distance_cells[i], fresh.distance_cells[i]) << "trial " << trial << " cell " << i;
+            ASSERT_EQ(reused.parent[i], fresh.parent[i]) << "trial " << trial << " cell " << i;
+        }
+    }
+}
+
 }  // namespace coex
+

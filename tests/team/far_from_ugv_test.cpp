@@ -39,4 +39,27 @@ TEST(FarFromUgv, WeightsGrowWithTheDrivingDistanceAndSpareObstacleTops) {
     for (float x : w) ASSERT_FLOAT_EQ(x, 1.0f);
 }
 
+// The sparse form reused from call to call (as the coordinator does, one per UGV) gives the
+// weights of a fresh call wherever the UGV moves: the cells the last call set are reset.
+TEST(FarFromUgv, ReusedSparseWeightsEqualFreshOnes) {
+    const GridGeometry g{120, 90, 0.1, 0, 0};
+    BeliefMap belief(g);
+    for (int i = 0; i < g.size(); ++i) belief.set(i, CellState::Free);
+    for (int y = 10; y < 80; ++y) belief.set(g.index(60, y), CellState::Occupied);
+    belief.set(g.index(61, 40), CellState::Unknown);
+    FrontierMap frontiers;
+    frontiers.recompute(belief);
+    const auto drivable = [&](int i) { return belief.state(i) != CellState::Occupied; };
+    const FarFromUgvParams p{1.0, 3.0};
+    SparseWeights reused;
+    for (const Cell c : {Cell{5, 5}, Cell{100, 80}, Cell{58, 40}, Cell{5, 5}}) {
+        far_from_ugv_weights(g, g.index(c.x, c.y), drivable, frontiers, p, reused);
+        std::vector<float> fresh;
+        far_from_ugv_weights(g, g.index(c.x, c.y), drivable, frontiers, p, fresh);
+        ASSERT_EQ(reused.values.size(), fresh.size());
+        for (int i = 0; i < g.size(); ++i) ASSERT_EQ(reused.values[i], fresh[i]) << "UGV at " << c.x << "," << c.y << " cell " << i;
+        EXPECT_LT(reused.changed.size(), static_cast<std::size_t>(g.size()) / 2);  // a 3 m disk and the tops, not the map
+    }
+}
+
 }  // namespace coex

@@ -381,4 +381,76 @@ TEST(UavPlanner, AGlobalTargetBehindANoFlyStripIsNotChosen) {
     EXPECT_EQ(none.failure, UavFailure::NothingToExplore);
 }
 
+// plan() reads only its window (UavPlanner::window: the known part grown by the tree's reach
+// and a footprint's half extent): every footprint it scores lies inside, and a room known in a
+// 20 m map and the same room in a 70 m map give the same plan, bit for bit (the tree, the global
+// target, its gain and score).
+TEST(UavPlanner, PlansTheSameWhateverTheMapBeyondItsWindow) {
+    auto room = [](int size) {
+        BeliefMap m(GridGeometry{size, size, 0.1, 0, 0});
+        const GridGeometry& g = m.geometry();
+        for (int y = 50; y < 150; ++y)
+            for (int x = 50; x < 150; ++x) m.set(g.index(x, y), CellState::Free);
+        for (int y = 70; y < 74; ++y)
+            for (int x = 75; x < 80; ++x) m.set(g.index(x, y), CellState::Occupied, 1.0f);
+        for (int y = 130; y < 134; ++y)
+            for (int x = 62; x < 66; ++x) m.set(g.index(x, y), CellState::Unknown);  // a pocket
+        return m;
+    };
+    const BeliefMap small = room(200), large = room(700);
+    FrontierMap fs, fl;
+    fs.recompute(small);
+    fl.recompute(large);
+    // In the room's middle nothing is in reach of the tree: a global target. Near the pocket and
+    // the room's edge at full speed: the tree's widest reach (beyond the known part only over
+    // free airspace).
+    const std::array<UavState, 2> poses{UavState{{10.0, 10.0}, {0.0, 0.0}}, UavState{{5.6, 12.0}, {-1.4, 1.4}}};
+    for (const bool airspace_free : {false, true})
+        for (const UavState& uav : poses) {
+            UavPlannerParams p;
+            p.region_rate_targets = true;
+            p.airspace_free = airspace_free;
+            UavPlanner a(p), b(p);
+            // Known cells 50..149 grown by ceil((1 s x (1.4 + 1.4) m/s + 2 m x tan 30 deg) / 0.1 m) + 2 = 42 cells.
+            EXPECT_EQ(a.window(small, uav), (GridBox{8, 8, 192, 192}));
+            EXPECT_EQ(b.window(large, uav), a.window(small, uav));
+            const UavPlan pa = a.plan(small, fs, uav), pb = b.plan(large, fl, uav);
+            ASSERT_TRUE(pa.ok);
+            ASSERT_EQ(pa.tree.size(), pb.tree.size());
+            for (std::size_t k = 0; k < pa.tree.size(); ++k) ASSERT_EQ(pa.tree[k].info_gain, pb.tree[k].info_gain) << k;
+            if (uav.v.x == 0.0) {
+                EXPECT_EQ(pa.selector, UavSelector::Global);
+            }
+            EXPECT_EQ(pa.selector, pb.selector);
+            EXPECT_EQ(pa.best, pb.best);
+            EXPECT_EQ(pa.score, pb.score);
+            EXPECT_EQ(pa.info_gain, pb.info_gain);
+            EXPECT_EQ(pa.target.x, pb.target.x);
+            EXPECT_EQ(pa.target.y, pb.target.y);
+            EXPECT_EQ(pa.path.size(), pb.path.size());
+            // Every footprint scored lies in the window.
+            const GridBox w = a.window(small, uav);
+            const DepthCamera camera(CameraParams{p.altitude_m, p.camera.fov_x_deg, p.camera.fov_y_deg});
+            auto inside = [&](Vec2 q) {
+                int x0, x1, y0, y1;
+                camera.footprint_range(small.geometry(), q, x0, x1, y0, y1);
+                return w.contains(x0, y0) && w.contains(x1, y1);
+            };
+            int beyond_known = 0;
+            for (const Primitive& q : pa.tree) {
+                if (q.trimmed != TrimReason::None) continue;
+                for (int k = 1; k <= p.camera_samples; ++k) {
+                    const Vec2 at = propagate(q.start, q.accel, p.tau_s * k / p.camera_samples).p;
+                    ASSERT_TRUE(inside(at));
+                    beyond_known += at.x < 5.0;
+                }
+            }
+            if (airspace_free && uav.v.x < 0) {
+                EXPECT_GT(beyond_known, 0);
+            }
+            for (int i : fs.cells()) ASSERT_TRUE(inside(small.geometry().center(i)));
+        }
+}
+
 }  // namespace coex
+

@@ -1,30 +1,52 @@
 #include "coexplore/frontier/unknown_regions.hpp"
 
+#include <algorithm>
+
 #include "coexplore/map/grid.hpp"
 #include "coexplore/map/span_fill.hpp"
+#include "coexplore/util/error.hpp"
 
 namespace coex {
 
 void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded) {
+    label(belief, excluded, GridBox::all(belief.geometry()));
+}
+
+void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window) {
     // Regions are numbered in the order of their first cell by index, whatever the order of the
-    // fill (span_fill).
+    // fill (span_fill). Cells outside the window were reset by the last call that labelled them
+    // (window_), so only the last window and this one are passed over.
     const GridGeometry& g = belief.geometry();
-    label_.assign(static_cast<std::size_t>(g.size()), -1);
-    cell_count_.clear();
-    auto open = [&](int i) { return label_[i] < 0 && belief.state(i) == CellState::Unknown && !(excluded && (*excluded)[i]); };
-    for (int seed = 0; seed < g.size(); ++seed) {
-        if (!open(seed)) continue;
-        const int id = static_cast<int>(cell_count_.size());
-        int count = 0;
-        span_fill(
-            g, seed, [&](int i, int, int) { return open(i); },
-            [&](int i) {
-                label_[i] = id;
-                ++count;
-            },
-            stack_);
-        cell_count_.push_back(count);
+    require(GridBox::all(g).contains(window), "UnknownRegions::label: the window must lie in the grid");
+    if (label_.size() != static_cast<std::size_t>(g.size())) {
+        label_.assign(static_cast<std::size_t>(g.size()), -1);
+        window_ = GridBox{};
     }
+    auto reset = [&](const GridBox& b) {
+        if (b.empty()) return;
+        for (int y = b.y0; y < b.y1; ++y) std::fill(label_.begin() + g.index(b.x0, y), label_.begin() + g.index(b.x1 - 1, y) + 1, -1);
+    };
+    reset(window_);
+    reset(window);
+    window_ = window;
+    cell_count_.clear();
+    auto open = [&](int i, int x, int y) {
+        return window.contains(x, y) && label_[i] < 0 && belief.state(i) == CellState::Unknown && !(excluded && (*excluded)[i]);
+    };
+    for (int y = window.y0; y < window.y1; ++y)
+        for (int x = window.x0; x < window.x1; ++x) {
+            const int seed = g.index(x, y);
+            if (!open(seed, x, y)) continue;
+            const int id = static_cast<int>(cell_count_.size());
+            int count = 0;
+            span_fill(g, seed, open,
+                      [&](int i) {
+                          label_[i] = id;
+                          ++count;
+                      },
+                      stack_);
+            cell_count_.push_back(count);
+        }
 }
 
 int UnknownRegions::region_next_to(const GridGeometry& g, int i) const {

@@ -14,6 +14,11 @@ public:
     /// Labels every unknown cell not marked in `excluded` (nullptr: none; the cells given up on
     /// as hopeless, say). Reuses its buffers between calls.
     void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded);
+    /// The same within `window` only: regions are the connected parts of the unknown cells
+    /// inside it (a region that leaves the window is counted up to its edge; two parts joined
+    /// only beyond it are two regions), numbered in the same order; cells outside are -1. The
+    /// cost is the window's area. With the whole grid as the window, label(belief, excluded).
+    void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window);
     /// The region of cell i, or -1 when i is not a labelled unknown cell.
     int region_of(int i) const { return label_[static_cast<std::size_t>(i)]; }
     /// The region that cell i borders through a 4-neighbour (the one with the most cells when
@@ -24,6 +29,7 @@ public:
 
 private:
     std::vector<int> label_;
+    GridBox window_;  ///< the window of the last call: label_ is -1 outside it
     std::vector<int> cell_count_;
     std::vector<int> stack_;
 };

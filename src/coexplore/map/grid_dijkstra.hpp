@@ -16,6 +16,7 @@ struct GridDijkstra {
     std::vector<double> distance_cells;  ///< infinity where unreached
     std::vector<int> parent;             ///< -1 at the start and where unreached
     int stopped_at = -1;                 ///< the cell at which settle() returned false, if any
+    std::vector<int> reached;            ///< the cells given a distance (a search into this result resets only these)
 };
 
 /// The steps of that graph from cell i: step(j, length) for every passable 8-neighbour j, a
@@ -38,14 +39,26 @@ void for_each_grid_step(const GridGeometry& g, int i, Passable&& passable, Step&
 /// settle(i, d) may return false to stop there (at the goal). An entry is stale when its key
 /// exceeds the cell's best distance plus heuristic by more than `tolerance`. With a zero
 /// heuristic and tolerance this is Dijkstra's algorithm (grid_dijkstra_inline).
+/// This form searches into `out`, reusing its arrays: a search of a few hundred cells on a map of
+/// 10^6 costs those cells, not the map (only out.reached is reset).
 template <typename Passable, typename Settle, typename Heuristic>
-GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& passable, Settle&& settle, Heuristic&& heuristic, double tolerance) {
-    GridDijkstra out;
-    out.distance_cells.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<double>::infinity());
-    out.parent.assign(static_cast<std::size_t>(g.size()), -1);
+void grid_astar_into(const GridGeometry& g, int start, Passable&& passable, Settle&& settle, Heuristic&& heuristic, double tolerance, GridDijkstra& out) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    if (out.distance_cells.size() != static_cast<std::size_t>(g.size()) || out.parent.size() != out.distance_cells.size()) {
+        out.distance_cells.assign(static_cast<std::size_t>(g.size()), kInf);
+        out.parent.assign(static_cast<std::size_t>(g.size()), -1);
+    } else {
+        for (int i : out.reached) {
+            out.distance_cells[i] = kInf;
+            out.parent[i] = -1;
+        }
+    }
+    out.reached.clear();
+    out.stopped_at = -1;
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     out.distance_cells[start] = 0;
+    out.reached.push_back(start);
     open.push({heuristic(start), start});
     while (!open.empty()) {
         // Plain copies, not a structured binding: the lambda below captures i, which clang
@@ -57,17 +70,24 @@ GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& pass
         if (f > d + heuristic(i) + tolerance) continue;
         if (!settle(i, d)) {
             out.stopped_at = i;
-            return out;
+            return;
         }
         for_each_grid_step(g, i, passable, [&](int j, double step) {
             const double nd = d + step;
             if (nd < out.distance_cells[j]) {
+                if (out.distance_cells[j] == kInf) out.reached.push_back(j);
                 out.distance_cells[j] = nd;
                 out.parent[j] = i;
                 open.push({nd + heuristic(j), j});
             }
         });
     }
+}
+
+template <typename Passable, typename Settle, typename Heuristic>
+GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& passable, Settle&& settle, Heuristic&& heuristic, double tolerance) {
+    GridDijkstra out;
+    grid_astar_into(g, start, passable, settle, heuristic, tolerance, out);
     return out;
 }
 
@@ -83,6 +103,7 @@ struct GridDistances {
     std::vector<double> distance_cells;  ///< infinity where unreached
     std::vector<std::uint8_t> settled;
     std::vector<std::vector<int>> buckets;
+    std::vector<int> touched;  ///< the cells the last call gave a distance: the next call resets only these
 };
 
 /// The distances grid_dijkstra_inline gives with settle = (d <= max_cells), by Dial's bucket
@@ -95,12 +116,23 @@ struct GridDistances {
 template <typename Passable>
 void grid_distances_within(const GridGeometry& g, int start, Passable&& passable, double max_cells, GridDistances& out) {
     std::vector<double>& distance = out.distance_cells;
-    distance.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<double>::infinity());
-    out.settled.assign(static_cast<std::size_t>(g.size()), 0);
+    // The search reaches a few thousand cells of a large map: reset only what the last call
+    // touched (the whole arrays when the grid changed size).
+    if (distance.size() != static_cast<std::size_t>(g.size()) || out.settled.size() != distance.size()) {
+        distance.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<double>::infinity());
+        out.settled.assign(static_cast<std::size_t>(g.size()), 0);
+    } else {
+        for (int i : out.touched) {
+            distance[i] = std::numeric_limits<double>::infinity();
+            out.settled[i] = 0;
+        }
+    }
+    out.touched.clear();
     const int last = static_cast<int>(std::floor(max_cells)) + 2;  // a step from the last settled bucket lands at most here
     out.buckets.resize(static_cast<std::size_t>(last + 1));
     for (auto& bucket : out.buckets) bucket.clear();
     distance[start] = 0;
+    out.touched.push_back(start);
     out.buckets[0].push_back(start);
     for (int b = 0; b <= last; ++b) {
         std::vector<int>& bucket = out.buckets[b];
@@ -114,6 +146,7 @@ void grid_distances_within(const GridGeometry& g, int start, Passable&& passable
             for_each_grid_step(g, i, passable, [&](int j, double step) {
                 const double nd = d + step;
                 if (nd < distance[j]) {
+                    if (distance[j] == std::numeric_limits<double>::infinity()) out.touched.push_back(j);
                     distance[j] = nd;
                     const int nb = static_cast<int>(std::floor(nd));
                     if (nb <= last) out.buckets[nb].push_back(j);

@@ -64,6 +64,8 @@ public:
     /// Whether a footprint cell centred at c with expected surface height surface_m is predicted
     /// in view from p: ground (surface_m <= 0) always, a raised surface when surface_in_view.
     bool predicted_in_view(Vec2 p, Vec2 c, float surface_m) const { return surface_m <= 0.0f || surface_in_view(p, c, surface_m); }
+    /// Half the footprint's extent on the ground [m]: altitude tan(fov / 2) on each axis.
+    Vec2 footprint_half_extent_m() const { return {params_.altitude_m * tan_half_x_, params_.altitude_m * tan_half_y_}; }
 
 private:
     CameraParams params_;

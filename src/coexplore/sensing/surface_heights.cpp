@@ -20,8 +20,14 @@ float expected_surface_height(const BeliefMap& belief, int i, float unseen_obsta
 }
 
 void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, std::vector<float>& out) {
-    out.resize(static_cast<std::size_t>(belief.geometry().size()));
-    for (int i = 0; i < belief.geometry().size(); ++i) out[i] = expected_surface_height(belief, i, unseen_obstacle_m);
+    expected_surface_heights(belief, unseen_obstacle_m, GridBox::all(belief.geometry()), out);
+}
+
+void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, const GridBox& window, std::vector<float>& out) {
+    const GridGeometry& g = belief.geometry();
+    out.resize(static_cast<std::size_t>(g.size()));
+    for (int y = window.y0; y < window.y1; ++y)
+        for (int x = window.x0; x < window.x1; ++x) out[g.index(x, y)] = expected_surface_height(belief, g.index(x, y), unseen_obstacle_m);
 }
 
 }  // namespace coex

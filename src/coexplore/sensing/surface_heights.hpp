@@ -15,5 +15,8 @@ namespace coex {
 float expected_surface_height(const BeliefMap& belief, int i, float unseen_obstacle_m);
 /// The same for every cell.
 void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, std::vector<float>& out);
+/// The same for the cells of `window` (out gets one entry per cell of the grid; the others keep
+/// their values).
+void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, const GridBox& window, std::vector<float>& out);
 
 }  // namespace coex

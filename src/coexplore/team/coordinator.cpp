@@ -125,8 +125,8 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
             // view: farther out it may be such a top (a wall the camera has not yet been over,
             // seen only within (altitude - z) tan(fov / 2)), and it counts as an occluded one.
             const bool top_in_view = m.camera.predicted_in_view(p, g.center(i), std::max(z, unseen));
+            if (camera_misses_[i] == 0) missed_.push_back(i);
             camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded || !top_in_view ? 1 : kOccludedMissWeight));
-            any_miss_ = true;
             if (camera_misses_[i] >= kHopelessAfter * kOccludedMissWeight) hopeless_[i] = 1;
         }
     }
@@ -367,7 +367,7 @@ std::vector<Vec2> Coordinator::ugv_preview_poses(const VehicleState& ugv, double
 }
 
 const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state,
-                                                                    double now, bool partition) {
+                                                                    double now, bool partition, const GridBox& window) {
     // Cells whose gain the UAV leaves to others:
     // - team.ground_frontiers_to_ugv, the paper's division of labour: ground frontiers a UGV can
     //   drive to are the UGVs'; the UAV takes obstacle tops, unknown space and the frontiers
@@ -378,7 +378,14 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
     const GridGeometry& g = belief.geometry();
     const bool preview = c_.team.laser_preview_m > 0;
     bool any = false;
-    left_to_others_.assign(static_cast<std::size_t>(g.size()), 0);
+    // Cleared inside the window only: the marks below may fall outside it, but only the window
+    // is read, and it is cleared again before the next plan reads it.
+    left_to_others_.resize(static_cast<std::size_t>(g.size()));
+    reached_.resize(static_cast<std::size_t>(g.size()));
+    const auto clear = [&](std::vector<std::uint8_t>& flags) {
+        for (int y = window.y0; y < window.y1; ++y) std::fill_n(flags.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
+    };
+    clear(left_to_others_);
     if (!ground_.empty() && c_.team.ground_frontiers_to_ugv) {
         any = true;
         for (const Ground& u : ground_) {
@@ -388,11 +395,13 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
             if (!g.contains(uc) || u.no_frontier) continue;
             // Its traversable component (from its own cell, whatever that is). Cells the UGVs
             // have given up on (one arrived and its laser could not resolve them) go back to the
-            // UAV, else no one would take them.
+            // UAV, else no one would take them. Traversable cells are known, so the component
+            // lies in the window.
             const int start = g.index(uc);
-            reached_.assign(static_cast<std::size_t>(g.size()), 0);
+            clear(reached_);
             span_fill(
-                g, start, [&](int i, int x, int y) { return !reached_[i] && (i == start || u.planner.traversable_at(x, y, i)); },
+                g, start,
+                [&](int i, int x, int y) { return window.contains(x, y) && !reached_[i] && (i == start || u.planner.traversable_at(x, y, i)); },
                 [&](int i) {
                     reached_[i] = 1;
                     if (frontiers_.type(i) == FrontierType::A && !ugv_ignored_[i]) left_to_others_[i] = 1;
@@ -419,8 +428,8 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
         // to another UAV is that one's.
         any = true;
         const Vec2 me = state[m.index].p;
-        for (int y = 0; y < g.height; ++y)
-            for (int x = 0; x < g.width; ++x) {
+        for (int y = window.y0; y < window.y1; ++y)
+            for (int x = window.x0; x < window.x1; ++x) {
                 const Vec2 c = g.center(Cell{x, y});
                 const double d_me = (c.x - me.x) * (c.x - me.x) + (c.y - me.y) * (c.y - me.y);
                 for (const Aerial& o : aerial_) {
@@ -442,12 +451,14 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
     return any ? &left_to_others_ : nullptr;
 }
 
-const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state) {
+SparseWeights* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state) {
     // Each cell weighs by its driving distance from the nearest UGV (the weight grows with it).
     const GridGeometry& g = belief.geometry();
     if (c_.team.far_from_ugv_gain <= 0) return nullptr;
-    bool any = false;
-    for (const Ground& u : ground_) {
+    ugv_far_.resize(ground_.size());
+    std::vector<SparseWeights*> computed;
+    for (std::size_t k = 0; k < ground_.size(); ++k) {
+        const Ground& u = ground_[k];
         const Cell uc = g.cell_at(state[u.index].p);
         if (!g.contains(uc)) continue;
         // Where the UGV may drive, unknown cells included.
@@ -456,26 +467,32 @@ const std::vector<float>* Coordinator::far_from_ugv_gains(const BeliefMap& belie
             return st == CellState::Unknown || (st == CellState::Free && u.planner.traversable(i));
         };
         far_from_ugv_weights(g, g.index(uc), drivable, frontiers_, FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m},
-                             any ? weights_k_ : far_weights_);
-        if (any)
-            for (int i = 0; i < g.size(); ++i) far_weights_[i] = std::min(far_weights_[i], weights_k_[i]);
-        any = true;
+                             ugv_far_[k]);
+        computed.push_back(&ugv_far_[k]);
     }
-    return any ? &far_weights_ : nullptr;
+    if (computed.size() <= 1) return computed.empty() ? nullptr : computed.front();
+    // Several UGVs: the minimum, which differs from the default only where some UGV's weight does.
+    far_weights_.reset(static_cast<std::size_t>(g.size()), computed.front()->fill);
+    for (const SparseWeights* w : computed)
+        for (int i : w->changed) far_weights_.set(i, std::min(far_weights_.values[i], w->values[i]));
+    return &far_weights_;
 }
 
-const std::vector<float>* Coordinator::discounted_by_misses(const std::vector<float>* weights) {
+const std::vector<float>* Coordinator::discounted_by_misses(std::size_t cells, SparseWeights* weights) {
     // The expected gain of a cell falls with the evidence that it is hard to see: a cell the
     // camera missed m times (in full misses, kOccludedMissWeight units each) weighs
     // 1 / (1 + kMissDiscount m), until it is given up (kHopelessAfter). The UAV sees the easy
     // cells first and comes back for the hard ones, instead of hovering beside them.
-    if (!any_miss_) return weights;
-    miss_weights_.resize(camera_misses_.size());
-    for (std::size_t i = 0; i < camera_misses_.size(); ++i) {
-        const float w = weights ? (*weights)[i] : 1.0f;
-        miss_weights_[i] = camera_misses_[i] == 0 ? w : static_cast<float>(w / (1.0 + kMissDiscount * camera_misses_[i] / kOccludedMissWeight));
+    if (missed_.empty()) return weights ? &weights->values : nullptr;
+    if (!weights) {
+        ones_.reset(cells, 1.0f);
+        weights = &ones_;
     }
-    return &miss_weights_;
+    for (int i : missed_) {
+        const float w = weights->values[i];
+        weights->set(i, static_cast<float>(w / (1.0 + kMissDiscount * camera_misses_[i] / kOccludedMissWeight)));
+    }
+    return &weights->values;
 }
 
 Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in,
@@ -590,11 +607,12 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     UavGainInputs in;
     UavRoute route;
     if (paper) {
-        in = {cells_left_to_others(belief, m, state, now, partition), discounted_by_misses(far_from_ugv_gains(belief, state))};
+        const GridBox window = m.planner.window(belief, UavState{uav.p, uav.v});
+        in = {cells_left_to_others(belief, m, state, now, partition, window), discounted_by_misses(camera_misses_.size(), far_from_ugv_gains(belief, state))};
         route = uav_paper_route(belief, m, uav, in, UavTargets::Any);
         if (partition && route.waypoints.size() < 2) {
             // Nothing to explore in its own part of the airspace: the whole map.
-            in.left = cells_left_to_others(belief, m, state, now, false);
+            in.left = cells_left_to_others(belief, m, state, now, false, window);
             route = uav_paper_route(belief, m, uav, in, UavTargets::Any);
         }
     } else {

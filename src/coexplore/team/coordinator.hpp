@@ -29,6 +29,7 @@
 #include "coexplore/team/team_config.hpp"
 #include "coexplore/traj/bernstein_trajectory.hpp"
 #include "coexplore/traj/piecewise_polynomial.hpp"
+#include "coexplore/team/far_from_ugv.hpp"
 #include "coexplore/uav/uav_planner.hpp"
 #include "coexplore/ugv/ugv_call_log.hpp"
 #include "coexplore/ugv/ugv_planner.hpp"
@@ -175,12 +176,17 @@ private:
     };
     UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in, UavTargets targets);
     UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
+    // The UAV's per-cell gain inputs, valid inside `window` (UavPlanner::window, the cells its
+    // plan reads): each costs the window's area, not the map's.
     /// partition: with team.uav_partition's Voronoi cells of the other UAVs (the caller checks that there are some).
     const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now,
-                                                          bool partition);
-    const std::vector<float>* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
-    /// weights (nullptr: all 1) times 1 / (1 + kMissDiscount x the cell's full misses), or weights when no cell was missed.
-    const std::vector<float>* discounted_by_misses(const std::vector<float>* weights);
+                                                          bool partition, const GridBox& window);
+    /// The far-from-UGV weights (nullptr: off). The cost of these two is the cells whose weight
+    /// is not the default (near a UGV, frontier B, missed), not the map's area.
+    SparseWeights* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
+    /// weights (nullptr: all 1) times 1 / (1 + kMissDiscount x the cell's full misses), in place,
+    /// or weights when no cell was missed.
+    const std::vector<float>* discounted_by_misses(std::size_t cells, SparseWeights* weights);
     std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const;
     bool uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
     std::vector<Vec2> ugv_preview_poses(const VehicleState& ugv, double now) const;
@@ -201,9 +207,10 @@ private:
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan
     std::vector<std::uint8_t> reached_;         // per UAV plan: a UGV's traversable component
     std::vector<int> fill_stack_;               // span_fill's seeds
-    std::vector<float> miss_weights_;           // discounted_by_misses, per UAV plan
-    bool any_miss_ = false;                     // whether any camera_misses_ entry is above 0
-    std::vector<float> far_weights_, weights_k_;  // far_from_ugv_weights, per UAV plan (the nearest UGV's)
+    SparseWeights ones_;                        // discounted_by_misses without far weights: 1 but at missed cells
+    std::vector<int> missed_;                   // the cells with camera_misses_ above 0, in the order of their first miss
+    std::vector<SparseWeights> ugv_far_;        // far_from_ugv_weights of each UGV, per UAV plan
+    SparseWeights far_weights_;                 // their minimum (several UGVs), per UAV plan
     std::vector<std::uint8_t> left_to_others_;  // per UAV plan: cells whose gain is left to others
     double field_iterations_ = 0, field_cg_iterations_ = 0, field_solves_ = 0;
     double stalled_since_ = -1;

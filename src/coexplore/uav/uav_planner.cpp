@@ -74,34 +74,51 @@ bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec
     return true;
 }
 
-void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from) {
+GridBox UavPlanner::window(const BeliefMap& belief, const UavState& uav) const {
+    // What plan() reads: the footprints of the tree's camera samples and of the hover poses over
+    // frontier cells, and the neighbours of frontier cells. Along an untrimmed primitive the
+    // speed on each axis is linear in time between its start and its end, so it stays within
+    // max(|v0|, max_speed) on the first level and max_speed on the others.
+    const GridGeometry& g = belief.geometry();
+    const double v0 = std::max(std::abs(uav.v.x), std::abs(uav.v.y));
+    const double reach_m = params_.tau_s * (std::max(v0, params_.max_speed_mps) + (params_.depth - 1) * params_.max_speed_mps);
+    const Vec2 half = camera_.footprint_half_extent_m();
+    const int margin = static_cast<int>(std::ceil((reach_m + std::max(half.x, half.y)) / g.resolution_m)) + 2;
+    GridBox core = belief.known_box();
+    const Cell c = g.cell_at(uav.p);
+    if (g.contains(c)) core = core.with(c.x, c.y);
+    if (core.empty()) return core;
+    return {std::max(0, core.x0 - margin), std::max(0, core.y0 - margin), std::min(g.width, core.x1 + margin), std::min(g.height, core.y1 + margin)};
+}
+
+void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from, const GridBox& window) {
     // grid_route moves 8-connected without cutting corners: a diagonal step needs both cells
     // beside it flyable, and then the 4-connected route through either reaches the same cell.
     // So its component is the 4-connected one over the flyable cells.
     const GridGeometry& g = belief.geometry();
+    if (reach_.size() != static_cast<std::size_t>(g.size())) reach_.assign(static_cast<std::size_t>(g.size()), 0);
+    for (int y = window.y0; y < window.y1; ++y) std::fill_n(reach_.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
     const Cell s = g.cell_at(from);
-    if (!g.contains(s)) {
-        reach_.assign(static_cast<std::size_t>(g.size()), 0);
-        return;
-    }
+    if (!window.contains(s.x, s.y)) return;
     const int start = g.index(s);  // grid_route starts at the UAV's cell whatever it is
-    reach_.assign(static_cast<std::size_t>(g.size()), 0);
     span_fill(
-        g, start, [&](int i, int, int) { return !reach_[i] && (i == start || flyable(belief, i)); }, [&](int i) { reach_[i] = 1; }, fill_stack_);
+        g, start, [&](int i, int x, int y) { return window.contains(x, y) && !reach_[i] && (i == start || flyable(belief, i)); },
+        [&](int i) { reach_[i] = 1; }, fill_stack_);
 }
 
-std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const {
+std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) {
     // A* over flyable cells, 8-connected without cutting corners, Euclidean heuristic.
     const GridGeometry& g = belief.geometry();
     const int s = g.index(g.cell_at(from)), t = g.index(g.cell_at(to));
     const Cell goal = g.cell_of_index(t);
-    const GridDijkstra r = grid_astar_inline(
+    GridDijkstra& r = route_search_;
+    grid_astar_into(
         g, s, [&](int j) { return flyable(belief, j); }, [&](int i, double) { return i != t; },
         [&](int i) {
             const Cell a = g.cell_of_index(i);
             return std::hypot(a.x - goal.x, a.y - goal.y);
         },
-        1e-9);
+        1e-9, r);
     if (r.parent[t] < 0 && s != t) return {};
     std::vector<Vec2> route;
     for (int i = t; i != -1; i = r.parent[i]) route.push_back(g.center(i));
@@ -115,6 +132,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                          const std::vector<float>* gain_weights, UavTargets targets) {
     const auto t0 = std::chrono::steady_clock::now();
     const GridGeometry& g = belief.geometry();
+    const GridBox w = window(belief, uav);
     if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
     UavPlan out;
     // Grow the tree level by level; children only from primitives that survive trimming.
@@ -158,11 +176,14 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     // Eq. UAV_info_gain weight of every cell, looked up once per plan.
     // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
     // rest are weighted by gain_weights (one pass over the grid).
+    // Only the window is read (window()).
     gain_.resize(static_cast<std::size_t>(g.size()));
-    for (int i = 0; i < g.size(); ++i) {
-        const bool none = (hopeless && (*hopeless)[i]) || (left_to_ugv && (*left_to_ugv)[i]);
-        gain_[i] = none ? 0.0 : gain_weights ? cell_gain(belief, frontiers, i) * (*gain_weights)[i] : cell_gain(belief, frontiers, i);
-    }
+    for (int y = w.y0; y < w.y1; ++y)
+        for (int x = w.x0; x < w.x1; ++x) {
+            const int i = g.index(x, y);
+            const bool none = (hopeless && (*hopeless)[i]) || (left_to_ugv && (*left_to_ugv)[i]);
+            gain_[i] = none ? 0.0 : gain_weights ? cell_gain(belief, frontiers, i) * (*gain_weights)[i] : cell_gain(belief, frontiers, i);
+        }
     if (hopeless) {
         // A frontier cell of either type whose unknown neighbours are all hopeless cannot be
         // resolved by flying over it (else the UAV shuttles over it for ever).
@@ -177,18 +198,20 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         }
     }
     if (ugv_target) {
-        claim_.assign(static_cast<std::size_t>(g.size()), 0);
+        claim_.resize(static_cast<std::size_t>(g.size()));
+        for (int y = w.y0; y < w.y1; ++y) std::fill_n(claim_.begin() + g.index(w.x0, y), w.x1 - w.x0, std::uint8_t{0});
         // The UGV's claim (Sec. 3.2, "left to the UGV"): frontier A, and with claim_unknown the
         // unknown cells, around its target.
         mark_claim(
             g, *ugv_target, params_.ugv_claim_radius_m,
             [&](int i) { return frontiers.type(i) == FrontierType::A || (params_.claim_unknown && belief.state(i) == CellState::Unknown); }, claim_);
-        for (int i = 0; i < g.size(); ++i)
-            if (claim_[i]) gain_[i] = 0.0;
+        for (int y = w.y0; y < w.y1; ++y)
+            for (int x = w.x0; x < w.x1; ++x)
+                if (claim_[g.index(x, y)]) gain_[g.index(x, y)] = 0.0;
     }
     const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {
-        expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), surface_m_);
+        expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), w, surface_m_);
         surface = &surface_m_;
     }
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
@@ -232,18 +255,24 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     double best_gain = 0, best_cost = 0;
     double leave_score = 0;  // the best footprint gain per metre: whether a global target replaces the primitive
     if (out.best < 0 || params_.global_rate_factor > 0) {
-        // Summed-area table of the cell gains: each hover footprint is a box sum in O(1).
-        const int W = g.width + 1;
-        gain_sum_.assign(static_cast<std::size_t>(W) * (g.height + 1), 0.0);
-        for (int y = 0; y < g.height; ++y) {
+        // Summed-area table of the cell gains over the window: each hover footprint is a box sum
+        // in O(1).
+        const int W = w.x1 - w.x0 + 1;
+        gain_sum_.assign(static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1), 0.0);
+        for (int y = w.y0; y < w.y1; ++y) {
             double row = 0;
-            for (int x = 0; x < g.width; ++x) {
+            const int ly = y - w.y0;
+            for (int x = w.x0; x < w.x1; ++x) {
                 row += gain_[g.index(x, y)];
-                gain_sum_[(y + 1) * W + x + 1] = gain_sum_[y * W + x + 1] + row;
+                const int lx = x - w.x0;
+                gain_sum_[(ly + 1) * W + lx + 1] = gain_sum_[ly * W + lx + 1] + row;
             }
         }
-        // The footprint's range is clipped to the map already (DepthCamera::footprint_range).
+        // The footprint's range is clipped to the map already (DepthCamera::footprint_range),
+        // and a frontier cell's lies in the window (window()); the clip to it is a guard.
         auto box_sum = [&](int x0, int x1, int y0, int y1) {
+            x0 = std::max(x0, w.x0) - w.x0, x1 = std::min(x1, w.x1 - 1) - w.x0;
+            y0 = std::max(y0, w.y0) - w.y0, y1 = std::min(y1, w.y1 - 1) - w.y0;
             if (x0 > x1 || y0 > y1) return 0.0;
             return gain_sum_[(y1 + 1) * W + x1 + 1] - gain_sum_[y0 * W + x1 + 1] - gain_sum_[(y1 + 1) * W + x0] + gain_sum_[y0 * W + x0];
         };
@@ -257,10 +286,11 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         std::vector<int> region_next_to_frontier;  // per entry of frontiers.cells()
         const std::vector<int>& frontier_cells = frontiers.cells();
         if (params_.region_rate_targets) {
-            regions_.label(belief, hopeless);
+            regions_.label(belief, hopeless, w);
             by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
-            for (int i = 0; i < g.size(); ++i)
-                if (regions_.region_of(i) >= 0) by_region[regions_.region_of(i)].gain += gain_[i];
+            for (int y = w.y0; y < w.y1; ++y)
+                for (int x = w.x0; x < w.x1; ++x)
+                    if (const int i = g.index(x, y); regions_.region_of(i) >= 0) by_region[regions_.region_of(i)].gain += gain_[i];
             region_next_to_frontier.resize(frontier_cells.size());
             for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
                 const int r = region_next_to_frontier[k] = regions_.region_next_to(g, frontier_cells[k]);
@@ -269,7 +299,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         }
         // Only targets the route can reach: an unreachable best target would be chosen again
         // at every plan, each ending in "no target" (a frontier beyond a no-fly strip).
-        flood_flyable(belief, uav.p);
+        flood_flyable(belief, uav.p, w);
         for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
             const int c = frontier_cells[k];
             if (!reach_[c]) continue;

@@ -9,6 +9,7 @@
 #include "coexplore/frontier/frontier_map.hpp"
 #include "coexplore/frontier/unknown_regions.hpp"
 #include "coexplore/map/belief_map.hpp"
+#include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/uav/double_integrator.hpp"
 
@@ -108,6 +109,14 @@ public:
     UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target = nullptr,
                  const std::vector<std::uint8_t>* hopeless = nullptr, const std::vector<std::uint8_t>* left_to_ugv = nullptr,
                  const std::vector<float>* gain_weights = nullptr, UavTargets targets = UavTargets::Any);
+    /// The cells plan() reads (its window): the known part of the map (BeliefMap::known_box) and
+    /// the UAV's cell, grown by the reach of the primitive tree and a camera footprint's half
+    /// extent, clipped to the map. Every frontier cell is known, so every footprint plan()
+    /// scores lies inside, and plan()'s passes over the map cost the window's area, not the
+    /// map's. The per-cell inputs of plan() (hopeless, left_to_ugv, gain_weights) are read only
+    /// inside it. Unknown space beyond it enters only the unknown regions of
+    /// region_rate_targets, each counted up to the window's edge (UnknownRegions::label).
+    GridBox window(const BeliefMap& belief, const UavState& uav) const;
     /// Whether the UAV may fly over cell i.
     bool flyable(const BeliefMap& belief, int i) const;
     /// Weight of one cell in Eq. UAV_info_gain.
@@ -116,10 +125,10 @@ public:
 
 private:
     bool segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double tau) const;
-    std::vector<Vec2> grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) const;
+    std::vector<Vec2> grid_route(const BeliefMap& belief, Vec2 from, Vec2 to);
     /// The cells grid_route can reach from `from` (the same graph: 8-connected over flyable
-    /// cells, no corner cut), as flags in reach_.
-    void flood_flyable(const BeliefMap& belief, Vec2 from);
+    /// cells, no corner cut) without leaving the window, as flags in reach_ (valid inside it).
+    void flood_flyable(const BeliefMap& belief, Vec2 from, const GridBox& window);
 
     UavPlannerParams params_;
     DepthCamera camera_;
@@ -129,9 +138,10 @@ private:
     std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector
     UnknownRegions regions_;        ///< with region_rate_targets
     std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
-    std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach
+    std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in the plan's window)
     std::vector<int> fill_stack_;  ///< flood_flyable: span_fill's seeds
-    std::vector<std::uint8_t> claim_;  ///< mark_ugv_claim of the plan's ugv_target
+    GridDijkstra route_search_;     ///< grid_route's search, its arrays reused
+    std::vector<std::uint8_t> claim_;  ///< mark_claim of the plan's ugv_target (valid in the plan's window)
 };
 
 }  // namespace coex
