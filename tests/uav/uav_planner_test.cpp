@@ -9,6 +9,7 @@
 
 #include "coexplore/map/world_generators.hpp"
 #include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/util/rng.hpp"
 
 namespace coex {
 
@@ -450,6 +451,55 @@ TEST(UavPlanner, PlansTheSameWhateverTheMapBeyondItsWindow) {
             }
             for (int i : fs.cells()) ASSERT_TRUE(inside(small.geometry().center(i)));
         }
+}
+
+// The flyable component kept between plans (note_changes) equals a fill anew at every plan,
+// over a belief that grows and loses flyable cells, a window that grows and a UAV that moves:
+// a tall wall appears across the room (the component splits), a gap opens in it, the known part
+// grows beyond the first window.
+TEST(UavPlanner, KeptFlyableComponentEqualsAFillAnew) {
+    BeliefMap m(GridGeometry{300, 200, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    Rng rng(11);
+    auto set = [&](std::vector<int>& changed, int x, int y, CellState st, float h = -1.0f) {
+        if (g.contains(x, y) && m.set(g.index(x, y), st, h)) changed.push_back(g.index(x, y));
+    };
+    std::vector<int> changed;
+    for (int y = 80; y < 120; ++y)
+        for (int x = 100; x < 140; ++x) set(changed, x, y, CellState::Free);
+    UavPlannerParams p;
+    p.global_rate_factor = 3.0;  // the global selector (and its fill) at every plan
+    for (const bool airspace_free : {false, true}) {
+        p.airspace_free = airspace_free;
+        UavPlanner kept(p);
+        Vec2 uav{12.0, 10.0};
+        for (int step = 0; step < 60; ++step) {
+            changed.clear();
+            // Grow the known part: a random block of free cells next to it, now and then a tall
+            // wall segment (no-fly) or a low obstacle (flyable), and a gap in the wall later on.
+            const GridBox k = m.known_box();
+            const int bx = k.x0 - 6 + static_cast<int>(rng.uniform() * (k.x1 - k.x0 + 12));
+            const int by = k.y0 - 6 + static_cast<int>(rng.uniform() * (k.y1 - k.y0 + 12));
+            for (int y = by; y < by + 8; ++y)
+                for (int x = bx; x < bx + 8; ++x) set(changed, x, y, CellState::Free);
+            if (step == 20)
+                for (int y = 0; y < 200; ++y) set(changed, 125, y, CellState::Occupied, 2.5f);
+            if (step == 35)
+                for (int y = 95; y < 100; ++y) set(changed, 125, y, CellState::Free);
+            if (step % 7 == 3) set(changed, bx + 3, by + 3, CellState::Occupied, 0.5f);
+            kept.note_changes(m, changed);
+            if (step % 3 == 0) uav = {uav.x + (rng.uniform() - 0.5) * 2.0, uav.y + (rng.uniform() - 0.5) * 2.0};
+            if (!kept.flyable(m, g.index(g.cell_at(uav)))) uav = {12.0, 10.0};
+            FrontierMap f;
+            f.recompute(m);
+            const UavState s{uav, {0.0, 0.0}};
+            UavPlanner fresh(p);
+            const UavPlan a = kept.plan(m, f, s), b = fresh.plan(m, f, s);
+            for (int i = 0; i < g.size(); ++i) ASSERT_EQ(kept.reached(i), fresh.reached(i)) << "step " << step << " cell " << i;
+            EXPECT_EQ(a.target.x, b.target.x);
+            EXPECT_EQ(a.target.y, b.target.y);
+        }
+    }
 }
 
 }  // namespace coex

@@ -23,6 +23,7 @@ BeliefMap BeliefMap::for_world(const World& world) {
 bool BeliefMap::set(int i, CellState s, float height_m) {
     checked(i);
     const bool changed = state_[i] != s || height_m_[i] != height_m;
+    revision_ += changed;
     state_[i] = s;
     note_known(i, s);
     height_m_[i] = height_m;
@@ -51,6 +52,7 @@ std::vector<int> BeliefMap::integrate(const Observation& observation, Observer w
             cell_changed = true;
         }
         if (observer_[i] == Observer::None) observer_[i] = who;
+        revision_ += cell_changed;
         if (cell_changed && stamp_[i] != generation_) {
             stamp_[i] = generation_;
             changed.push_back(i);

@@ -53,6 +53,9 @@ public:
     /// A box holding every cell that has been Free or Occupied (it only grows): outside it all
     /// is Unknown or Outside, so the planners' passes over the map can stop at it.
     const GridBox& known_box() const { return known_box_; }
+    /// A count of the changes so far: it grows with every set() or integrate() that changes a
+    /// cell, so a planner that keeps something derived from the map can tell whether it missed one.
+    std::uint64_t revision() const { return revision_; }
 
 private:
     int checked(int i) const {
@@ -66,6 +69,7 @@ private:
     std::vector<std::uint32_t> stamp_;  // de-duplication of changed cells per integrate()
     std::uint32_t generation_ = 0;
     GridBox known_box_;
+    std::uint64_t revision_ = 0;
     void note_known(int i, CellState s) {
         if (s == CellState::Free || s == CellState::Occupied) {
             const Cell c = geometry_.cell_of_index(i);

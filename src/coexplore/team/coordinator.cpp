@@ -131,6 +131,7 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
         }
     }
     frontiers_.update(belief, changed);
+    for (Aerial& m : aerial_) m.planner.note_changes(belief, changed);
     for (Ground& m : ground_) m.planner.update_configuration_space(planning_view(m, belief, vehicles));
     const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
     if (!all_idle) stalled_since_ = -1;

@@ -91,19 +91,98 @@ GridBox UavPlanner::window(const BeliefMap& belief, const UavState& uav) const {
     return {std::max(0, core.x0 - margin), std::max(0, core.y0 - margin), std::min(g.width, core.x1 + margin), std::min(g.height, core.y1 + margin)};
 }
 
+void UavPlanner::note_changes(const BeliefMap& belief, const std::vector<int>& changed) {
+    if (!reach_valid_ || &belief != reach_belief_) return;
+    const GridGeometry& g = belief.geometry();
+    for (int i : changed) {
+        if (i < 0 || i >= g.size()) continue;
+        const bool fly = flyable(belief, i);
+        const Cell c = g.cell_of_index(i);
+        if (!fly && i != reach_start_ && reach_window_.contains(c.x, c.y) && reach_[i]) {
+            reach_valid_ = false;  // a cell of the component lost its flyability: it may split
+            pending_.clear();
+            return;
+        }
+        if (fly) pending_.push_back(i);
+    }
+    if (pending_.size() > static_cast<std::size_t>(g.size()) / 4) {  // plans without a fill for long: start anew
+        reach_valid_ = false;
+        pending_.clear();
+        return;
+    }
+    reach_revision_ = belief.revision();
+}
+
 void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from, const GridBox& window) {
     // grid_route moves 8-connected without cutting corners: a diagonal step needs both cells
     // beside it flyable, and then the 4-connected route through either reaches the same cell.
     // So its component is the 4-connected one over the flyable cells.
     const GridGeometry& g = belief.geometry();
-    if (reach_.size() != static_cast<std::size_t>(g.size())) reach_.assign(static_cast<std::size_t>(g.size()), 0);
-    for (int y = window.y0; y < window.y1; ++y) std::fill_n(reach_.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
     const Cell s = g.cell_at(from);
-    if (!window.contains(s.x, s.y)) return;
-    const int start = g.index(s);  // grid_route starts at the UAV's cell whatever it is
-    span_fill(
-        g, start, [&](int i, int x, int y) { return window.contains(x, y) && !reach_[i] && (i == start || flyable(belief, i)); },
-        [&](int i) { reach_[i] = 1; }, fill_stack_);
+    const int start = window.contains(s.x, s.y) ? g.index(s) : -1;  // grid_route starts at the UAV's cell whatever it is
+    auto open = [&](int i, int x, int y) { return window.contains(x, y) && !reach_[i] && (i == start || flyable(belief, i)); };
+    auto mark = [&](int i) { reach_[i] = 1; };
+    // Kept from the last plan when no cell of it lost its flyability, every change was noted,
+    // the window only grew and the start is the same (or both starts are flyable cells of it):
+    // the old component then lies in the new one, and every cell the new one adds is reached
+    // from it through a cell noted as changed or across the old window's edge, whence the fills
+    // below start. The union is the new component, as a fill anew would give it.
+    const bool same_start = start == reach_start_ || (reach_start_flyable_ && start >= 0 && reach_window_.contains(s.x, s.y) && reach_[start] &&
+                                                      flyable(belief, start));
+    const bool keep = reach_valid_ && reach_belief_ == &belief && reach_revision_ == belief.revision() &&
+                      reach_.size() == static_cast<std::size_t>(g.size()) && !reach_window_.empty() && window.contains(reach_window_) && start >= 0 &&
+                      same_start;
+    if (!keep) {
+        if (reach_.size() != static_cast<std::size_t>(g.size())) reach_.assign(static_cast<std::size_t>(g.size()), 0);
+        for (int y = window.y0; y < window.y1; ++y) std::fill_n(reach_.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
+        if (start >= 0) span_fill(g, start, open, mark, fill_stack_);
+    } else {
+        const GridBox& old = reach_window_;
+        // The cells new to the window start unreached.
+        for (int y = window.y0; y < window.y1; ++y) {
+            if (y < old.y0 || y >= old.y1) {
+                std::fill_n(reach_.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
+            } else {
+                std::fill_n(reach_.begin() + g.index(window.x0, y), old.x0 - window.x0, std::uint8_t{0});
+                std::fill_n(reach_.begin() + g.index(old.x1, y), window.x1 - old.x1, std::uint8_t{0});
+            }
+        }
+        auto next_to_reached = [&](int i) {
+            const Cell c = g.cell_of_index(i);
+            for (int k = 0; k < 4; ++k) {
+                const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
+                if (window.contains(nx, ny) && reach_[g.index(nx, ny)]) return true;
+            }
+            return false;
+        };
+        for (int i : pending_) {
+            const Cell c = g.cell_of_index(i);
+            if (open(i, c.x, c.y) && next_to_reached(i)) span_fill(g, i, open, mark, fill_stack_);
+        }
+        if (!(window == old)) {
+            // Across the old window's edge: from each reached cell on it.
+            auto across = [&](int x, int y, int nx, int ny) {
+                if (old.contains(nx, ny) || !window.contains(nx, ny) || !reach_[g.index(x, y)]) return;
+                const int n = g.index(nx, ny);
+                if (open(n, nx, ny)) span_fill(g, n, open, mark, fill_stack_);
+            };
+            for (int x = old.x0; x < old.x1; ++x) {
+                across(x, old.y0, x, old.y0 - 1);
+                across(x, old.y1 - 1, x, old.y1);
+            }
+            for (int y = old.y0; y < old.y1; ++y) {
+                across(old.x0, y, old.x0 - 1, y);
+                across(old.x1 - 1, y, old.x1, y);
+            }
+        }
+    }
+    reach_valid_ = start >= 0;
+    reach_belief_ = &belief;
+    reach_revision_ = belief.revision();
+    reach_window_ = window;
+    reach_start_ = start;
+    reach_start_flyable_ = start >= 0 && flyable(belief, start);
+    pending_.clear();
 }
 
 std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec2 to) {

@@ -117,6 +117,15 @@ public:
     /// inside it. Unknown space beyond it enters only the unknown regions of
     /// region_rate_targets, each counted up to the window's edge (UnknownRegions::label).
     GridBox window(const BeliefMap& belief, const UavState& uav) const;
+    /// The cells of `belief` that changed since the last call (BeliefMap::integrate's lists):
+    /// the flyable component of the global selector is then kept between plans and grown from
+    /// them, instead of filled anew (the same cells either way). Once called, it must see every
+    /// change before the next plan; a plan whose belief changed otherwise (BeliefMap::revision)
+    /// fills anew.
+    void note_changes(const BeliefMap& belief, const std::vector<int>& changed);
+    /// Whether the last plan's global selector could reach cell i (its flyable component; false
+    /// outside that plan's window or when the plan did not need it).
+    bool reached(int i) const { return reach_valid_ && i >= 0 && i < static_cast<int>(reach_.size()) && reach_[i]; }
     /// Whether the UAV may fly over cell i.
     bool flyable(const BeliefMap& belief, int i) const;
     /// Weight of one cell in Eq. UAV_info_gain.
@@ -138,8 +147,16 @@ private:
     std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector
     UnknownRegions regions_;        ///< with region_rate_targets
     std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
-    std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in the plan's window)
+    std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in reach_window_)
     std::vector<int> fill_stack_;  ///< flood_flyable: span_fill's seeds
+    // The component kept between plans (note_changes).
+    bool reach_valid_ = false;
+    const BeliefMap* reach_belief_ = nullptr;
+    std::uint64_t reach_revision_ = 0;  ///< the belief's revision that reach_ and pending_ account for
+    GridBox reach_window_;
+    int reach_start_ = -1;
+    bool reach_start_flyable_ = false;
+    std::vector<int> pending_;  ///< cells noted as changed since the last fill and flyable then
     GridDijkstra route_search_;     ///< grid_route's search, its arrays reused
     std::vector<std::uint8_t> claim_;  ///< mark_claim of the plan's ugv_target (valid in the plan's window)
 };
