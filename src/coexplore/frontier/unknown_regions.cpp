@@ -14,8 +14,8 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
 
 void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window) {
     // Regions are numbered in the order of their first cell by index, whatever the order of the
-    // fill (span_fill). Cells outside the window were reset by the last call that labelled them
-    // (window_), so only the last window and this one are passed over.
+    // fill (span_fill). Only the last call's window (window_) holds labels: resetting it leaves
+    // -1 everywhere, so only that window and this one are passed over.
     const GridGeometry& g = belief.geometry();
     require(GridBox::all(g).contains(window), "UnknownRegions::label: the window must lie in the grid");
     if (label_.size() != static_cast<std::size_t>(g.size())) {
@@ -26,8 +26,7 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
         if (b.empty()) return;
         for (int y = b.y0; y < b.y1; ++y) std::fill(label_.begin() + g.index(b.x0, y), label_.begin() + g.index(b.x1 - 1, y) + 1, -1);
     };
-    reset(window_);
-    reset(window);
+    reset(window_);  // -1 everywhere now
     window_ = window;
     cell_count_.clear();
     auto open = [&](int i, int x, int y) {

@@ -104,6 +104,8 @@ struct GridDistances {
     std::vector<std::uint8_t> settled;
     std::vector<std::vector<int>> buckets;
     std::vector<int> touched;  ///< the cells the last call gave a distance: the next call resets only these
+    std::vector<std::uint8_t> passable_memo;  ///< per call: 0 not asked yet, 1 passable, 2 not
+    std::vector<int> asked;                   ///< the cells whose passable_memo is set
 };
 
 /// The distances grid_dijkstra_inline gives with settle = (d <= max_cells), by Dial's bucket
@@ -118,16 +120,30 @@ void grid_distances_within(const GridGeometry& g, int start, Passable&& passable
     std::vector<double>& distance = out.distance_cells;
     // The search reaches a few thousand cells of a large map: reset only what the last call
     // touched (the whole arrays when the grid changed size).
-    if (distance.size() != static_cast<std::size_t>(g.size()) || out.settled.size() != distance.size()) {
+    if (distance.size() != static_cast<std::size_t>(g.size()) || out.settled.size() != distance.size() ||
+        out.passable_memo.size() != distance.size()) {
         distance.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<double>::infinity());
         out.settled.assign(static_cast<std::size_t>(g.size()), 0);
+        out.passable_memo.assign(static_cast<std::size_t>(g.size()), 0);
     } else {
         for (int i : out.touched) {
             distance[i] = std::numeric_limits<double>::infinity();
             out.settled[i] = 0;
         }
+        for (int i : out.asked) out.passable_memo[i] = 0;
     }
     out.touched.clear();
+    out.asked.clear();
+    // Each cell is asked about by up to eight neighbours (and twice more for diagonal steps):
+    // passable(i) is called once per cell and remembered.
+    auto memo_passable = [&](int j) {
+        std::uint8_t& m = out.passable_memo[j];
+        if (m == 0) {
+            m = passable(j) ? 1 : 2;
+            out.asked.push_back(j);
+        }
+        return m == 1;
+    };
     const int last = static_cast<int>(std::floor(max_cells)) + 2;  // a step from the last settled bucket lands at most here
     out.buckets.resize(static_cast<std::size_t>(last + 1));
     for (auto& bucket : out.buckets) bucket.clear();
@@ -143,7 +159,7 @@ void grid_distances_within(const GridGeometry& g, int start, Passable&& passable
             // cell, or one beyond the range: nothing to settle.
             if (out.settled[i] || static_cast<int>(std::floor(d)) != b || d > max_cells) continue;
             out.settled[i] = 1;
-            for_each_grid_step(g, i, passable, [&](int j, double step) {
+            for_each_grid_step(g, i, memo_passable, [&](int j, double step) {
                 const double nd = d + step;
                 if (nd < distance[j]) {
                     if (distance[j] == std::numeric_limits<double>::infinity()) out.touched.push_back(j);

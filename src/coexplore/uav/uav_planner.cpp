@@ -336,8 +336,17 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     if (out.best < 0 || params_.global_rate_factor > 0) {
         // Summed-area table of the cell gains over the window: each hover footprint is a box sum
         // in O(1).
+        // Every entry is written but the first row and column (zeros); the table keeps its
+        // memory between plans (a window that grows would otherwise cost fresh pages each plan).
         const int W = w.x1 - w.x0 + 1;
-        gain_sum_.assign(static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1), 0.0);
+        const std::size_t entries = static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1);
+        if (gain_sum_.size() < entries) {
+            gain_sum_.clear();
+            gain_sum_.shrink_to_fit();
+            gain_sum_.resize(std::max(entries, static_cast<std::size_t>(g.width + 1) * (g.height + 1)));
+        }
+        std::fill_n(gain_sum_.begin(), W, 0.0);
+        for (int y = w.y0; y < w.y1; ++y) gain_sum_[static_cast<std::size_t>(y - w.y0 + 1) * W] = 0.0;
         for (int y = w.y0; y < w.y1; ++y) {
             double row = 0;
             const int ly = y - w.y0;

@@ -43,11 +43,6 @@ UgvPlanner::UgvPlanner(UgvPlannerParams params) : params_(params) {
     require(params.radius_m >= 0.0, "UgvPlanner: radius must be non-negative");
 }
 
-bool UgvPlanner::traversable(int i) const {
-    const Cell c = g_.cell_of_index(i);
-    return traversable_at(c.x, c.y, i);
-}
-
 void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
     if (!(g_ == belief.geometry()) || known_.empty()) {
         g_ = belief.geometry();

@@ -89,7 +89,11 @@ public:
     FieldCellKind field_kind(int i) const;
     /// Whether a vehicle centre may be in cell i (free, known, not within the radius of an
     /// obstacle or of the map border).
-    bool traversable(int i) const;
+    bool traversable(int i) const {
+        if (known_[i] != CellState::Free || occ_near_[i] != 0) return false;  // most cells asked: no division
+        const Cell c = g_.cell_of_index(i);
+        return traversable_at(c.x, c.y, i);
+    }
     /// traversable(i) with i's cell (x, y) given (no division).
     bool traversable_at(int x, int y, int i) const {
         const int r = border_cells_;
