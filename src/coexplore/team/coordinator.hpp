@@ -25,11 +25,11 @@
 #include "coexplore/frontier/frontier_map.hpp"
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
+#include "coexplore/team/far_from_ugv.hpp"
 #include "coexplore/team/plan_event.hpp"
 #include "coexplore/team/team_config.hpp"
 #include "coexplore/traj/bernstein_trajectory.hpp"
 #include "coexplore/traj/piecewise_polynomial.hpp"
-#include "coexplore/team/far_from_ugv.hpp"
 #include "coexplore/uav/uav_planner.hpp"
 #include "coexplore/ugv/ugv_call_log.hpp"
 #include "coexplore/ugv/ugv_planner.hpp"
@@ -176,9 +176,9 @@ private:
     };
     UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in, UavTargets targets);
     UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
-    // The UAV's per-cell gain inputs, valid inside `window` (UavPlanner::window, the cells its
-    // plan reads): each costs the window's area, not the map's.
-    /// partition: with team.uav_partition's Voronoi cells of the other UAVs (the caller checks that there are some).
+    /// The cells whose gain the UAV leaves to others, valid inside `window` (UavPlanner::window,
+    /// the cells its plan reads; the cost is the window's area, not the map's). partition: with
+    /// team.uav_partition's Voronoi cells of the other UAVs (the caller checks that there are some).
     const std::vector<std::uint8_t>* cells_left_to_others(const BeliefMap& belief, const Aerial& m, const std::vector<VehicleState>& state, double now,
                                                           bool partition, const GridBox& window);
     /// The far-from-UGV weights (nullptr: off). The cost of these two is the cells whose weight
