@@ -123,7 +123,7 @@ restart() {
   local lib="$build/ros/coexplore/lib" dir="$out/restart"
   rosparam set /use_sim_time false
   local common=(_env:=maze _seed:=2 _config:="$config")
-  "$lib/coexplore_sim" __name:=restart_sim "${common[@]}" _time_limit:=40 _out:="$dir" > "$out/restart.sim.log" 2>&1 &
+  "$lib/coexplore_sim" __name:=restart_sim "${common[@]}" _time_limit:=100 _out:="$dir" > "$out/restart.sim.log" 2>&1 &
   local sim=$!
   "$lib/coexplore_mapper" __name:=restart_mapper "${common[@]}" > "$out/restart.mapper.log" 2>&1 &
   local mapper=$!
@@ -132,6 +132,12 @@ restart() {
   timeout 60 rostopic echo -n 1 /coexplore/progress > /dev/null 2>&1 || true  # the run has begun
   sleep 1
   kill $explorer 2>/dev/null; wait $explorer 2>/dev/null || true
+  # Longer than the sim's 2 s before it sends a frame again: without the pause a new explorer
+  # that connects quickly answers from the mapper's latched map. And the run lasts 100 s
+  # simulated (about 15 s here): with 40 s the run was at 38 s when the explorer was killed
+  # (rostopic takes a few seconds to start), so whether the sim had to send its frame again
+  # (checked below) depended on the machine's speed (2026-12-18: it failed once on a fresh clone).
+  sleep 3
   "$lib/coexplore_explorer" __name:=restart_explorer "${common[@]}" > "$out/restart.explorer2.log" 2>&1 &
   explorer=$!
   local ok=1
@@ -148,7 +154,7 @@ restart() {
       { echo "closed_loop: restart: the vehicles did not move on" >&2; ok=0; }
     grep -q "sending it again" "$out/restart.sim.log" || { echo "closed_loop: restart: the sim never waited for the new explorer" >&2; ok=0; }
   fi
-  [ $ok = 1 ] && echo "closed_loop: restart: the run went on after the explorer was restarted ($(jq .final_progress "$dir/summary.json") at 40 s, no collision)" || fail=1
+  [ $ok = 1 ] && echo "closed_loop: restart: the run went on after the explorer was restarted ($(jq .final_progress "$dir/summary.json") at 100 s, no collision)" || fail=1
 }
 
 # The bag of `run --bag` replays: rosbag play publishes its belief, odometry and trajectories.
