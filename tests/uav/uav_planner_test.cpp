@@ -502,5 +502,34 @@ TEST(UavPlanner, KeptFlyableComponentEqualsAFillAnew) {
     }
 }
 
+// The UAV planned from the only gap of a tall wall; the gap then turns no-fly (noted) and the UAV
+// moves on: the kept component must not keep the room beyond the wall, which hung on that cell.
+TEST(UavPlanner, KeptFlyableComponentDropsWhatHungOnTheOldStart) {
+    BeliefMap m(GridGeometry{100, 60, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int y = 10; y < 50; ++y)
+        for (int x = 10; x < 90; ++x) m.set(g.index(x, y), CellState::Free);
+    for (int y = 10; y < 50; ++y)
+        if (y != 30) m.set(g.index(50, y), CellState::Occupied, 2.5f);
+    UavPlannerParams p;
+    p.global_rate_factor = 3.0;
+    UavPlanner kept(p);
+    FrontierMap f;
+    f.recompute(m);
+    const Vec2 gap = g.center(g.index(50, 30));
+    kept.plan(m, f, UavState{gap, {0.0, 0.0}});
+    ASSERT_TRUE(kept.reached(g.index(80, 40)));
+    std::vector<int> changed;
+    if (m.set(g.index(50, 30), CellState::Occupied, 2.5f)) changed.push_back(g.index(50, 30));
+    kept.note_changes(m, changed);
+    f.recompute(m);
+    const UavState inside{g.center(g.index(40, 30)), {0.0, 0.0}};
+    kept.plan(m, f, inside);
+    UavPlanner fresh(p);
+    fresh.plan(m, f, inside);
+    EXPECT_FALSE(fresh.reached(g.index(80, 40)));
+    for (int i = 0; i < g.size(); ++i) ASSERT_EQ(kept.reached(i), fresh.reached(i)) << "cell " << i;
+}
+
 }  // namespace coex
 

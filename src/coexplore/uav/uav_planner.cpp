@@ -104,6 +104,7 @@ void UavPlanner::note_changes(const BeliefMap& belief, const std::vector<int>& c
             return;
         }
         if (fly) pending_.push_back(i);
+        if (i == reach_start_ && !fly) reach_start_flyable_ = false;  // the component may hang on it now
     }
     if (pending_.size() > static_cast<std::size_t>(g.size()) / 4) {  // plans without a fill for long: start anew
         reach_valid_ = false;
