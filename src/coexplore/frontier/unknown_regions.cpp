@@ -1,7 +1,6 @@
 #include "coexplore/frontier/unknown_regions.hpp"
 
-#include <algorithm>
-
+#include "coexplore/map/box_fill.hpp"
 #include "coexplore/map/grid.hpp"
 #include "coexplore/map/span_fill.hpp"
 #include "coexplore/util/error.hpp"
@@ -22,11 +21,7 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
         label_.assign(static_cast<std::size_t>(g.size()), -1);
         window_ = GridBox{};
     }
-    auto reset = [&](const GridBox& b) {
-        if (b.empty()) return;
-        for (int y = b.y0; y < b.y1; ++y) std::fill(label_.begin() + g.index(b.x0, y), label_.begin() + g.index(b.x1 - 1, y) + 1, -1);
-    };
-    reset(window_);  // -1 everywhere now
+    fill_box(g, window_, -1, label_);  // -1 everywhere now
     window_ = window;
     cell_count_.clear();
     auto open = [&](int i, int x, int y) {

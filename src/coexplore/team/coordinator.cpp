@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "coexplore/map/box_fill.hpp"
 #include "coexplore/map/inflation.hpp"
 #include "coexplore/map/span_fill.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
@@ -383,10 +384,7 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
     // is read, and it is cleared again before the next plan reads it.
     left_to_others_.resize(static_cast<std::size_t>(g.size()));
     reached_.resize(static_cast<std::size_t>(g.size()));
-    const auto clear = [&](std::vector<std::uint8_t>& flags) {
-        for (int y = window.y0; y < window.y1; ++y) std::fill_n(flags.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
-    };
-    clear(left_to_others_);
+    fill_box(g, window, std::uint8_t{0}, left_to_others_);
     if (!ground_.empty() && c_.team.ground_frontiers_to_ugv) {
         any = true;
         for (const Ground& u : ground_) {
@@ -399,7 +397,7 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
             // UAV, else no one would take them. Traversable cells are known, so the component
             // lies in the window.
             const int start = g.index(uc);
-            clear(reached_);
+            fill_box(g, window, std::uint8_t{0}, reached_);
             span_fill(
                 g, start,
                 [&](int i, int x, int y) { return window.contains(x, y) && !reached_[i] && (i == start || u.planner.traversable_at(x, y, i)); },
@@ -479,14 +477,14 @@ SparseWeights* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const st
     return &far_weights_;
 }
 
-const std::vector<float>* Coordinator::discounted_by_misses(std::size_t cells, SparseWeights* weights) {
+const std::vector<float>* Coordinator::discounted_by_misses(SparseWeights* weights) {
     // The expected gain of a cell falls with the evidence that it is hard to see: a cell the
     // camera missed m times (in full misses, kOccludedMissWeight units each) weighs
     // 1 / (1 + kMissDiscount m), until it is given up (kHopelessAfter). The UAV sees the easy
     // cells first and comes back for the hard ones, instead of hovering beside them.
     if (missed_.empty()) return weights ? &weights->values : nullptr;
     if (!weights) {
-        ones_.reset(cells, 1.0f);
+        ones_.reset(camera_misses_.size(), 1.0f);
         weights = &ones_;
     }
     for (int i : missed_) {
@@ -609,7 +607,7 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     UavRoute route;
     if (paper) {
         const GridBox window = m.planner.window(belief, UavState{uav.p, uav.v});
-        in = {cells_left_to_others(belief, m, state, now, partition, window), discounted_by_misses(camera_misses_.size(), far_from_ugv_gains(belief, state))};
+        in = {cells_left_to_others(belief, m, state, now, partition, window), discounted_by_misses(far_from_ugv_gains(belief, state))};
         route = uav_paper_route(belief, m, uav, in, UavTargets::Any);
         if (partition && route.waypoints.size() < 2) {
             // Nothing to explore in its own part of the airspace: the whole map.

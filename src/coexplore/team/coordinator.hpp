@@ -186,7 +186,7 @@ private:
     SparseWeights* far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state);
     /// weights (nullptr: all 1) times 1 / (1 + kMissDiscount x the cell's full misses), in place,
     /// or weights when no cell was missed.
-    const std::vector<float>* discounted_by_misses(std::size_t cells, SparseWeights* weights);
+    const std::vector<float>* discounted_by_misses(SparseWeights* weights);
     std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const;
     bool uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
     std::vector<Vec2> ugv_preview_poses(const VehicleState& ugv, double now) const;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "coexplore/map/box_fill.hpp"
 #include "coexplore/map/claim.hpp"
 #include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/map/span_fill.hpp"
@@ -135,19 +136,16 @@ void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from, const GridBox
                       same_start;
     if (!keep) {
         if (reach_.size() != static_cast<std::size_t>(g.size())) reach_.assign(static_cast<std::size_t>(g.size()), 0);
-        for (int y = window.y0; y < window.y1; ++y) std::fill_n(reach_.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
+        fill_box(g, window, std::uint8_t{0}, reach_);
         if (start >= 0) span_fill(g, start, open, mark, fill_stack_);
     } else {
         const GridBox& old = reach_window_;
-        // The cells new to the window start unreached.
-        for (int y = window.y0; y < window.y1; ++y) {
-            if (y < old.y0 || y >= old.y1) {
-                std::fill_n(reach_.begin() + g.index(window.x0, y), window.x1 - window.x0, std::uint8_t{0});
-            } else {
-                std::fill_n(reach_.begin() + g.index(window.x0, y), old.x0 - window.x0, std::uint8_t{0});
-                std::fill_n(reach_.begin() + g.index(old.x1, y), window.x1 - old.x1, std::uint8_t{0});
-            }
-        }
+        // The cells new to the window start unreached: the rows below and above the old window,
+        // and beside it on its rows.
+        fill_box(g, GridBox{window.x0, window.y0, window.x1, old.y0}, std::uint8_t{0}, reach_);
+        fill_box(g, GridBox{window.x0, old.y1, window.x1, window.y1}, std::uint8_t{0}, reach_);
+        fill_box(g, GridBox{window.x0, old.y0, old.x0, old.y1}, std::uint8_t{0}, reach_);
+        fill_box(g, GridBox{old.x1, old.y0, window.x1, old.y1}, std::uint8_t{0}, reach_);
         auto next_to_reached = [&](int i) {
             const Cell c = g.cell_of_index(i);
             for (int k = 0; k < 4; ++k) {
@@ -279,7 +277,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     }
     if (ugv_target) {
         claim_.resize(static_cast<std::size_t>(g.size()));
-        for (int y = w.y0; y < w.y1; ++y) std::fill_n(claim_.begin() + g.index(w.x0, y), w.x1 - w.x0, std::uint8_t{0});
+        fill_box(g, w, std::uint8_t{0}, claim_);
         // The UGV's claim (Sec. 3.2, "left to the UGV"): frontier A, and with claim_unknown the
         // unknown cells, around its target.
         mark_claim(
