@@ -90,5 +90,29 @@ TEST(ViewFallback, AShorterDriveWinsAtEqualGain) {
     EXPECT_LT(g.cell_of_index(v.cells.back()).y, 20);
 }
 
+TEST(ViewFallback, FindsAViewBeyondTheNearestCandidates) {
+    // A hall 30 m long, known free, whose only opening is a gap in its far end wall: the nearest
+    // candidates by driving distance lie in known space far from any unknown cell. Candidates
+    // out of the laser's range of every unknown cell are not counted against max_candidates.
+    BeliefMap b(GridGeometry{320, 20, 0.1, 0.0, 0.0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x <= 300; ++x) {
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 300 && (y < 9 || y > 11));
+            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else if (x < 300) b.set(g.index(x, y), CellState::Free);
+        }
+    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0), dead(passable.size(), 0);
+    for (int y = 5; y < 15; ++y)
+        for (int x = 5; x < 295; ++x) passable[g.index(x, y)] = 1;
+    ViewParams params;
+    params.max_candidates = 20;
+    const ViewChoice v = best_view(b, g.index(6, 6), passable, dead, params);
+    ASSERT_FALSE(v.cells.empty());
+    // The view is within the laser's range of the gap, at the hall's far end.
+    EXPECT_GE(g.cell_of_index(v.cells.back()).x, 300 - static_cast<int>(params.laser_range_m / g.resolution_m));
+    EXPECT_GE(v.gain, params.min_gain);
+}
+
 }  // namespace
 }  // namespace coex

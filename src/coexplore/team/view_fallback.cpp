@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
@@ -33,6 +34,54 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint
     }
 }
 
+// The octile distance [cells] of each cell to the nearest source: an unknown cell that
+// is not dead and has a known free 4-neighbour, where every laser ray that sees unknown space
+// enters it. A candidate farther than the laser's range from every source can promise nothing,
+// so the candidates below are only those near one: else the nearest max_candidates by driving
+// distance could all lie in known space, far from the unknown (a warehouse's aisles along the
+// far side of a hall), and no view would be found while one exists. Two chamfer passes over
+// the known box grown by a cell, where every source and every passable cell lies.
+void near_unknown_distances(const BeliefMap& belief, const std::vector<std::uint8_t>& dead, std::vector<float>& dist) {
+    const GridGeometry& g = belief.geometry();
+    const GridBox kb = belief.known_box();
+    dist.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<float>::infinity());
+    if (kb.empty()) return;
+    const GridBox b{std::max(kb.x0 - 1, 0), std::max(kb.y0 - 1, 0), std::min(kb.x1 + 1, g.width), std::min(kb.y1 + 1, g.height)};
+    for (int y = b.y0; y < b.y1; ++y)
+        for (int x = b.x0; x < b.x1; ++x) {
+            const int i = g.index(x, y);
+            if (belief.state(i) != CellState::Unknown || dead[i]) continue;
+            for (int k = 0; k < 4; ++k) {
+                const int nx = x + kDx4[k], ny = y + kDy4[k];
+                if (g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Free) {
+                    dist[i] = 0.0f;
+                    break;
+                }
+            }
+        }
+    constexpr float kDiagonal = 1.41421356f;
+    auto relax = [&](int i, int x, int y, int dx, int dy, float w) {
+        const int nx = x + dx, ny = y + dy;
+        if (b.contains(nx, ny)) dist[i] = std::min(dist[i], dist[g.index(nx, ny)] + w);
+    };
+    for (int y = b.y0; y < b.y1; ++y)
+        for (int x = b.x0; x < b.x1; ++x) {
+            const int i = g.index(x, y);
+            relax(i, x, y, -1, 0, 1.0f);
+            relax(i, x, y, 0, -1, 1.0f);
+            relax(i, x, y, -1, -1, kDiagonal);
+            relax(i, x, y, 1, -1, kDiagonal);
+        }
+    for (int y = b.y1 - 1; y >= b.y0; --y)
+        for (int x = b.x1 - 1; x >= b.x0; --x) {
+            const int i = g.index(x, y);
+            relax(i, x, y, 1, 0, 1.0f);
+            relax(i, x, y, 0, 1, 1.0f);
+            relax(i, x, y, 1, 1, kDiagonal);
+            relax(i, x, y, -1, 1, kDiagonal);
+        }
+}
+
 }  // namespace
 
 ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<std::uint8_t>& dead,
@@ -46,11 +95,15 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     // space when an obstacle was seen late; it is passable for its own first step).
     std::vector<int> candidates;
     const double min_cells = params.min_distance_m / g.resolution_m;
+    const double range_cells = params.laser_range_m / g.resolution_m;
+    std::vector<float> near_unknown;
+    near_unknown_distances(belief, dead, near_unknown);
     const GridDijkstra paths = grid_dijkstra_inline(
         g, start, [&](int j) { return j == start || passable[j] != 0; },
         [&](int i, double d) {
             const Cell c = g.cell_of_index(i);
-            if (d >= min_cells && c.x % params.lattice_cells == 0 && c.y % params.lattice_cells == 0) candidates.push_back(i);
+            if (d >= min_cells && c.x % params.lattice_cells == 0 && c.y % params.lattice_cells == 0 && near_unknown[i] <= range_cells)
+                candidates.push_back(i);
             return static_cast<int>(candidates.size()) < params.max_candidates;
         });
     std::vector<int> stamp(static_cast<std::size_t>(g.size()), 0), cells;
