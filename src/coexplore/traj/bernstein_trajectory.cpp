@@ -308,6 +308,7 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         // first-piece factor that worked) look for a shorter feasible stretch between levels j - 1
         // and j: a 1.5 ladder alone left trajectories up to 1.5 times slower than they could be.
         double attempt_level = 0.0;
+        int first_axis = 0;
         auto attempt = [&](double stretch, double first) {
             ++out.attempts;
             std::vector<double> T = schedule.durations;
@@ -318,17 +319,26 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
                 ++out.skipped;
                 return false;
             }
-            QpStatus sx = QpStatus::NumericalError, sy = QpStatus::NumericalError;
-            const Eigen::VectorXd cx =
-                solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, sx, out.qp_iterations, workspace);
-            const Eigen::VectorXd cy =
-                cx.size() ? solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, sy, out.qp_iterations, workspace)
-                          : Eigen::VectorXd();
-            last = cx.size() ? sy : sx;
-            if (!(cx.size() && cy.size())) {
-                ++out.retries;
-                return false;
+            // The axes' QPs are independent, and an allocation needs both: the axis that failed
+            // last in this call goes first, so that a failure costs one QP where it can (the
+            // binding axis mostly stays the same along the ladder; the solutions do not depend
+            // on the order).
+            Eigen::VectorXd c[2];
+            for (const int axis : {first_axis, 1 - first_axis}) {
+                QpStatus status = QpStatus::NumericalError;
+                c[axis] = axis == 0 ? solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, status,
+                                                 out.qp_iterations, workspace)
+                                    : solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, status,
+                                                 out.qp_iterations, workspace);
+                last = status;
+                if (!c[axis].size()) {
+                    first_axis = axis;
+                    ++out.retries;
+                    return false;
+                }
             }
+            const Eigen::VectorXd& cx = c[0];
+            const Eigen::VectorXd& cy = c[1];
             const int nc = prm.degree + 1;
             std::vector<PolynomialPiece> pieces;
             out.control_points.clear();
