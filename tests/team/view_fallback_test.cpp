@@ -4,15 +4,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace coex {
 namespace {
+
+constexpr float kNever = std::numeric_limits<float>::infinity();
 
 // 60 x 40 cells at 0.1 m: a known free room x < 30 closed by a wall at x = 30 with a gap at
 // y in [gap0, gap1]; unknown beyond. Every free cell of the room is passable.
 struct Room {
     BeliefMap b{GridGeometry{60, 40, 0.1, 0.0, 0.0}};
-    std::vector<std::uint8_t> passable, dead;
+    std::vector<std::uint8_t> passable;
+    std::vector<float> missed;
     explicit Room(int gap0 = 18, int gap1 = 21) {
         const GridGeometry& g = b.geometry();
         for (int y = 0; y < g.height; ++y)
@@ -22,7 +27,7 @@ struct Room {
                 else if (x < 30) b.set(g.index(x, y), CellState::Free);
             }
         passable.assign(static_cast<std::size_t>(g.size()), 0);
-        dead.assign(passable.size(), 0);
+        missed.assign(passable.size(), kNever);
         for (int y = 5; y < 35; ++y)
             for (int x = 5; x < 25; ++x) passable[g.index(x, y)] = 1;
     }
@@ -31,7 +36,7 @@ struct Room {
 
 TEST(ViewFallback, LooksThroughTheGapItCannotDriveThrough) {
     Room r;
-    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{});
+    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{});
     ASSERT_FALSE(v.cells.empty());
     EXPECT_EQ(v.cells.front(), r.at(6, 6));
     EXPECT_GE(v.gain, ViewParams{}.min_gain);
@@ -50,16 +55,16 @@ TEST(ViewFallback, LooksThroughTheGapItCannotDriveThrough) {
 
 TEST(ViewFallback, NoViewWhenNothingUnknownIsInSight) {
     Room r(40, 40);  // no gap: the room is closed
-    EXPECT_TRUE(best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{}).cells.empty());
+    EXPECT_TRUE(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}).cells.empty());
 }
 
-TEST(ViewFallback, DeadCellsPromiseNothing) {
+TEST(ViewFallback, CellsMissedFromUpCloseAreGivenUp) {
     Room r;
-    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{});
+    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{});
     ASSERT_FALSE(v.cells.empty());
     for (int i = 0; i < r.b.geometry().size(); ++i)
-        if (r.b.state(i) == CellState::Unknown) r.dead[i] = 1;
-    EXPECT_TRUE(best_view(r.b, r.at(6, 6), r.passable, r.dead, ViewParams{}).cells.empty());
+        if (r.b.state(i) == CellState::Unknown) r.missed[i] = 0.0f;
+    EXPECT_TRUE(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}).cells.empty());
 }
 
 TEST(ViewFallback, ViewsNearTheStartAreNotCandidates) {
@@ -68,7 +73,7 @@ TEST(ViewFallback, ViewsNearTheStartAreNotCandidates) {
     std::fill(r.passable.begin(), r.passable.end(), 0);
     for (int y = 19; y <= 21; ++y)
         for (int x = 26; x <= 28; ++x) r.passable[r.at(x, y)] = 1;
-    EXPECT_TRUE(best_view(r.b, r.at(27, 20), r.passable, r.dead, ViewParams{}).cells.empty());
+    EXPECT_TRUE(best_view(r.b, r.at(27, 20), r.passable, r.missed, ViewParams{}).cells.empty());
 }
 
 TEST(ViewFallback, AShorterDriveWinsAtEqualGain) {
@@ -82,10 +87,11 @@ TEST(ViewFallback, AShorterDriveWinsAtEqualGain) {
             if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
             else if (x < 30) b.set(g.index(x, y), CellState::Free);
         }
-    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0), dead(passable.size(), 0);
+    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0);
+    std::vector<float> missed(passable.size(), kNever);
     for (int y = 5; y < 35; ++y)
         for (int x = 5; x < 25; ++x) passable[g.index(x, y)] = 1;
-    const ViewChoice v = best_view(b, g.index(6, 6), passable, dead, ViewParams{});
+    const ViewChoice v = best_view(b, g.index(6, 6), passable, missed, ViewParams{});
     ASSERT_FALSE(v.cells.empty());
     EXPECT_LT(g.cell_of_index(v.cells.back()).y, 20);
 }
@@ -102,16 +108,78 @@ TEST(ViewFallback, FindsAViewBeyondTheNearestCandidates) {
             if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
             else if (x < 300) b.set(g.index(x, y), CellState::Free);
         }
-    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0), dead(passable.size(), 0);
+    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0);
+    std::vector<float> missed(passable.size(), kNever);
     for (int y = 5; y < 15; ++y)
         for (int x = 5; x < 295; ++x) passable[g.index(x, y)] = 1;
     ViewParams params;
     params.max_candidates = 20;
-    const ViewChoice v = best_view(b, g.index(6, 6), passable, dead, params);
+    const ViewChoice v = best_view(b, g.index(6, 6), passable, missed, params);
     ASSERT_FALSE(v.cells.empty());
     // The view is within the laser's range of the gap, at the hall's far end.
     EXPECT_GE(g.cell_of_index(v.cells.back()).x, 300 - static_cast<int>(params.laser_range_m / g.resolution_m));
     EXPECT_GE(v.gain, params.min_gain);
+}
+
+TEST(ViewFallback, ACellMissedFromAfarIsPromisedOnlyByANearerView) {
+    // Every unknown cell was missed from 2 m: views count a cell only when nearer than 1 m.
+    Room r;
+    const ViewChoice first = best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{});
+    ASSERT_FALSE(first.cells.empty());
+    for (int i = 0; i < r.b.geometry().size(); ++i)
+        if (r.b.state(i) == CellState::Unknown) r.missed[i] = 2.0f;
+    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{});
+    ASSERT_FALSE(v.cells.empty());
+    const GridGeometry& g = r.b.geometry();
+    const Vec2 at = g.center(v.cells.back());
+    for (int i : v.promised) {
+        const Vec2 c = g.center(i);
+        EXPECT_LT(std::hypot(c.x - at.x, c.y - at.y), 1.0);
+    }
+    EXPECT_LT(v.gain, first.gain);
+    // The view moves up to the gap (x = 30): the passable room ends at x = 24, 0.6 m short.
+    EXPECT_GE(g.cell_of_index(v.cells.back()).x, 21);
+}
+
+void expect_same(const ViewChoice& a, const ViewChoice& b) {
+    EXPECT_EQ(a.cells, b.cells);
+    EXPECT_EQ(a.promised, b.promised);
+    EXPECT_EQ(a.gain, b.gain);
+    EXPECT_EQ(a.distance_m, b.distance_m);
+}
+
+TEST(ViewFallback, TheGainCacheGivesTheSameViewsAsAFreshSearch) {
+    Room r;
+    const GridGeometry& g = r.b.geometry();
+    ViewGainCache cache;
+    expect_same(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &cache), best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}));
+    // The wall's gap closes and a new one opens lower down, noted: the view moves with it.
+    std::vector<int> changed;
+    for (int y = 5; y <= 21; ++y) {
+        const bool gap = y <= 8;
+        r.b.set(r.at(30, y), gap ? CellState::Free : CellState::Occupied, gap ? 0.0f : 1.0f);
+        changed.push_back(r.at(30, y));
+    }
+    cache.note_changes(r.b, changed);
+    const ViewChoice cached = best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &cache);
+    expect_same(cached, best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}));
+    ASSERT_FALSE(cached.cells.empty());
+    EXPECT_LE(g.cell_of_index(cached.cells.back()).y, 14);
+    // A change that is not noted: the belief's revision differs, and the cache starts anew.
+    for (int y = 5; y <= 8; ++y) r.b.set(r.at(30, y), CellState::Occupied, 1.0f);
+    expect_same(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &cache), best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}));
+    // Missed cells, noted: the same as a fresh search.
+    for (int y = 9; y <= 30; ++y) r.b.set(r.at(30, y), CellState::Free);
+    ViewGainCache warm;
+    (void)best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &warm);
+    changed.clear();
+    for (int i = 0; i < g.size(); ++i)
+        if (r.b.state(i) == CellState::Unknown && g.cell_of_index(i).y < 20) {
+            r.missed[i] = 1.0f;
+            changed.push_back(i);
+        }
+    warm.note_changes(r.b, changed);
+    expect_same(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &warm), best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}));
 }
 
 }  // namespace

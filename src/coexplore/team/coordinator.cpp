@@ -66,7 +66,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     const bool both_kinds = has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial);
     for (int k = 0; k < static_cast<int>(team_.size()); ++k) {
         if (team_[k] == VehicleKind::Ground) {
-            ground_.push_back(Ground{k, UgvPlanner(ugv_planner_params(c_.ugv)), {}, {}});
+            ground_.push_back(Ground{k, UgvPlanner(ugv_planner_params(c_.ugv)), {}, {}, false, {}});
         } else {
             const UavConfig u = aerial_config(c_.uav, c_.team, static_cast<int>(aerial_.size()));
             aerial_.push_back(Aerial{k, u, UavPlanner(uav_planner_params(u, c_.team, both_kinds, c_.airspace_free)),
@@ -76,7 +76,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     const auto n = static_cast<std::size_t>(belief.geometry().size());
     camera_misses_.assign(n, 0);
     hopeless_.assign(n, 0);
-    ugv_view_dead_.assign(n, 0);
+    ugv_view_missed_from_.assign(n, std::numeric_limits<float>::infinity());
     ugv_ignored_.assign(n, 0);
     frontiers_.recompute(belief);
 }
@@ -133,7 +133,10 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
     }
     frontiers_.update(belief, changed);
     for (Aerial& m : aerial_) m.planner.note_changes(belief, changed);
-    for (Ground& m : ground_) m.planner.update_configuration_space(planning_view(m, belief, vehicles));
+    for (Ground& m : ground_) {
+        m.planner.update_configuration_space(planning_view(m, belief, vehicles));
+        m.view_gains.note_changes(belief, changed);
+    }
     const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
     if (!all_idle) stalled_since_ = -1;
     else if (stalled_since_ < 0) stalled_since_ = now;
@@ -179,12 +182,18 @@ bool Coordinator::ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, 
 void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me) {
     // Arrived, and the target is still a frontier: the laser cannot resolve it from where the
     // UGV can stand. Give up on the frontier cells around it. At a view: the promised cells
-    // that stayed unknown cannot be seen from there; no view counts them again.
+    // that stayed unknown cannot be seen from there; only a much nearer view counts them again
+    // (ViewParams::retry_distance_factor).
     const GridGeometry& g = belief.geometry();
     if (me.view_target) {
         if (ugv.moving() || distance(ugv.p, me.target) >= 0.3) return;
+        std::vector<int> missed;
         for (int i : me.promised)
-            if (belief.state(i) == CellState::Unknown) ugv_view_dead_[i] = 1;
+            if (belief.state(i) == CellState::Unknown) {
+                ugv_view_missed_from_[i] = std::min(ugv_view_missed_from_[i], static_cast<float>(distance(ugv.p, g.center(i))));
+                missed.push_back(i);
+            }
+        for (Ground& m : ground_) m.view_gains.note_changes(belief, missed);
         me.promised.clear();
         me.view_target = me.has_target = false;
         return;
@@ -339,7 +348,7 @@ const std::vector<int>& Coordinator::frontier_owners(const BeliefMap& belief, co
     return owner_;
 }
 
-UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, std::vector<int>& promised) {
+UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const VehicleState& ugv, std::vector<int>& promised) {
     // The next-best-view fallback (view_fallback.hpp) over the UGV's configuration space.
     const GridGeometry& g = belief.geometry();
     const Cell c = g.cell_at(ugv.p);
@@ -348,7 +357,9 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, const Ground& m, con
     for (int i = 0; i < g.size(); ++i) passable_[i] = m.planner.traversable(i) ? 1 : 0;
     ViewParams params;
     params.laser_range_m = c_.ugv.laser_range_m;
-    ViewChoice v = best_view(belief, g.index(c), passable_, ugv_view_dead_, params);
+    // The cache follows the shared belief's changes (observe); a UGV of several plans on its own
+    // view, which changes with the others' positions, and goes without.
+    ViewChoice v = best_view(belief, g.index(c), passable_, ugv_view_missed_from_, params, ground_.size() < 2 ? &m.view_gains : nullptr);
     if (v.cells.empty()) return {};
     promised = std::move(v.promised);
     return m.planner.plan_along(v.cells, ugv.p);

@@ -26,6 +26,7 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/team/far_from_ugv.hpp"
+#include "coexplore/team/view_fallback.hpp"
 #include "coexplore/team/plan_event.hpp"
 #include "coexplore/team/team_config.hpp"
 #include "coexplore/traj/bernstein_trajectory.hpp"
@@ -143,6 +144,7 @@ private:
         BernsteinWarmStart ladder;  // its last feasible stretch level
         BeliefMap view;             // the belief with the other UGVs' planning disks occupied (teams of several)
         bool no_frontier = false;   // its last plan reached no frontier and found no view: it takes no frontier from the UAVs
+        ViewGainCache view_gains;   // its views' gains (alone: the shared belief is its view)
     };
     struct Aerial {
         int index = 0;
@@ -163,7 +165,7 @@ private:
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     const std::vector<int>& frontier_owners(const BeliefMap& belief, const std::vector<VehicleState>& state);
-    UgvPlan ugv_view_plan(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, std::vector<int>& promised);
+    UgvPlan ugv_view_plan(const BeliefMap& belief, Ground& m, const VehicleState& ugv, std::vector<int>& promised);
     bool ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const;
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
@@ -201,7 +203,7 @@ private:
     std::vector<std::uint16_t> camera_misses_;
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
-    std::vector<std::uint8_t> ugv_view_dead_;   // unknown cells a UGV's view promised and did not see
+    std::vector<float> ugv_view_missed_from_;   // per unknown cell a UGV's view promised and did not see: the least distance it was missed from [m]
     std::vector<std::uint8_t> passable_;        // per view plan: the UGV's configuration space
     std::vector<int> owner_;                    // per UGV plan (team.ugv_partition): the nearest UGV of each free cell
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan

@@ -12,9 +12,20 @@ namespace coex {
 
 namespace {
 
-// The unknown cells a laser at p would reach on the belief (not dead), each once.
+// Whether a view at p may count unknown cell i: never missed, or missed from farther away than
+// p by 1 / retry_distance_factor (a view far off sees a cell at a grazing angle or between its
+// rays; a nearer one may see it).
+bool still_promising(const BeliefMap& belief, Vec2 p, int i, const std::vector<float>& missed_from_m, const ViewParams& params) {
+    const float missed = missed_from_m[i];
+    if (missed == std::numeric_limits<float>::infinity()) return true;
+    const Vec2 c = belief.geometry().center(i);
+    return std::hypot(c.x - p.x, c.y - p.y) < params.retry_distance_factor * missed;
+}
+
+// The unknown cells a laser at p would reach on the belief, each once, leaving out those a view
+// as near or nearer than retry_distance_factor x missed_from_m missed before.
 // fan: ray_fan(params.rays).
-void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint8_t>& dead, const ViewParams& params, const std::vector<Vec2>& fan,
+void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& missed_from_m, const ViewParams& params, const std::vector<Vec2>& fan,
                     std::vector<int>& stamp, int generation, std::vector<int>& out) {
     const GridGeometry& g = belief.geometry();
     out.clear();
@@ -25,7 +36,7 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint
             if (s == CellState::Occupied || s == CellState::Outside) return false;
             if (s != CellState::Unknown) return true;
             unknown_m += g.resolution_m;
-            if (!dead[i] && stamp[i] != generation) {
+            if (stamp[i] != generation && still_promising(belief, p, i, missed_from_m, params)) {
                 stamp[i] = generation;
                 out.push_back(i);
             }
@@ -35,13 +46,13 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<std::uint
 }
 
 // The octile distance [cells] of each cell to the nearest source: an unknown cell that
-// is not dead and has a known free 4-neighbour, where every laser ray that sees unknown space
+// some view may still promise (still_promising) and has a known free 4-neighbour, where every laser ray that sees unknown space
 // enters it. A candidate farther than the laser's range from every source can promise nothing,
 // so the candidates below are only those near one: else the nearest max_candidates by driving
 // distance could all lie in known space, far from the unknown (a warehouse's aisles along the
 // far side of a hall), and no view would be found while one exists. Two chamfer passes over
 // the known box grown by a cell, where every source and every passable cell lies.
-void near_unknown_distances(const BeliefMap& belief, const std::vector<std::uint8_t>& dead, std::vector<float>& dist) {
+void near_unknown_distances(const BeliefMap& belief, const std::vector<float>& missed_from_m, const ViewParams& params, std::vector<float>& dist) {
     const GridGeometry& g = belief.geometry();
     const GridBox kb = belief.known_box();
     dist.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<float>::infinity());
@@ -50,7 +61,7 @@ void near_unknown_distances(const BeliefMap& belief, const std::vector<std::uint
     for (int y = b.y0; y < b.y1; ++y)
         for (int x = b.x0; x < b.x1; ++x) {
             const int i = g.index(x, y);
-            if (belief.state(i) != CellState::Unknown || dead[i]) continue;
+            if (belief.state(i) != CellState::Unknown || params.retry_distance_factor * missed_from_m[i] < g.resolution_m) continue;
             for (int k = 0; k < 4; ++k) {
                 const int nx = x + kDx4[k], ny = y + kDy4[k];
                 if (g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Free) {
@@ -84,10 +95,60 @@ void near_unknown_distances(const BeliefMap& belief, const std::vector<std::uint
 
 }  // namespace
 
-ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<std::uint8_t>& dead,
-                     const ViewParams& params) {
+bool ViewGainCache::matches(const BeliefMap& belief, const ViewParams& p) const {
+    return g_ == belief.geometry() && revision_ == belief.revision() && !epoch_.empty() && p.laser_range_m == params_.laser_range_m &&
+           p.rays == params_.rays && p.max_unknown_m == params_.max_unknown_m && p.retry_distance_factor == params_.retry_distance_factor;
+}
+
+void ViewGainCache::reset(const BeliefMap& belief, const ViewParams& p) {
+    g_ = belief.geometry();
+    params_ = p;
+    revision_ = belief.revision();
+    blocks_x_ = (g_.width + kBlock - 1) / kBlock;
+    blocks_y_ = (g_.height + kBlock - 1) / kBlock;
+    // A cell in a block k blocks away (Chebyshev) from a changed cell's lies at least
+    // (k - 1) kBlock cells from it; rays read cells whose centres lie within the range.
+    reach_blocks_ = static_cast<int>(std::floor((p.laser_range_m / g_.resolution_m + 1.0) / kBlock)) + 1;
+    epoch_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 1);
+    computed_.assign(static_cast<std::size_t>(g_.size()), 0);
+    gain_.assign(static_cast<std::size_t>(g_.size()), 0);
+    dirty_.assign(epoch_.size(), 0);
+}
+
+void ViewGainCache::clear() { epoch_.clear(); }
+
+int ViewGainCache::block_of(int i) const {
+    const Cell c = g_.cell_of_index(i);
+    return c.y / kBlock * blocks_x_ + c.x / kBlock;
+}
+
+void ViewGainCache::note_changes(const BeliefMap& belief, const std::vector<int>& cells) {
+    if (epoch_.empty() || !(g_ == belief.geometry())) return;  // nothing kept yet
+    std::vector<int> blocks;
+    for (int i : cells) {
+        if (i < 0 || i >= g_.size()) continue;
+        const int b = block_of(i);
+        if (!dirty_[b]) {
+            dirty_[b] = 1;
+            blocks.push_back(b);
+        }
+    }
+    for (int b : blocks) {
+        dirty_[b] = 0;
+        const int bx = b % blocks_x_, by = b / blocks_x_;
+        for (int y = std::max(by - reach_blocks_, 0); y <= std::min(by + reach_blocks_, blocks_y_ - 1); ++y)
+            for (int x = std::max(bx - reach_blocks_, 0); x <= std::min(bx + reach_blocks_, blocks_x_ - 1); ++x) {
+                std::uint32_t& e = epoch_[y * blocks_x_ + x];
+                if (++e == 0) e = 1;  // 0 stands for "never computed"
+            }
+    }
+    revision_ = belief.revision();
+}
+
+ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
+                     const ViewParams& params, ViewGainCache* cache) {
     const GridGeometry& g = belief.geometry();
-    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(dead.size()) == g.size(), "best_view: masks of the grid's size");
+    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
     require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
     ViewChoice best;
     if (start < 0 || start >= g.size()) return best;
@@ -97,7 +158,7 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     const double min_cells = params.min_distance_m / g.resolution_m;
     const double range_cells = params.laser_range_m / g.resolution_m;
     std::vector<float> near_unknown;
-    near_unknown_distances(belief, dead, near_unknown);
+    near_unknown_distances(belief, missed_from_m, params, near_unknown);
     const GridDijkstra paths = grid_dijkstra_inline(
         g, start, [&](int j) { return j == start || passable[j] != 0; },
         [&](int i, double d) {
@@ -110,20 +171,31 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     const std::vector<Vec2> fan = ray_fan(params.rays);
     double best_score = 0;
     int generation = 0, chosen = -1;
+    if (cache && !cache->matches(belief, params)) cache->reset(belief, params);
     for (int i : candidates) {
-        promised_cells(belief, g.center(i), dead, params, fan, stamp, ++generation, cells);
-        if (static_cast<int>(cells.size()) < params.min_gain) continue;
+        int gain = 0;
+        if (cache && cache->computed_[i] == cache->epoch_[cache->block_of(i)]) {
+            gain = cache->gain_[i];
+        } else {
+            promised_cells(belief, g.center(i), missed_from_m, params, fan, stamp, ++generation, cells);
+            gain = static_cast<int>(cells.size());
+            if (cache) {
+                cache->gain_[i] = gain;
+                cache->computed_[i] = cache->epoch_[cache->block_of(i)];
+            }
+        }
+        if (gain < params.min_gain) continue;
         const double d_m = paths.distance_cells[i] * g.resolution_m;
-        const double score = static_cast<double>(cells.size()) / (1.0 + d_m);
+        const double score = static_cast<double>(gain) / (1.0 + d_m);
         if (score > best_score) {
             best_score = score;
             chosen = i;
-            best.promised = cells;
-            best.gain = static_cast<int>(cells.size());
+            best.gain = gain;
             best.distance_m = d_m;
         }
     }
     if (chosen < 0) return best;
+    promised_cells(belief, g.center(chosen), missed_from_m, params, fan, stamp, ++generation, best.promised);
     for (int i = chosen; i >= 0; i = paths.parent[i]) best.cells.push_back(i);
     std::reverse(best.cells.begin(), best.cells.end());
     return best;

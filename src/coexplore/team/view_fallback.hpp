@@ -9,10 +9,13 @@
 //     lattice, the nearest first;
 //   - gain: the unknown cells the laser would reach from a candidate on the belief (rays as
 //     LaserScanner casts them, stopped by known obstacles and after max_unknown_m of unknown),
-//     leaving out cells given up on before (`dead`);
+//     leaving out cells a view missed before unless this one is much nearer (`missed_from_m`);
 //   - choice: the largest gain / (1 m + driving distance), among gains of at least min_gain.
-// The caller marks the promised cells that stay unknown once the UGV stands at the view as
-// dead, so that a view that cannot deliver is not chosen again.
+// The caller notes, for the promised cells that stay unknown once the UGV stands at the view,
+// the distance from which they were missed (missed_from_m, the least so far): only a view
+// nearer by retry_distance_factor counts them again, so a view that cannot deliver is not
+// chosen again, and each miss halves the distance from which a cell is still worth a view (a
+// cell missed from 6 m is given up after about six views).
 #include <cstdint>
 #include <vector>
 
@@ -25,9 +28,11 @@ struct ViewParams {
     int rays = 120;                 ///< per candidate, evenly spread over 360 degrees
     double max_unknown_m = 3.0;     ///< a ray stops after this much unknown space [m]
     int lattice_cells = 3;          ///< candidates every this many cells on both axes
-    int max_candidates = 400;       ///< the nearest ones by driving distance
+    int max_candidates = 2000;      ///< the nearest ones by driving distance
     int min_gain = 10;              ///< unknown cells a view must promise
     double min_distance_m = 0.5;    ///< views nearer than this are where the UGV already looks from
+    /// A cell a view missed from d is counted only by views nearer than this x d (range (0, 1)).
+    double retry_distance_factor = 0.5;
 };
 
 struct ViewChoice {
@@ -37,8 +42,41 @@ struct ViewChoice {
     double distance_m = 0;
 };
 
+/// The gains of candidate views kept between calls of best_view for one map: a view's gain
+/// depends only on the belief within the laser's range of it and on missed_from_m there, so it
+/// stays valid until a cell within that range changes. The changes are noted by blocks of
+/// kBlock x kBlock cells: each changed cell invalidates the gains of the blocks that may lie
+/// within the range of it. With the cache, best_view returns what it returns without one, bit
+/// for bit; a belief whose revision() differs from the one noted last clears it.
+class ViewGainCache {
+public:
+    static constexpr int kBlock = 16;
+    /// Cells whose belief state or missed_from_m changed; `belief` is the map after the change.
+    void note_changes(const BeliefMap& belief, const std::vector<int>& cells);
+    void clear();
+
+private:
+    friend ViewChoice best_view(const BeliefMap&, int, const std::vector<std::uint8_t>&, const std::vector<float>&, const ViewParams&,
+                                ViewGainCache*);
+    bool matches(const BeliefMap& belief, const ViewParams& params) const;
+    void reset(const BeliefMap& belief, const ViewParams& params);
+    int block_of(int i) const;
+    GridGeometry g_{};
+    ViewParams params_{};
+    std::uint64_t revision_ = 0;
+    int blocks_x_ = 0, blocks_y_ = 0, reach_blocks_ = 0;
+    std::vector<std::uint32_t> epoch_;     // per block: bumped by each change within reach
+    std::vector<std::uint32_t> computed_;  // per cell: the epoch of its block when its gain was computed (0: never)
+    std::vector<int> gain_;                // per cell
+    std::vector<std::uint8_t> dirty_;      // per block, scratch of note_changes
+};
+
 /// The best view from cell `start` over cells where passable[i] (8-connected, no corner cut).
-ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<std::uint8_t>& dead,
-                     const ViewParams& params);
+/// missed_from_m[i]: the least distance [m] from which a view missed unknown cell i, +infinity
+/// where none has.
+/// cache: when given, the gains of the candidates whose surroundings have not changed since they
+/// were computed are taken from it (the result is the same).
+ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
+                     const ViewParams& params, ViewGainCache* cache = nullptr);
 
 }  // namespace coex
