@@ -182,5 +182,32 @@ TEST(ViewFallback, TheGainCacheGivesTheSameViewsAsAFreshSearch) {
     expect_same(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &warm), best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}));
 }
 
+TEST(ViewFallback, TheDenseFanFindsTheSliverTheCoarseOneMisses) {
+    // A wall at x = 60 with a gap of one cell at y = 20, the room known free, and the UGV able to
+    // stand only on a strip about 4 m from the gap: the gap subtends about 1.4 degrees there,
+    // less than the coarse fan's 3 degrees, and no ray of it from any candidate passes.
+    BeliefMap b(GridGeometry{100, 40, 0.1, 0.0, 0.0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x <= 60; ++x) {
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 60 && y != 20);
+            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else if (x < 60) b.set(g.index(x, y), CellState::Free);
+        }
+    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0);
+    std::vector<float> missed(passable.size(), kNever);
+    for (int x = 10; x <= 22; ++x) passable[g.index(x, 21)] = 1;
+    const int start = g.index(10, 21);
+    ViewParams params;
+    ASSERT_EQ(params.rays, 120);
+    EXPECT_TRUE(best_view(b, start, passable, missed, params).cells.empty());
+    const ViewChoice v = best_view_coarse_then_dense(b, start, passable, missed, params, 720);
+    ASSERT_FALSE(v.cells.empty());
+    EXPECT_GE(v.gain, params.min_gain);
+    for (int i : v.promised) EXPECT_GE(g.cell_of_index(i).x, 60);
+    // With no denser fan to try, the coarse answer stands.
+    EXPECT_TRUE(best_view_coarse_then_dense(b, start, passable, missed, params, 120).cells.empty());
+}
+
 }  // namespace
 }  // namespace coex

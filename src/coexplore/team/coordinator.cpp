@@ -135,7 +135,7 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
     for (Aerial& m : aerial_) m.planner.note_changes(belief, changed);
     for (Ground& m : ground_) {
         m.planner.update_configuration_space(planning_view(m, belief, vehicles));
-        m.view_gains.note_changes(belief, changed);
+        for (ViewGainCache& c : m.view_gains) c.note_changes(belief, changed);
     }
     const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
     if (!all_idle) stalled_since_ = -1;
@@ -193,7 +193,8 @@ void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleS
                 ugv_view_missed_from_[i] = std::min(ugv_view_missed_from_[i], static_cast<float>(distance(ugv.p, g.center(i))));
                 missed.push_back(i);
             }
-        for (Ground& m : ground_) m.view_gains.note_changes(belief, missed);
+        for (Ground& m : ground_)
+            for (ViewGainCache& c : m.view_gains) c.note_changes(belief, missed);
         me.promised.clear();
         me.view_target = me.has_target = false;
         return;
@@ -357,9 +358,12 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const Veh
     for (int i = 0; i < g.size(); ++i) passable_[i] = m.planner.traversable(i) ? 1 : 0;
     ViewParams params;
     params.laser_range_m = c_.ugv.laser_range_m;
-    // The cache follows the shared belief's changes (observe); a UGV of several plans on its own
-    // view, which changes with the others' positions, and goes without.
-    ViewChoice v = best_view(belief, g.index(c), passable_, ugv_view_missed_from_, params, ground_.size() < 2 ? &m.view_gains : nullptr);
+    // The caches follow the shared belief's changes (observe); a UGV of several plans on its
+    // own view, which changes with the others' positions, and goes without.
+    const bool alone = ground_.size() < 2;
+    const int laser_rays = static_cast<int>(std::lround(360.0 / c_.ugv.laser_resolution_deg));  // LaserScanner::rays()
+    ViewChoice v = best_view_coarse_then_dense(belief, g.index(c), passable_, ugv_view_missed_from_, params, laser_rays,
+                                               alone ? &m.view_gains[0] : nullptr, alone ? &m.view_gains[1] : nullptr);
     if (v.cells.empty()) return {};
     promised = std::move(v.promised);
     return m.planner.plan_along(v.cells, ugv.p);

@@ -18,6 +18,7 @@
 // other UGVs (their planning disks are obstacles of its configuration space); the UAVs fly at
 // altitudes team.uav_altitude_step_m apart. With one vehicle of each kind the rules are the
 // paper's team of one UGV and one UAV, decision for decision.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -144,7 +145,7 @@ private:
         BernsteinWarmStart ladder;  // its last feasible stretch level
         BeliefMap view;             // the belief with the other UGVs' planning disks occupied (teams of several)
         bool no_frontier = false;   // its last plan reached no frontier and found no view: it takes no frontier from the UAVs
-        ViewGainCache view_gains;   // its views' gains (alone: the shared belief is its view)
+        std::array<ViewGainCache, 2> view_gains;  // its views' gains with the coarse and the laser's fan (alone: the shared belief is its view)
     };
     struct Aerial {
         int index = 0;

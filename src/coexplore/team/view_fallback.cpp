@@ -201,4 +201,13 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     return best;
 }
 
+ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
+                                       const std::vector<float>& missed_from_m, ViewParams params, int dense_rays, ViewGainCache* coarse_cache,
+                                       ViewGainCache* dense_cache) {
+    ViewChoice v = best_view(belief, start, passable, missed_from_m, params, coarse_cache);
+    if (!v.cells.empty() || dense_rays <= params.rays) return v;
+    params.rays = dense_rays;
+    return best_view(belief, start, passable, missed_from_m, params, dense_cache);
+}
+
 }  // namespace coex

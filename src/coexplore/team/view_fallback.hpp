@@ -79,4 +79,12 @@ private:
 ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
                      const ViewParams& params, ViewGainCache* cache = nullptr);
 
+/// best_view with params.rays, and when that finds no view, with dense_rays (the laser's own
+/// fan, when denser): the unknown cells left after the views so far are often slivers between
+/// the coarse fan's rays, which the laser itself would reach. caches[0] and caches[1] keep the
+/// gains of the two fans (both may be null).
+ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
+                                       const std::vector<float>& missed_from_m, ViewParams params, int dense_rays,
+                                       ViewGainCache* coarse_cache = nullptr, ViewGainCache* dense_cache = nullptr);
+
 }  // namespace coex
