@@ -209,5 +209,37 @@ TEST(ViewFallback, TheDenseFanFindsTheSliverTheCoarseOneMisses) {
     EXPECT_TRUE(best_view_coarse_then_dense(b, start, passable, missed, params, 120).cells.empty());
 }
 
+TEST(ViewFallback, CellsLeftOutArePromisedByNoView) {
+    // Two gaps in line with the room's halves (AShorterDriveWinsAtEqualGain): the near one's
+    // side beyond the wall is left out (a UAV flies there), so the view turns to the far gap.
+    BeliefMap b(GridGeometry{60, 40, 0.1, 0.0, 0.0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x <= 30; ++x) {
+            const bool gap = (y >= 8 && y <= 10) || (y >= 29 && y <= 31);
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 30 && !gap);
+            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+            else if (x < 30) b.set(g.index(x, y), CellState::Free);
+        }
+    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0), left_out(passable.size(), 0);
+    std::vector<float> missed(passable.size(), kNever);
+    for (int y = 5; y < 35; ++y)
+        for (int x = 5; x < 25; ++x) passable[g.index(x, y)] = 1;
+    for (int y = 0; y < 20; ++y)
+        for (int x = 30; x < g.width; ++x) left_out[g.index(x, y)] = 1;
+    const ViewChoice v = best_view(b, g.index(6, 6), passable, missed, ViewParams{}, nullptr, &left_out);
+    ASSERT_FALSE(v.cells.empty());
+    EXPECT_GE(g.cell_of_index(v.cells.back()).y, 20);
+    for (int i : v.promised) EXPECT_FALSE(left_out[i]);
+    // The same with a cache that saw the search without the left-out cells, told of them.
+    ViewGainCache cache;
+    (void)best_view(b, g.index(6, 6), passable, missed, ViewParams{}, &cache);
+    std::vector<int> changed;
+    for (int i = 0; i < g.size(); ++i)
+        if (left_out[i]) changed.push_back(i);
+    cache.note_changes(b, changed);
+    expect_same(best_view(b, g.index(6, 6), passable, missed, ViewParams{}, &cache, &left_out), v);
+}
+
 }  // namespace
 }  // namespace coex

@@ -66,7 +66,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     const bool both_kinds = has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial);
     for (int k = 0; k < static_cast<int>(team_.size()); ++k) {
         if (team_[k] == VehicleKind::Ground) {
-            ground_.push_back(Ground{k, UgvPlanner(ugv_planner_params(c_.ugv)), {}, {}, false, {}});
+            ground_.push_back(Ground{k, UgvPlanner(ugv_planner_params(c_.ugv)), {}, {}, false, {}, {}});
         } else {
             const UavConfig u = aerial_config(c_.uav, c_.team, static_cast<int>(aerial_.size()));
             aerial_.push_back(Aerial{k, u, UavPlanner(uav_planner_params(u, c_.team, both_kinds, c_.airspace_free)),
@@ -269,7 +269,7 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
         plan = ugv_field_plan(belief, m, state, now);
         failure = plan_failure(plan.failure);
         if (plan.failure == UgvFailure::NoReachableFrontier) {
-            UgvPlan view = ugv_view_plan(ground_.size() < 2 ? belief : m.view, m, ugv, promised);
+            UgvPlan view = ugv_view_plan(ground_.size() < 2 ? belief : m.view, m, state, promised);
             if (!view.descent_path.empty()) {
                 plan = std::move(view);
                 selector = Selector::View;
@@ -349,7 +349,8 @@ const std::vector<int>& Coordinator::frontier_owners(const BeliefMap& belief, co
     return owner_;
 }
 
-UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const VehicleState& ugv, std::vector<int>& promised) {
+UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, std::vector<int>& promised) {
+    const VehicleState& ugv = state[m.index];
     // The next-best-view fallback (view_fallback.hpp) over the UGV's configuration space.
     const GridGeometry& g = belief.geometry();
     const Cell c = g.cell_at(ugv.p);
@@ -361,9 +362,30 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const Veh
     // The caches follow the shared belief's changes (observe); a UGV of several plans on its
     // own view, which changes with the others' positions, and goes without.
     const bool alone = ground_.size() < 2;
+    // The unknown cells near a flying UAV's target are its claim, as its frontier cells are in
+    // the field (ugv.uav_claim_radius_m): its camera sees them long before the UGV would drive
+    // there, and a view of them drew the UGV across the map after the UAV. The caches are told
+    // of the cells whose claim changed (the last call's and this one's).
+    view_left_out_.resize(static_cast<std::size_t>(g.size()), 0);
+    std::vector<int> claim;
+    for (const Aerial& a : aerial_)
+        if (state[a.index].moving())
+            mark_claim(g, intent_[a.index].target, c_.ugv.uav_claim_radius_m,
+                       [&](int i) {
+                           if (belief.state(i) != CellState::Unknown || view_left_out_[i]) return false;
+                           claim.push_back(i);
+                           return true;
+                       },
+                       view_left_out_);
+    for (ViewGainCache& cache : m.view_gains) {
+        cache.note_changes(belief, m.view_claim);
+        cache.note_changes(belief, claim);
+    }
     const int laser_rays = static_cast<int>(std::lround(360.0 / c_.ugv.laser_resolution_deg));  // LaserScanner::rays()
     ViewChoice v = best_view_coarse_then_dense(belief, g.index(c), passable_, ugv_view_missed_from_, params, laser_rays,
-                                               alone ? &m.view_gains[0] : nullptr, alone ? &m.view_gains[1] : nullptr);
+                                               alone ? &m.view_gains[0] : nullptr, alone ? &m.view_gains[1] : nullptr, &view_left_out_);
+    for (int i : claim) view_left_out_[i] = 0;
+    m.view_claim = std::move(claim);
     if (v.cells.empty()) return {};
     promised = std::move(v.promised);
     return m.planner.plan_along(v.cells, ugv.p);

@@ -146,6 +146,7 @@ private:
         BeliefMap view;             // the belief with the other UGVs' planning disks occupied (teams of several)
         bool no_frontier = false;   // its last plan reached no frontier and found no view: it takes no frontier from the UAVs
         std::array<ViewGainCache, 2> view_gains;  // its views' gains with the coarse and the laser's fan (alone: the shared belief is its view)
+        std::vector<int> view_claim;  // the unknown cells left to the UAVs at its last view search
     };
     struct Aerial {
         int index = 0;
@@ -166,7 +167,7 @@ private:
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     const std::vector<int>& frontier_owners(const BeliefMap& belief, const std::vector<VehicleState>& state);
-    UgvPlan ugv_view_plan(const BeliefMap& belief, Ground& m, const VehicleState& ugv, std::vector<int>& promised);
+    UgvPlan ugv_view_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, std::vector<int>& promised);
     bool ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const;
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
@@ -205,6 +206,7 @@ private:
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<float> ugv_view_missed_from_;   // per unknown cell a UGV's view promised and did not see: the least distance it was missed from [m]
+    std::vector<std::uint8_t> view_left_out_;    // scratch of ugv_view_plan: the UAVs' claims on unknown cells, zero between calls
     std::vector<std::uint8_t> passable_;        // per view plan: the UGV's configuration space
     std::vector<int> owner_;                    // per UGV plan (team.ugv_partition): the nearest UGV of each free cell
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan

@@ -15,7 +15,9 @@ namespace {
 // Whether a view at p may count unknown cell i: never missed, or missed from farther away than
 // p by 1 / retry_distance_factor (a view far off sees a cell at a grazing angle or between its
 // rays; a nearer one may see it).
-bool still_promising(const BeliefMap& belief, Vec2 p, int i, const std::vector<float>& missed_from_m, const ViewParams& params) {
+bool still_promising(const BeliefMap& belief, Vec2 p, int i, const std::vector<float>& missed_from_m, const ViewParams& params,
+                     const std::vector<std::uint8_t>* left_out) {
+    if (left_out && (*left_out)[i]) return false;
     const float missed = missed_from_m[i];
     if (missed == std::numeric_limits<float>::infinity()) return true;
     const Vec2 c = belief.geometry().center(i);
@@ -25,8 +27,8 @@ bool still_promising(const BeliefMap& belief, Vec2 p, int i, const std::vector<f
 // The unknown cells a laser at p would reach on the belief, each once, leaving out those a view
 // as near or nearer than retry_distance_factor x missed_from_m missed before.
 // fan: ray_fan(params.rays).
-void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& missed_from_m, const ViewParams& params, const std::vector<Vec2>& fan,
-                    std::vector<int>& stamp, int generation, std::vector<int>& out) {
+void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& missed_from_m, const std::vector<std::uint8_t>* left_out,
+                    const ViewParams& params, const std::vector<Vec2>& fan, std::vector<int>& stamp, int generation, std::vector<int>& out) {
     const GridGeometry& g = belief.geometry();
     out.clear();
     for (int k = 0; k < params.rays; ++k) {
@@ -36,7 +38,7 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& m
             if (s == CellState::Occupied || s == CellState::Outside) return false;
             if (s != CellState::Unknown) return true;
             unknown_m += g.resolution_m;
-            if (stamp[i] != generation && still_promising(belief, p, i, missed_from_m, params)) {
+            if (stamp[i] != generation && still_promising(belief, p, i, missed_from_m, params, left_out)) {
                 stamp[i] = generation;
                 out.push_back(i);
             }
@@ -52,7 +54,8 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& m
 // distance could all lie in known space, far from the unknown (a warehouse's aisles along the
 // far side of a hall), and no view would be found while one exists. Two chamfer passes over
 // the known box grown by a cell, where every source and every passable cell lies.
-void near_unknown_distances(const BeliefMap& belief, const std::vector<float>& missed_from_m, const ViewParams& params, std::vector<float>& dist) {
+void near_unknown_distances(const BeliefMap& belief, const std::vector<float>& missed_from_m, const std::vector<std::uint8_t>* left_out,
+                            const ViewParams& params, std::vector<float>& dist) {
     const GridGeometry& g = belief.geometry();
     const GridBox kb = belief.known_box();
     dist.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<float>::infinity());
@@ -61,7 +64,8 @@ void near_unknown_distances(const BeliefMap& belief, const std::vector<float>& m
     for (int y = b.y0; y < b.y1; ++y)
         for (int x = b.x0; x < b.x1; ++x) {
             const int i = g.index(x, y);
-            if (belief.state(i) != CellState::Unknown || params.retry_distance_factor * missed_from_m[i] < g.resolution_m) continue;
+            if (belief.state(i) != CellState::Unknown || params.retry_distance_factor * missed_from_m[i] < g.resolution_m || (left_out && (*left_out)[i]))
+                continue;
             for (int k = 0; k < 4; ++k) {
                 const int nx = x + kDx4[k], ny = y + kDy4[k];
                 if (g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Free) {
@@ -146,7 +150,7 @@ void ViewGainCache::note_changes(const BeliefMap& belief, const std::vector<int>
 }
 
 ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
-                     const ViewParams& params, ViewGainCache* cache) {
+                     const ViewParams& params, ViewGainCache* cache, const std::vector<std::uint8_t>* left_out) {
     const GridGeometry& g = belief.geometry();
     require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
     require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
@@ -158,7 +162,7 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     const double min_cells = params.min_distance_m / g.resolution_m;
     const double range_cells = params.laser_range_m / g.resolution_m;
     std::vector<float> near_unknown;
-    near_unknown_distances(belief, missed_from_m, params, near_unknown);
+    near_unknown_distances(belief, missed_from_m, left_out, params, near_unknown);
     const GridDijkstra paths = grid_dijkstra_inline(
         g, start, [&](int j) { return j == start || passable[j] != 0; },
         [&](int i, double d) {
@@ -177,7 +181,7 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
         if (cache && cache->computed_[i] == cache->epoch_[cache->block_of(i)]) {
             gain = cache->gain_[i];
         } else {
-            promised_cells(belief, g.center(i), missed_from_m, params, fan, stamp, ++generation, cells);
+            promised_cells(belief, g.center(i), missed_from_m, left_out, params, fan, stamp, ++generation, cells);
             gain = static_cast<int>(cells.size());
             if (cache) {
                 cache->gain_[i] = gain;
@@ -195,7 +199,7 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
         }
     }
     if (chosen < 0) return best;
-    promised_cells(belief, g.center(chosen), missed_from_m, params, fan, stamp, ++generation, best.promised);
+    promised_cells(belief, g.center(chosen), missed_from_m, left_out, params, fan, stamp, ++generation, best.promised);
     for (int i = chosen; i >= 0; i = paths.parent[i]) best.cells.push_back(i);
     std::reverse(best.cells.begin(), best.cells.end());
     return best;
@@ -203,11 +207,11 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
 
 ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
                                        const std::vector<float>& missed_from_m, ViewParams params, int dense_rays, ViewGainCache* coarse_cache,
-                                       ViewGainCache* dense_cache) {
-    ViewChoice v = best_view(belief, start, passable, missed_from_m, params, coarse_cache);
+                                       ViewGainCache* dense_cache, const std::vector<std::uint8_t>* left_out) {
+    ViewChoice v = best_view(belief, start, passable, missed_from_m, params, coarse_cache, left_out);
     if (!v.cells.empty() || dense_rays <= params.rays) return v;
     params.rays = dense_rays;
-    return best_view(belief, start, passable, missed_from_m, params, dense_cache);
+    return best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out);
 }
 
 }  // namespace coex

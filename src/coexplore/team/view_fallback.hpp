@@ -51,13 +51,13 @@ struct ViewChoice {
 class ViewGainCache {
 public:
     static constexpr int kBlock = 16;
-    /// Cells whose belief state or missed_from_m changed; `belief` is the map after the change.
+    /// Cells whose belief state, missed_from_m or left_out changed; `belief` is the map after the change.
     void note_changes(const BeliefMap& belief, const std::vector<int>& cells);
     void clear();
 
 private:
     friend ViewChoice best_view(const BeliefMap&, int, const std::vector<std::uint8_t>&, const std::vector<float>&, const ViewParams&,
-                                ViewGainCache*);
+                                ViewGainCache*, const std::vector<std::uint8_t>*);
     bool matches(const BeliefMap& belief, const ViewParams& params) const;
     void reset(const BeliefMap& belief, const ViewParams& params);
     int block_of(int i) const;
@@ -76,15 +76,18 @@ private:
 /// where none has.
 /// cache: when given, the gains of the candidates whose surroundings have not changed since they
 /// were computed are taken from it (the result is the same).
+/// left_out: when given, the unknown cells flagged there are promised by no view (left to
+/// another vehicle, a UAV that flies to them).
 ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
-                     const ViewParams& params, ViewGainCache* cache = nullptr);
+                     const ViewParams& params, ViewGainCache* cache = nullptr, const std::vector<std::uint8_t>* left_out = nullptr);
 
 /// best_view with params.rays, and when that finds no view, with dense_rays (the laser's own
 /// fan, when denser): the unknown cells left after the views so far are often slivers between
-/// the coarse fan's rays, which the laser itself would reach. caches[0] and caches[1] keep the
-/// gains of the two fans (both may be null).
+/// the coarse fan's rays, which the laser itself would reach. The caches keep the gains of the
+/// two fans (both may be null).
 ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
                                        const std::vector<float>& missed_from_m, ViewParams params, int dense_rays,
-                                       ViewGainCache* coarse_cache = nullptr, ViewGainCache* dense_cache = nullptr);
+                                       ViewGainCache* coarse_cache = nullptr, ViewGainCache* dense_cache = nullptr,
+                                       const std::vector<std::uint8_t>* left_out = nullptr);
 
 }  // namespace coex
