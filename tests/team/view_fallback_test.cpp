@@ -6,26 +6,29 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace coex {
 namespace {
 
 constexpr float kNever = std::numeric_limits<float>::infinity();
 
-// 60 x 40 cells at 0.1 m: a known free room x < 30 closed by a wall at x = 30 with a gap at
-// y in [gap0, gap1]; unknown beyond. Every free cell of the room is passable.
+// 60 x 40 cells at 0.1 m: a known free room x < 30 closed by a wall at x = 30 with gaps at
+// y in [lo, hi] of each pair; unknown beyond. The UGV may stand on x in [5, 25), y in [5, 35).
 struct Room {
     BeliefMap b{GridGeometry{60, 40, 0.1, 0.0, 0.0}};
     std::vector<std::uint8_t> passable;
     std::vector<float> missed;
-    explicit Room(int gap0 = 18, int gap1 = 21) {
+    explicit Room(std::vector<std::pair<int, int>> gaps = {{18, 21}}) {
         const GridGeometry& g = b.geometry();
-        for (int y = 0; y < g.height; ++y)
+        for (int y = 0; y < g.height; ++y) {
+            const bool gap = std::any_of(gaps.begin(), gaps.end(), [y](const std::pair<int, int>& r) { return y >= r.first && y <= r.second; });
             for (int x = 0; x <= 30; ++x) {
-                const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 30 && (y < gap0 || y > gap1));
+                const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 30 && !gap);
                 if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
                 else if (x < 30) b.set(g.index(x, y), CellState::Free);
             }
+        }
         passable.assign(static_cast<std::size_t>(g.size()), 0);
         missed.assign(passable.size(), kNever);
         for (int y = 5; y < 35; ++y)
@@ -54,7 +57,7 @@ TEST(ViewFallback, LooksThroughTheGapItCannotDriveThrough) {
 }
 
 TEST(ViewFallback, NoViewWhenNothingUnknownIsInSight) {
-    Room r(40, 40);  // no gap: the room is closed
+    Room r(std::vector<std::pair<int, int>>{});  // no gap: the room is closed
     EXPECT_TRUE(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}).cells.empty());
 }
 
@@ -78,20 +81,9 @@ TEST(ViewFallback, ViewsNearTheStartAreNotCandidates) {
 
 TEST(ViewFallback, AShorterDriveWinsAtEqualGain) {
     // Two gaps in line with the room's two halves: the view near the start is chosen.
-    BeliefMap b(GridGeometry{60, 40, 0.1, 0.0, 0.0});
-    const GridGeometry& g = b.geometry();
-    for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x <= 30; ++x) {
-            const bool gap = (y >= 8 && y <= 10) || (y >= 29 && y <= 31);
-            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 30 && !gap);
-            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
-            else if (x < 30) b.set(g.index(x, y), CellState::Free);
-        }
-    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0);
-    std::vector<float> missed(passable.size(), kNever);
-    for (int y = 5; y < 35; ++y)
-        for (int x = 5; x < 25; ++x) passable[g.index(x, y)] = 1;
-    const ViewChoice v = best_view(b, g.index(6, 6), passable, missed, ViewParams{});
+    const Room r({{8, 10}, {29, 31}});
+    const GridGeometry& g = r.b.geometry();
+    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{});
     ASSERT_FALSE(v.cells.empty());
     EXPECT_LT(g.cell_of_index(v.cells.back()).y, 20);
 }
@@ -212,33 +204,23 @@ TEST(ViewFallback, TheDenseFanFindsTheSliverTheCoarseOneMisses) {
 TEST(ViewFallback, CellsLeftOutArePromisedByNoView) {
     // Two gaps in line with the room's halves (AShorterDriveWinsAtEqualGain): the near one's
     // side beyond the wall is left out (a UAV flies there), so the view turns to the far gap.
-    BeliefMap b(GridGeometry{60, 40, 0.1, 0.0, 0.0});
-    const GridGeometry& g = b.geometry();
-    for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x <= 30; ++x) {
-            const bool gap = (y >= 8 && y <= 10) || (y >= 29 && y <= 31);
-            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 30 && !gap);
-            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
-            else if (x < 30) b.set(g.index(x, y), CellState::Free);
-        }
-    std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0), left_out(passable.size(), 0);
-    std::vector<float> missed(passable.size(), kNever);
-    for (int y = 5; y < 35; ++y)
-        for (int x = 5; x < 25; ++x) passable[g.index(x, y)] = 1;
+    const Room r({{8, 10}, {29, 31}});
+    const GridGeometry& g = r.b.geometry();
+    std::vector<std::uint8_t> left_out(r.passable.size(), 0);
     for (int y = 0; y < 20; ++y)
         for (int x = 30; x < g.width; ++x) left_out[g.index(x, y)] = 1;
-    const ViewChoice v = best_view(b, g.index(6, 6), passable, missed, ViewParams{}, nullptr, &left_out);
+    const ViewChoice v = best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, nullptr, &left_out);
     ASSERT_FALSE(v.cells.empty());
     EXPECT_GE(g.cell_of_index(v.cells.back()).y, 20);
     for (int i : v.promised) EXPECT_FALSE(left_out[i]);
     // The same with a cache that saw the search without the left-out cells, told of them.
     ViewGainCache cache;
-    (void)best_view(b, g.index(6, 6), passable, missed, ViewParams{}, &cache);
+    (void)best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &cache);
     std::vector<int> changed;
     for (int i = 0; i < g.size(); ++i)
         if (left_out[i]) changed.push_back(i);
-    cache.note_changes(b, changed);
-    expect_same(best_view(b, g.index(6, 6), passable, missed, ViewParams{}, &cache, &left_out), v);
+    cache.note_changes(r.b, changed);
+    expect_same(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &cache, &left_out), v);
 }
 
 }  // namespace

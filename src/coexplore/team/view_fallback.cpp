@@ -119,8 +119,6 @@ void ViewGainCache::reset(const BeliefMap& belief, const ViewParams& p) {
     dirty_.assign(epoch_.size(), 0);
 }
 
-void ViewGainCache::clear() { epoch_.clear(); }
-
 int ViewGainCache::block_of(int i) const {
     const Cell c = g_.cell_of_index(i);
     return c.y / kBlock * blocks_x_ + c.x / kBlock;

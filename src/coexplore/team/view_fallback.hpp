@@ -53,7 +53,6 @@ public:
     static constexpr int kBlock = 16;
     /// Cells whose belief state, missed_from_m or left_out changed; `belief` is the map after the change.
     void note_changes(const BeliefMap& belief, const std::vector<int>& cells);
-    void clear();
 
 private:
     friend ViewChoice best_view(const BeliefMap&, int, const std::vector<std::uint8_t>&, const std::vector<float>&, const ViewParams&,
