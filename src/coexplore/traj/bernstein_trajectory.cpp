@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 #include "coexplore/traj/qp_solver.hpp"
@@ -358,8 +359,8 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         };
         // One level of the ladder (stretch = time_stretch^level), each first-piece factor in turn;
         // once one is feasible, bisection towards `below` (taken as infeasible).
-        auto try_level = [&](double level, double below) {
-            for (double first : {1.0, 0.5, 0.25}) {
+        auto try_level = [&](double level, double below, std::initializer_list<double> firsts = {1.0, 0.5, 0.25}) {
+            for (double first : firsts) {
                 attempt_level = level;
                 if (!attempt(std::pow(prm.time_stretch, level), first)) continue;
                 double infeasible = below, feasible = level;
@@ -371,13 +372,30 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
                 return;
             }
         };
-        // The ladder starts at the vehicle's last feasible level (BernsteinWarmStart), bisecting
-        // down to a level below it; then goes up by whole levels, and only then tries the
-        // levels below. Without a warm start: 0, 1, 2, ... (bisecting down to the level below).
-        const double first_level = warm_start && warm_start->valid && v_start == start_speeds.front()
-                                       ? std::clamp(warm_start->stretch_level, 0.0, static_cast<double>(prm.max_retries))
-                                       : 0.0;
-        for (double level = first_level; level <= prm.max_retries + 1e-9 && !out.ok; level += 1.0)
+        // The ladder starts at the vehicle's last feasible level L (BernsteinWarmStart), bisecting
+        // down to max(L - 1, 0); then goes up by whole levels, and only then tries the levels
+        // below. Without a warm start: 0, 1, 2, ... (bisecting down to the level below).
+        // At L with the whole first piece, the bisection goes first and L itself is solved only
+        // when no level below it is feasible: L is feasible in about 85 % of plans (the recorded
+        // calls of tests/data/ugv_calls), and where the bisection finds a lower level, solving L
+        // first was two QPs for a trajectory thrown away. The levels tried and the result are
+        // those of L first then bisection wherever L is feasible.
+        const bool warm = warm_start && warm_start->valid && v_start == start_speeds.front();
+        const double first_level = warm ? std::clamp(warm_start->stretch_level, 0.0, static_cast<double>(prm.max_retries)) : 0.0;
+        if (warm && first_level > 0) {
+            double infeasible = std::max(first_level - 1.0, 0.0), feasible = first_level;
+            for (int r = 0; r < prm.stretch_refinements; ++r) {
+                const double mid = (infeasible + feasible) / 2;
+                attempt_level = mid;
+                (attempt(std::pow(prm.time_stretch, mid), 1.0) ? feasible : infeasible) = mid;
+            }
+            if (!out.ok) {
+                attempt_level = first_level;
+                attempt(std::pow(prm.time_stretch, first_level), 1.0);
+            }
+            if (!out.ok) try_level(first_level, std::max(first_level - 1.0, 0.0), {0.5, 0.25});
+        }
+        for (double level = first_level + (warm && first_level > 0 ? 1.0 : 0.0); level <= prm.max_retries + 1e-9 && !out.ok; level += 1.0)
             try_level(level, std::max(level - 1.0, level == first_level ? 0.0 : level - 1.0));
         for (int level = 0; level < first_level - 1e-9 && !out.ok; ++level) try_level(level, level - 1.0);
     }
