@@ -218,6 +218,50 @@ TEST(Coordinator, TheUavsTargetClaimsTheFrontierNearItFromTheUgv) {
     EXPECT_LT(ugv_target_x(0.0), 1.3);
 }
 
+TEST(Coordinator, TheUavsTargetClaimsTheUnknownCellsNearItFromTheUgvsViews) {
+    // A room x in [4, 8) m closed by walls with a 0.3 m gap in each end (narrower than the
+    // 0.9 m planning disk): no frontier is reachable, so the UGV plans to a view. It stands
+    // nearer the right gap, and the UAV beside that gap flies to a target on the wall there.
+    // Unknown cells within ugv.uav_claim_radius_m of that target are promised by no view, so
+    // the UGV's next plan heads for a view of the left gap; without the claim it keeps to the
+    // right one.
+    auto ugv_view_x = [](double claim_radius_m) {
+        BeliefMap b(GridGeometry{120, 40, 0.1, 0.0, 0.0});
+        const GridGeometry& g = b.geometry();
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 40; x <= 80; ++x) {
+                const bool gap = y >= 19 && y <= 21;
+                const bool wall = y == 0 || y == g.height - 1 || ((x == 40 || x == 80) && !gap);
+                if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+                else if (x != 40 && x != 80) b.set(g.index(x, y), CellState::Free);
+            }
+        CoordinatorParams p = params();
+        p.ugv.uav_claim_radius_m = claim_radius_m;
+        // The UAV's rules that keep it away from where the UGV goes and what it will see are
+        // off, so that its target lies where the UGV looks.
+        p.uav.ugv_claim_radius_m = 0.0;
+        p.team.laser_preview_m = 0.0;
+        p.team.far_from_ugv_gain = 0.0;
+        Coordinator team(b, {VehicleKind::Ground, VehicleKind::Aerial}, p);
+        std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {6.7, 1.0}), at_rest(VehicleKind::Aerial, {7.7, 2.0})};
+        team.observe(b, {}, v, 0.0);
+        const std::vector<Decision> d = team.decide(b, v, 0.0);
+        EXPECT_TRUE(d[0].plan && d[0].plan->selector == Selector::View);
+        EXPECT_EQ(d[0].action, Action::Follow);
+        EXPECT_GT(d[0].plan->target.x, 6.0);  // the UAV was not moving yet: no claim
+        EXPECT_EQ(d[1].action, Action::Follow);
+        EXPECT_GT(d[1].plan->target.x, 7.5);  // the UAV's target lies at the right gap
+        const double t = CoordinatorParams{}.ugv.replan_period_s;
+        v = {along(VehicleKind::Ground, d[0].trajectory, 0.0, t),
+             along(VehicleKind::Aerial, d[1].trajectory, 0.0, std::min(t, d[1].trajectory.duration() - 1e-6))};
+        const std::vector<Decision> again = team.decide(b, v, t);
+        EXPECT_TRUE(again[0].plan && again[0].plan->selector == Selector::View);
+        return again[0].plan ? again[0].plan->target.x : 0.0;
+    };
+    EXPECT_LT(ugv_view_x(3.0), 6.0);
+    EXPECT_GT(ugv_view_x(0.0), 6.0);
+}
+
 TEST(Coordinator, UavKeepsFlyingToTheSameGlobalTarget) {
     // Only the far end is unknown: no primitive gains, the global selector picks the far
     // frontier; a periodic replan picking it again keeps the trajectory flown.

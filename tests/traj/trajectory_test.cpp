@@ -421,6 +421,10 @@ TEST(Bernstein, WarmStartBeginsTheLadderAtTheLastFeasibleLevel) {
     const BernsteinResult from_high = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0, 0}, {0, 0}, {3.5, 3.5}, p, &high);
     ASSERT_TRUE(from_high.ok);
     EXPECT_LE(from_high.stretch_level, cold.stretch_level + 0.5);
+    // The bisection below the start found a shorter allocation, so the start's own level was
+    // never solved: one attempt per bisection step.
+    ASSERT_LT(from_high.stretch_level, cold.stretch_level + 0.5);
+    EXPECT_EQ(from_high.attempts, p.stretch_refinements);
     // A warm start too low for this corridor: the ladder climbs from it.
     p.allocation_fraction = 6.0;
     BernsteinWarmStart low{true, 0.0};

@@ -206,6 +206,13 @@ void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleS
     me.has_target = false;
 }
 
+std::vector<Vec2> Coordinator::flying_uav_targets(const std::vector<VehicleState>& state) const {
+    std::vector<Vec2> out;
+    for (const Aerial& a : aerial_)
+        if (state[a.index].moving()) out.push_back(intent_[a.index].target);
+    return out;
+}
+
 UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now) {
     const GridGeometry& g = belief.geometry();
     const VehicleState& ugv = state[m.index];
@@ -219,8 +226,7 @@ UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const st
         ignored = &ugv_claimed_;
         mark_claim(g, target, radius_m, [&](int i) { return frontiers_.type(i) != FrontierType::None; }, ugv_claimed_);
     };
-    for (const Aerial& a : aerial_)
-        if (state[a.index].moving()) claim(intent_[a.index].target, c_.ugv.uav_claim_radius_m);
+    for (const Vec2 target : flying_uav_targets(state)) claim(target, c_.ugv.uav_claim_radius_m);
     for (const Ground& o : ground_)
         if (o.index != m.index && state[o.index].moving()) claim(intent_[o.index].target, c_.team.same_kind_claim_radius_m);
     if (ground_.size() >= 2 && c_.team.ugv_partition) {
@@ -368,15 +374,14 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const std
     // of the cells whose claim changed (the last call's and this one's).
     view_left_out_.resize(static_cast<std::size_t>(g.size()), 0);
     std::vector<int> claim;
-    for (const Aerial& a : aerial_)
-        if (state[a.index].moving())
-            mark_claim(g, intent_[a.index].target, c_.ugv.uav_claim_radius_m,
-                       [&](int i) {
-                           if (belief.state(i) != CellState::Unknown || view_left_out_[i]) return false;
-                           claim.push_back(i);
-                           return true;
-                       },
-                       view_left_out_);
+    for (const Vec2 target : flying_uav_targets(state))
+        mark_claim(g, target, c_.ugv.uav_claim_radius_m,
+                   [&](int i) {
+                       if (belief.state(i) != CellState::Unknown || view_left_out_[i]) return false;
+                       claim.push_back(i);
+                       return true;
+                   },
+                   view_left_out_);
     for (ViewGainCache& cache : m.view_gains) {
         cache.note_changes(belief, m.view_claim);
         cache.note_changes(belief, claim);

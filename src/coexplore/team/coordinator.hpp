@@ -166,6 +166,9 @@ private:
 
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
+    /// The targets of the UAVs in flight: the UGVs leave what lies within ugv.uav_claim_radius_m
+    /// of them to the UAVs (frontier cells in the field, unknown cells in the views).
+    std::vector<Vec2> flying_uav_targets(const std::vector<VehicleState>& state) const;
     const std::vector<int>& frontier_owners(const BeliefMap& belief, const std::vector<VehicleState>& state);
     UgvPlan ugv_view_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, std::vector<int>& promised);
     bool ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const;
