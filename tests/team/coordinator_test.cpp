@@ -467,6 +467,29 @@ TEST(Coordinator, TwoUgvsHeadForDifferentEnds) {
     EXPECT_EQ(d[1].plan->vehicle_index, 1);
 }
 
+TEST(Coordinator, AUgvCutOffByAnotherDrivesBehindIt) {
+    // A strip closed on the left and open on the right; the second UGV stands between the first
+    // and the only frontier. Its planning disk, inflated by the first's planning radius, closes
+    // the 2.4 m strip, so the first's field reaches nothing; it drives behind the second along
+    // the path it would take without it, and stops short of the second's disk.
+    const BeliefMap b = strip(0.0, 8.0);
+    Coordinator team(b, {VehicleKind::Ground, VehicleKind::Ground}, params());
+    const std::vector<VehicleState> v{at_rest(VehicleKind::Ground, {1.5, 1.5}), at_rest(VehicleKind::Ground, {4.0, 1.5})};
+    team.observe(b, {}, v, 0.0);
+    const std::vector<Decision> d = team.decide(b, v, 0.0);
+    ASSERT_TRUE(d[0].plan && d[1].plan);
+    EXPECT_EQ(d[1].plan->selector, Selector::Field);
+    EXPECT_GT(d[1].plan->target.x, 7.5);
+    EXPECT_EQ(d[0].plan->selector, Selector::Behind);
+    ASSERT_EQ(d[0].action, Action::Follow) << to_string(d[0].plan->failure);
+    const double sum_of_radii = 2 * CoordinatorParams{}.ugv.planning_radius_m();
+    const Vec2 end = d[0].trajectory.evaluate(d[0].trajectory.duration());
+    EXPECT_GT(end.x, 1.5 + Coordinator::kMinBehindPath);
+    EXPECT_LT(end.x, 4.0 - sum_of_radii + 0.1);
+    for (double t = 0; t <= d[0].trajectory.duration(); t += 0.05)
+        EXPECT_GE(std::hypot(d[0].trajectory.evaluate(t).x - 4.0, d[0].trajectory.evaluate(t).y - 1.5), sum_of_radii - 0.1) << t;
+}
+
 // A room 10 m x 6 m (0.1 m cells) known for x in [1, x1) m, walls along y; open (unknown)
 // beyond x = 1 and beyond x1, where x1 < 10 (else walled on the right).
 BeliefMap wide_room(double x1_m) {

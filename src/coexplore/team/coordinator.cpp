@@ -206,6 +206,35 @@ void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleS
     me.has_target = false;
 }
 
+UgvPlan Coordinator::ugv_behind_plan(const BeliefMap& belief, Ground& m, const VehicleState& ugv) {
+    // In a maze, one UGV driving down a corridor cuts every other behind it off from the
+    // frontiers beyond (its planning disk is an obstacle in their views), and they waited,
+    // replanning every kRetryAfterFailure: on a 40 m maze, 2 + 2, half of one UGV's first 100 s.
+    // Driving behind it instead keeps the follower at the next branch when the leader passes it.
+    // The field runs on the shared belief (the others not in the way), with this UGV's leave-out
+    // cells but no claims (the frontiers beyond the leader are what it can reach at all).
+    const GridGeometry& g = belief.geometry();
+    UgvPlan free_way = m.planner.plan(belief, frontiers_, ugv.p, &ugv_ignored_);
+    field_iterations_ += free_way.stats.field.iterations;
+    field_cg_iterations_ += free_way.stats.field.multigrid_iterations;
+    ++field_solves_;
+    // Back to the view's configuration space: the path is cut at its first cell outside it (in
+    // another UGV's disk inflated by this one's planning radius), and the corridor is built in it.
+    m.planner.update_configuration_space(m.view);
+    if (!free_way.reached_frontier) return {};
+    std::vector<int> cells;
+    double length = 0.0;
+    for (std::size_t k = 0; k < free_way.descent_path.size(); ++k) {
+        const int i = g.index(g.cell_at(free_way.descent_path[k]));
+        if (k > 0 && !m.planner.traversable(i)) break;
+        if (!cells.empty() && i == cells.back()) continue;
+        if (!cells.empty()) length += distance(g.center(cells.back()), g.center(i));
+        cells.push_back(i);
+    }
+    if (length < kMinBehindPath) return {};
+    return m.planner.plan_along(cells, ugv.p);
+}
+
 std::vector<Vec2> Coordinator::flying_uav_targets(const std::vector<VehicleState>& state) const {
     std::vector<Vec2> out;
     for (const Aerial& a : aerial_)
@@ -260,7 +289,8 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     give_up_reached_target(belief, ugv, me);
     // Replan triggers: an unsafe trajectory (an obstacle seen on it), a lost target (no longer a
     // frontier), at rest, or the replanning period.
-    const bool target_lost = ugv.moving() && !me.view_target && frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A;
+    const bool target_lost =
+        ugv.moving() && !me.view_target && !me.behind_target && frontiers_.type(g.index(g.cell_at(me.target))) != FrontierType::A;
     const bool unsafe = !ugv_trajectory_safe(belief, m, ugv, now);
     const bool periodic = now - me.last_plan_s >= c_.ugv.replan_period_s;
     if (!(unsafe || target_lost || !ugv.moving() || periodic)) return {};
@@ -274,6 +304,14 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     if (c_.planner == PlannerKind::Paper) {
         plan = ugv_field_plan(belief, m, state, now);
         failure = plan_failure(plan.failure);
+        if (plan.failure == UgvFailure::NoReachableFrontier && ground_.size() >= 2) {
+            UgvPlan behind = ugv_behind_plan(belief, m, ugv);
+            if (behind.reached_frontier) {
+                plan = std::move(behind);
+                selector = Selector::Behind;
+                failure = plan_failure(plan.failure);
+            }
+        }
         if (plan.failure == UgvFailure::NoReachableFrontier) {
             UgvPlan view = ugv_view_plan(ground_.size() < 2 ? belief : m.view, m, state, promised);
             if (!view.descent_path.empty()) {
@@ -317,12 +355,14 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     // of the current one, whether it changes the target or only the way there: the descent
     // around an obstacle can flip sides from one replan to the next when both are nearly as
     // good, and following each flip turned the UGV back and forth.
-    const bool keep = ugv.moving() && !unsafe && !target_lost && d.plan->duration_s > 0.8 * ugv.remaining_s(now);
+    // Behind another UGV the way ahead grows as the other drives on: every new plan is taken.
+    const bool keep = ugv.moving() && !unsafe && !target_lost && !me.behind_target && d.plan->duration_s > 0.8 * ugv.remaining_s(now);
     d.plan->outcome = keep ? Outcome::Kept : Outcome::Followed;
     if (keep) return d;
     me.target = plan.target;
     me.has_target = true;
     me.view_target = selector == Selector::View;
+    me.behind_target = selector == Selector::Behind;
     me.promised = std::move(promised);
     d.action = Action::Follow;
     return d;

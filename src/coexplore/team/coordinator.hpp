@@ -90,6 +90,9 @@ public:
     static constexpr double kMinReplanInterval = 0.5;
     /// [s] a vehicle at rest waits this long after a failed plan before it tries again.
     static constexpr double kRetryAfterFailure = 2.0;
+    /// [m] a UGV cut off by another drives behind it only when that gets it at least this far
+    /// (Selector::Behind); a shorter move waits for the other to clear the way.
+    static constexpr double kMinBehindPath = 0.5;
     /// Camera frames over an unknown cell that stays unknown before it is given up as hopeless
     /// (occluded by a tall obstacle): it gives the UAV no gain any more.
     static constexpr int kHopelessAfter = 5;
@@ -137,6 +140,7 @@ private:
         bool has_target = false;
         bool global_target = false;  // UAV: heading to a target of the global selector
         bool view_target = false;    // UGV: heading to a view of the fallback (view_fallback.hpp)
+        bool behind_target = false;  // UGV: heading behind another UGV that cuts it off (Selector::Behind)
         std::vector<int> promised;   // UGV: the unknown cells that view is expected to see
     };
     struct Ground {
@@ -170,6 +174,10 @@ private:
     /// of them to the UAVs (frontier cells in the field, unknown cells in the views).
     std::vector<Vec2> flying_uav_targets(const std::vector<VehicleState>& state) const;
     const std::vector<int>& frontier_owners(const BeliefMap& belief, const std::vector<VehicleState>& state);
+    /// Selector::Behind: the field on the shared belief (the other UGVs not in the way), its
+    /// path cut where it enters another UGV's disk in this one's view. Empty when the field on
+    /// the belief reaches no frontier either, or the cut path is shorter than kMinBehindPath.
+    UgvPlan ugv_behind_plan(const BeliefMap& belief, Ground& m, const VehicleState& ugv);
     UgvPlan ugv_view_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, std::vector<int>& promised);
     bool ugv_trajectory_safe(const BeliefMap& belief, const Ground& m, const VehicleState& ugv, double now) const;
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);

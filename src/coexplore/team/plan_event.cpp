@@ -21,6 +21,7 @@ const char* to_string(Selector s) {
         case Selector::Primitive: return "primitive";
         case Selector::Global: return "global";
         case Selector::View: return "view";
+        case Selector::Behind: return "behind";
     }
     return "unknown";
 }

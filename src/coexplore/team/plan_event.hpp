@@ -23,8 +23,11 @@ const char* to_string(PlannerKind p);
 /// The rule that chose the target: the UGV's harmonic field (Sec. 3.1), the UAV's best
 /// primitive or its global frontier target (Sec. 3.2), or the baseline's nearest frontier.
 /// View: the UGV's next-best-view fallback when its field reaches no frontier (view_fallback.hpp).
-enum class Selector { Field, Nearest, Primitive, Global, View };
-const char* to_string(Selector s);  ///< "field", "nearest", "primitive", "global", "view"
+/// Behind: another UGV's planning disk cuts this one off from every frontier its field could
+/// reach; it drives along the field's path of the map without the other UGVs up to where the
+/// path enters another's disk (Coordinator::ugv_behind_plan).
+enum class Selector { Field, Nearest, Primitive, Global, View, Behind };
+const char* to_string(Selector s);  ///< "field", "nearest", "primitive", "global", "view", "behind"
 
 /// What became of the plan: followed; kept (the vehicle stays on its current trajectory, the
 /// consistency rules); failed (no trajectory came out).
