@@ -201,6 +201,28 @@ TEST(ViewFallback, TheDenseFanFindsTheSliverTheCoarseOneMisses) {
     EXPECT_TRUE(best_view_coarse_then_dense(b, start, passable, missed, params, 120).cells.empty());
 }
 
+TEST(ViewFallback, EveryCellIsACandidateWhenTheLatticeHasNoView) {
+    // The UGV may stand only on a strip of cells off the lattice (y = 22; the lattice takes
+    // every third row and column), looking through the gap of the room: neither fan finds a
+    // view among the lattice's candidates, for there are none; every cell as a candidate does.
+    Room r;
+    std::fill(r.passable.begin(), r.passable.end(), 0);
+    for (int x = 10; x <= 24; ++x) r.passable[r.at(x, 22)] = 1;
+    const ViewParams params;
+    ASSERT_EQ(params.lattice_cells, 3);
+    EXPECT_TRUE(best_view(r.b, r.at(10, 22), r.passable, r.missed, params).cells.empty());
+    ViewParams dense = params;
+    dense.rays = 720;
+    EXPECT_TRUE(best_view(r.b, r.at(10, 22), r.passable, r.missed, dense).cells.empty());
+    const ViewChoice v = best_view_coarse_then_dense(r.b, r.at(10, 22), r.passable, r.missed, params, 720);
+    ASSERT_FALSE(v.cells.empty());
+    EXPECT_GE(v.gain, params.min_gain);
+    EXPECT_EQ(r.b.geometry().cell_of_index(v.cells.back()).y, 22);
+    for (int i : v.promised) EXPECT_GE(r.b.geometry().cell_of_index(i).x, 30);
+    // The same with a single fan (no denser one to try).
+    EXPECT_FALSE(best_view_coarse_then_dense(r.b, r.at(10, 22), r.passable, r.missed, params, 120).cells.empty());
+}
+
 TEST(ViewFallback, CellsLeftOutArePromisedByNoView) {
     // Two gaps in line with the room's halves (AShorterDriveWinsAtEqualGain): the near one's
     // side beyond the wall is left out (a UAV flies there), so the view turns to the far gap.

@@ -405,6 +405,7 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const std
     for (int i = 0; i < g.size(); ++i) passable_[i] = m.planner.traversable(i) ? 1 : 0;
     ViewParams params;
     params.laser_range_m = c_.ugv.laser_range_m;
+    params.every_cell_last = aerial_.empty();
     // The caches follow the shared belief's changes (observe); a UGV of several plans on its
     // own view, which changes with the others' positions, and goes without.
     const bool alone = ground_.size() < 2;

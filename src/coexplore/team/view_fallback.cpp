@@ -207,8 +207,16 @@ ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const
                                        const std::vector<float>& missed_from_m, ViewParams params, int dense_rays, ViewGainCache* coarse_cache,
                                        ViewGainCache* dense_cache, const std::vector<std::uint8_t>* left_out) {
     ViewChoice v = best_view(belief, start, passable, missed_from_m, params, coarse_cache, left_out);
-    if (!v.cells.empty() || dense_rays <= params.rays) return v;
-    params.rays = dense_rays;
+    if (!v.cells.empty()) return v;
+    if (dense_rays > params.rays) {
+        params.rays = dense_rays;
+        v = best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out);
+        if (!v.cells.empty()) return v;
+    } else {
+        dense_cache = coarse_cache;
+    }
+    if (!params.every_cell_last || params.lattice_cells <= 1) return v;
+    params.lattice_cells = 1;
     return best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out);
 }
 

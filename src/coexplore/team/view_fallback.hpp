@@ -28,6 +28,10 @@ struct ViewParams {
     int rays = 120;                 ///< per candidate, evenly spread over 360 degrees
     double max_unknown_m = 3.0;     ///< a ray stops after this much unknown space [m]
     int lattice_cells = 3;          ///< candidates every this many cells on both axes
+    /// best_view_coarse_then_dense: every cell a candidate when the lattice has no view. The
+    /// team leaves it off with UAVs: their cameras see such slivers from above, and the search
+    /// (on every plan of a UGV stuck among clutter) made the team's UGV plans 2-6 times dearer.
+    bool every_cell_last = true;
     int max_candidates = 2000;      ///< the nearest ones by driving distance
     int min_gain = 10;              ///< unknown cells a view must promise
     double min_distance_m = 0.5;    ///< views nearer than this are where the UGV already looks from
@@ -82,8 +86,11 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
 
 /// best_view with params.rays, and when that finds no view, with dense_rays (the laser's own
 /// fan, when denser): the unknown cells left after the views so far are often slivers between
-/// the coarse fan's rays, which the laser itself would reach. The caches keep the gains of the
-/// two fans (both may be null).
+/// the coarse fan's rays, which the laser itself would reach. When that finds none either, the
+/// dense fan from every cell (lattice_cells 1), if every_cell_last: the last unknown cells seen through
+/// gaps between obstacles are each in view from a few poses only, and on a map of 0.3 m cells
+/// the lattice of 3 cells put its candidates 0.9 m apart. The caches keep the gains of the two
+/// fans (both may be null; a candidate's gain does not depend on the lattice).
 ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
                                        const std::vector<float>& missed_from_m, ViewParams params, int dense_rays,
                                        ViewGainCache* coarse_cache = nullptr, ViewGainCache* dense_cache = nullptr,
