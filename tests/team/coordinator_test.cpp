@@ -51,6 +51,15 @@ VehicleState along(VehicleKind kind, const PiecewisePolynomial& trajectory, doub
     return s;
 }
 
+// A UGV and a UAV (team order) that followed their first plans d from time 0, one UGV replan
+// period later: their next decisions.
+std::vector<Decision> decide_one_period_on(Coordinator& team, const BeliefMap& b, const std::vector<Decision>& d) {
+    const double t = CoordinatorParams{}.ugv.replan_period_s;
+    const std::vector<VehicleState> v{along(VehicleKind::Ground, d[0].trajectory, 0.0, t),
+                                      along(VehicleKind::Aerial, d[1].trajectory, 0.0, std::min(t, d[1].trajectory.duration() - 1e-6))};
+    return team.decide(b, v, t);
+}
+
 // One UGV on strip(1, 6) that observed it and made its first plan from (2, 1.5) at time 0.
 struct LoneUgv {
     BeliefMap b = strip(1.0, 6.0);
@@ -207,10 +216,7 @@ TEST(Coordinator, TheUavsTargetClaimsTheFrontierNearItFromTheUgv) {
         EXPECT_LT(d[0].plan->target.x, 1.3);  // the UAV was not moving yet: no claim
         EXPECT_EQ(d[1].action, Action::Follow);
         EXPECT_LT(d[1].plan->target.x, 2.0);  // the UAV's target lies at the left end
-        const double t = CoordinatorParams{}.ugv.replan_period_s;
-        v = {along(VehicleKind::Ground, d[0].trajectory, 0.0, t),
-             along(VehicleKind::Aerial, d[1].trajectory, 0.0, std::min(t, d[1].trajectory.duration() - 1e-6))};
-        const std::vector<Decision> again = team.decide(b, v, t);
+        const std::vector<Decision> again = decide_one_period_on(team, b, d);
         EXPECT_TRUE(again[0].plan);
         return again[0].plan ? again[0].plan->target.x : 0.0;
     };
@@ -251,10 +257,7 @@ TEST(Coordinator, TheUavsTargetClaimsTheUnknownCellsNearItFromTheUgvsViews) {
         EXPECT_GT(d[0].plan->target.x, 6.0);  // the UAV was not moving yet: no claim
         EXPECT_EQ(d[1].action, Action::Follow);
         EXPECT_GT(d[1].plan->target.x, 7.5);  // the UAV's target lies at the right gap
-        const double t = CoordinatorParams{}.ugv.replan_period_s;
-        v = {along(VehicleKind::Ground, d[0].trajectory, 0.0, t),
-             along(VehicleKind::Aerial, d[1].trajectory, 0.0, std::min(t, d[1].trajectory.duration() - 1e-6))};
-        const std::vector<Decision> again = team.decide(b, v, t);
+        const std::vector<Decision> again = decide_one_period_on(team, b, d);
         EXPECT_TRUE(again[0].plan && again[0].plan->selector == Selector::View);
         return again[0].plan ? again[0].plan->target.x : 0.0;
     };
