@@ -282,6 +282,29 @@ UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const st
     return plan;
 }
 
+UgvPlan Coordinator::ugv_paper_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now, Selector& selector,
+                                    std::vector<int>& promised) {
+    // The field (Sec. 3.1); where it reaches no frontier, behind another UGV that closes the
+    // way, then the view fallback.
+    UgvPlan plan = ugv_field_plan(belief, m, state, now);
+    selector = Selector::Field;
+    if (plan.failure == UgvFailure::NoReachableFrontier && ground_.size() >= 2) {
+        UgvPlan behind = ugv_behind_plan(belief, m, state[m.index]);
+        if (behind.reached_frontier) {
+            plan = std::move(behind);
+            selector = Selector::Behind;
+        }
+    }
+    if (plan.failure == UgvFailure::NoReachableFrontier) {
+        UgvPlan view = ugv_view_plan(ground_.size() < 2 ? belief : m.view, m, state, promised);
+        if (!view.descent_path.empty()) {
+            plan = std::move(view);
+            selector = Selector::View;
+        }
+    }
+    return plan;
+}
+
 Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now) {
     const GridGeometry& g = belief.geometry();
     const VehicleState& ugv = state[m.index];
@@ -302,24 +325,8 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     Selector selector = c_.planner == PlannerKind::Paper ? Selector::Field : Selector::Nearest;
     std::vector<int> promised;
     if (c_.planner == PlannerKind::Paper) {
-        plan = ugv_field_plan(belief, m, state, now);
+        plan = ugv_paper_plan(belief, m, state, now, selector, promised);
         failure = plan_failure(plan.failure);
-        if (plan.failure == UgvFailure::NoReachableFrontier && ground_.size() >= 2) {
-            UgvPlan behind = ugv_behind_plan(belief, m, ugv);
-            if (behind.reached_frontier) {
-                plan = std::move(behind);
-                selector = Selector::Behind;
-                failure = plan_failure(plan.failure);
-            }
-        }
-        if (plan.failure == UgvFailure::NoReachableFrontier) {
-            UgvPlan view = ugv_view_plan(ground_.size() < 2 ? belief : m.view, m, state, promised);
-            if (!view.descent_path.empty()) {
-                plan = std::move(view);
-                selector = Selector::View;
-                failure = plan_failure(plan.failure);
-            }
-        }
     } else {
         const std::vector<int> cells = nearest_frontier_path(
             g, g.index(g.cell_at(ugv.p)), [&](int i) { return m.planner.traversable(i); },
@@ -506,23 +513,8 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
                 [&](int i) { return frontiers_.type(i) == FrontierType::A || belief.state(i) == CellState::Unknown; }, left_to_others_);
         }
     if (partition) {
-        // The airspace's Voronoi partition among the UAVs (team.uav_partition): a cell nearer
-        // to another UAV is that one's.
         any = true;
-        const Vec2 me = state[m.index].p;
-        for (int y = window.y0; y < window.y1; ++y)
-            for (int x = window.x0; x < window.x1; ++x) {
-                const Vec2 c = g.center(Cell{x, y});
-                const double d_me = (c.x - me.x) * (c.x - me.x) + (c.y - me.y) * (c.y - me.y);
-                for (const Aerial& o : aerial_) {
-                    if (o.index == m.index) continue;
-                    const Vec2 q = state[o.index].p;
-                    if ((c.x - q.x) * (c.x - q.x) + (c.y - q.y) * (c.y - q.y) < d_me) {
-                        left_to_others_[g.index(x, y)] = 1;
-                        break;
-                    }
-                }
-            }
+        leave_cells_nearer_other_uavs(g, m, state, window);
     }
     const double r = c_.team.same_kind_claim_radius_m;
     for (const Aerial& o : aerial_) {
@@ -531,6 +523,25 @@ const std::vector<std::uint8_t>* Coordinator::cells_left_to_others(const BeliefM
         mark_claim(g, intent_[o.index].target, r, [](int) { return true; }, left_to_others_);
     }
     return any ? &left_to_others_ : nullptr;
+}
+
+void Coordinator::leave_cells_nearer_other_uavs(const GridGeometry& g, const Aerial& m, const std::vector<VehicleState>& state, const GridBox& window) {
+    // The airspace's Voronoi partition among the UAVs (team.uav_partition): a cell nearer to
+    // another UAV is that one's.
+    const Vec2 me = state[m.index].p;
+    for (int y = window.y0; y < window.y1; ++y)
+        for (int x = window.x0; x < window.x1; ++x) {
+            const Vec2 c = g.center(Cell{x, y});
+            const double d_me = (c.x - me.x) * (c.x - me.x) + (c.y - me.y) * (c.y - me.y);
+            for (const Aerial& o : aerial_) {
+                if (o.index == m.index) continue;
+                const Vec2 q = state[o.index].p;
+                if ((c.x - q.x) * (c.x - q.x) + (c.y - q.y) * (c.y - q.y) < d_me) {
+                    left_to_others_[g.index(x, y)] = 1;
+                    break;
+                }
+            }
+        }
 }
 
 SparseWeights* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const std::vector<VehicleState>& state) {

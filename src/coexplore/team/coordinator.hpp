@@ -170,6 +170,11 @@ private:
 
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
+    /// The paper's planner with its fallbacks: the field, then (Selector::Behind) behind another
+    /// UGV, then (Selector::View) a view; `selector` says which gave the plan, `promised` the
+    /// view's cells.
+    UgvPlan ugv_paper_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now, Selector& selector,
+                           std::vector<int>& promised);
     /// The targets of the UAVs in flight: the UGVs leave what lies within ugv.uav_claim_radius_m
     /// of them to the UAVs (frontier cells in the field, unknown cells in the views).
     std::vector<Vec2> flying_uav_targets(const std::vector<VehicleState>& state) const;
@@ -191,6 +196,8 @@ private:
     };
     UavRoute uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in, UavTargets targets);
     UavRoute uav_nearest_route(const BeliefMap& belief, const Aerial& m, const VehicleState& uav) const;
+    /// left_to_others_ within window: the cells nearer to another UAV than to m (team.uav_partition).
+    void leave_cells_nearer_other_uavs(const GridGeometry& g, const Aerial& m, const std::vector<VehicleState>& state, const GridBox& window);
     /// The cells whose gain the UAV leaves to others, valid inside `window` (UavPlanner::window,
     /// the cells its plan reads; the cost is the window's area, not the map's). partition: with
     /// team.uav_partition's Voronoi cells of the other UAVs (the caller checks that there are some).
