@@ -206,6 +206,14 @@ void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleS
     me.has_target = false;
 }
 
+UgvPlan Coordinator::solve_field(Ground& m, const BeliefMap& map, Vec2 p, const std::vector<std::uint8_t>* leave_out) {
+    UgvPlan plan = m.planner.plan(map, frontiers_, p, leave_out);
+    field_iterations_ += plan.stats.field.iterations;
+    field_cg_iterations_ += plan.stats.field.multigrid_iterations;
+    ++field_solves_;
+    return plan;
+}
+
 UgvPlan Coordinator::ugv_behind_plan(const BeliefMap& belief, Ground& m, const VehicleState& ugv) {
     // In a maze, one UGV driving down a corridor cuts every other behind it off from the
     // frontiers beyond (its planning disk is an obstacle in their views), and they waited,
@@ -214,10 +222,7 @@ UgvPlan Coordinator::ugv_behind_plan(const BeliefMap& belief, Ground& m, const V
     // The field runs on the shared belief (the others not in the way), with this UGV's leave-out
     // cells but no claims (the frontiers beyond the leader are what it can reach at all).
     const GridGeometry& g = belief.geometry();
-    UgvPlan free_way = m.planner.plan(belief, frontiers_, ugv.p, &ugv_ignored_);
-    field_iterations_ += free_way.stats.field.iterations;
-    field_cg_iterations_ += free_way.stats.field.multigrid_iterations;
-    ++field_solves_;
+    const UgvPlan free_way = solve_field(m, belief, ugv.p, &ugv_ignored_);
     // Back to the view's configuration space: the path is cut at its first cell outside it (in
     // another UGV's disk inflated by this one's planning radius), and the corridor is built in it.
     m.planner.update_configuration_space(m.view);
@@ -271,12 +276,7 @@ UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const st
         c_.record_ugv_calls->add(now, ugv.p, ugv.v, ugv.a, belief, ugv_ignored_, ignored != &ugv_ignored_ ? ignored : nullptr);
     const BeliefMap& view = ground_.size() < 2 ? belief : m.view;
     UgvPlan plan;
-    auto solve = [&](const std::vector<std::uint8_t>* leave_out) {
-        plan = m.planner.plan(view, frontiers_, ugv.p, leave_out);
-        field_iterations_ += plan.stats.field.iterations;
-        field_cg_iterations_ += plan.stats.field.multigrid_iterations;
-        ++field_solves_;
-    };
+    auto solve = [&](const std::vector<std::uint8_t>* leave_out) { plan = solve_field(m, view, ugv.p, leave_out); };
     solve(ignored);
     if (!plan.reached_frontier && ignored != &ugv_ignored_) solve(&ugv_ignored_);
     return plan;

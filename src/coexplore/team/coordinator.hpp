@@ -170,6 +170,8 @@ private:
 
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
+    /// m's planner on `map` from p, counted in the field statistics (field_iterations_, ...).
+    UgvPlan solve_field(Ground& m, const BeliefMap& map, Vec2 p, const std::vector<std::uint8_t>* leave_out);
     /// The paper's planner with its fallbacks: the field, then (Selector::Behind) behind another
     /// UGV, then (Selector::View) a view; `selector` says which gave the plan, `promised` the
     /// view's cells.

@@ -357,18 +357,22 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             out.stretch_level = attempt_level;
             return true;
         };
+        // stretch_refinements bisection steps between `infeasible` and `feasible` (levels); a
+        // failure leaves out as it was.
+        auto bisect = [&](double infeasible, double feasible, double first) {
+            for (int r = 0; r < prm.stretch_refinements; ++r) {
+                const double mid = (infeasible + feasible) / 2;
+                attempt_level = mid;
+                (attempt(std::pow(prm.time_stretch, mid), first) ? feasible : infeasible) = mid;
+            }
+        };
         // One level of the ladder (stretch = time_stretch^level), each first-piece factor in turn;
         // once one is feasible, bisection towards `below` (taken as infeasible).
         auto try_level = [&](double level, double below, std::initializer_list<double> firsts = {1.0, 0.5, 0.25}) {
             for (double first : firsts) {
                 attempt_level = level;
                 if (!attempt(std::pow(prm.time_stretch, level), first)) continue;
-                double infeasible = below, feasible = level;
-                for (int r = 0; r < prm.stretch_refinements && level > 0; ++r) {
-                    const double mid = (infeasible + feasible) / 2;
-                    attempt_level = mid;
-                    (attempt(std::pow(prm.time_stretch, mid), first) ? feasible : infeasible) = mid;  // a failure leaves out as it was
-                }
+                if (level > 0) bisect(below, level, first);
                 return;
             }
         };
@@ -376,19 +380,14 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
         // down to max(L - 1, 0); then goes up by whole levels, and only then tries the levels
         // below. Without a warm start: 0, 1, 2, ... (bisecting down to the level below).
         // At L with the whole first piece, the bisection goes first and L itself is solved only
-        // when no level below it is feasible: L is feasible in about 85 % of plans (the recorded
-        // calls of tests/data/ugv_calls), and where the bisection finds a lower level, solving L
-        // first was two QPs for a trajectory thrown away. The levels tried and the result are
+        // when no level below it is feasible: L is feasible in most plans (the recorded calls of
+        // tests/data/ugv_calls), and where the bisection finds a lower level, solving L first
+        // was two QPs for a trajectory thrown away. The levels tried and the result are
         // those of L first then bisection wherever L is feasible.
         const bool warm = warm_start && warm_start->valid && v_start == start_speeds.front();
         const double first_level = warm ? std::clamp(warm_start->stretch_level, 0.0, static_cast<double>(prm.max_retries)) : 0.0;
         if (warm && first_level > 0) {
-            double infeasible = std::max(first_level - 1.0, 0.0), feasible = first_level;
-            for (int r = 0; r < prm.stretch_refinements; ++r) {
-                const double mid = (infeasible + feasible) / 2;
-                attempt_level = mid;
-                (attempt(std::pow(prm.time_stretch, mid), 1.0) ? feasible : infeasible) = mid;
-            }
+            bisect(std::max(first_level - 1.0, 0.0), first_level, 1.0);
             if (!out.ok) {
                 attempt_level = first_level;
                 attempt(std::pow(prm.time_stretch, first_level), 1.0);
