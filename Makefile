@@ -37,8 +37,12 @@ demo: build
 	./$(BUILD_DIR)/coexplore run --env maze --seed 1 --mode collab --config configs/paper.yaml --out out/demo
 	@echo "demo: wrote out/demo/summary.json, progress.csv, trajectories.png and final_map.png"
 
+# The Google Benchmarks, the replay of the recorded UGV calls and the team of 4's per-frame work.
 bench: build
-	@for b in $(BUILD_DIR)/bench_*; do $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done
+	@for b in $(filter-out %/bench_ugv_calls %/bench_team_decide,$(wildcard $(BUILD_DIR)/bench_*)); do \
+	  $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true || exit 1; done
+	$(BUILD_DIR)/bench_ugv_calls tests/data/ugv_calls/*.bin
+	$(BUILD_DIR)/bench_team_decide
 
 clean:
 	rm -rf $(BUILD_DIR) $(BUILD_DIR).cmake.log $(SANITIZE_DIR) $(SANITIZE_DIR).cmake.log build-fuzz build-fuzz.cmake.log

@@ -57,7 +57,9 @@ RunResult run_exploration(const World& world, const RunOptions& o) {
         t = step * dt;
         if (step % sensor_every == 0) {
             const std::vector<int>& changed = sim.sense(t);
+            const auto t_observe = std::chrono::steady_clock::now();
             team.observe(sim.belief(), changed, sim.states(), t);
+            result.observe_ms.push_back(ms_since(t_observe));
             const double progress = sim.progress();
             if (o.on_progress) o.on_progress(t, progress);
             if (!result.t95_s && progress >= 0.95) result.t95_s = t;

@@ -113,6 +113,7 @@ struct RunResult {
     std::vector<ProgressSample> progress;
     std::vector<PlanEvent> plans;  ///< every planning call of every vehicle, in time order
     std::vector<double> decision_ms;  ///< wall-clock of each Coordinator::decide (every sensor frame), a timing field
+    std::vector<double> observe_ms;   ///< wall-clock of each Coordinator::observe (every sensor frame), a timing field
     BeliefMap final_belief;
 
     /// The first vehicle of a kind; null when the team has none.
