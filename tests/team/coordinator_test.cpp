@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace coex {
@@ -588,6 +589,48 @@ TEST(Coordinator, UavsLeaveEachOthersTargetsAlone) {
     EXPECT_GT(std::hypot(second_with.x - first_with.x, second_with.y - first_with.y), 3.0 - 0.5);
     EXPECT_LT(std::hypot(second_without.x - first_without.x, second_without.y - first_without.y),
               std::hypot(second_with.x - first_with.x, second_with.y - first_with.y));
+}
+
+TEST(Coordinator, AUgvsKeptViewGainsFollowTheOtherUgvsDisks) {
+    // A room closed by a wall with a 0.3 m gap (as above): both UGVs plan views of it. The
+    // second stands in a new place at every frame, its disk shading the gap from some views of
+    // the first. The first's view gains kept between frames (ViewGainCache), told of the disks'
+    // cells then and now, give the decisions of gains computed anew at every frame.
+    BeliefMap b(GridGeometry{80, 40, 0.1, 0.0, 0.0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x <= 40; ++x) {
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 40 && (y < 19 || y > 21));
+            b.set(g.index(x, y), wall ? CellState::Occupied : CellState::Free, wall ? 1.0f : -1.0f);
+        }
+    const std::vector<VehicleKind> kinds{VehicleKind::Ground, VehicleKind::Ground};
+    CoordinatorParams anew_params = params();
+    anew_params.keep_view_gains = false;
+    Coordinator kept_team(b, kinds, params()), anew_team(b, kinds, anew_params);
+    const Vec2 first{1.0, 0.8};
+    const std::vector<Vec2> second{{1.0, 3.2}, {3.3, 2.0}, {2.4, 2.6}, {3.3, 1.2}, {1.0, 3.2}, {2.6, 1.6}};
+    std::vector<Vec2> first_targets;
+    for (std::size_t k = 0; k < second.size(); ++k) {
+        const double t = 10.0 * static_cast<double>(k);  // beyond any retry delay
+        const std::vector<VehicleState> v{at_rest(VehicleKind::Ground, first), at_rest(VehicleKind::Ground, second[k])};
+        kept_team.observe(b, {}, v, t);
+        anew_team.observe(b, {}, v, t);
+        const std::vector<Decision> kept = kept_team.decide(b, v, t), anew = anew_team.decide(b, v, t);
+        for (std::size_t j = 0; j < kinds.size(); ++j) {
+            ASSERT_EQ(kept[j].plan.has_value(), anew[j].plan.has_value()) << k << ' ' << j;
+            if (!kept[j].plan) continue;
+            EXPECT_EQ(kept[j].plan->selector, anew[j].plan->selector) << k << ' ' << j;
+            EXPECT_EQ(kept[j].plan->failure, anew[j].plan->failure) << k << ' ' << j;
+            EXPECT_EQ(kept[j].plan->target.x, anew[j].plan->target.x) << k << ' ' << j;
+            EXPECT_EQ(kept[j].plan->target.y, anew[j].plan->target.y) << k << ' ' << j;
+        }
+        ASSERT_TRUE(kept[0].plan);
+        EXPECT_EQ(kept[0].plan->selector, Selector::View) << k;
+        first_targets.push_back(kept[0].plan->target);
+    }
+    // The second's disk did move the first's view.
+    EXPECT_TRUE(std::any_of(first_targets.begin(), first_targets.end(),
+                            [&](Vec2 p) { return p.x != first_targets[0].x || p.y != first_targets[0].y; }));
 }
 
 }  // namespace coex

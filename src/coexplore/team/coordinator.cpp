@@ -66,7 +66,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     const bool both_kinds = has(team_, VehicleKind::Ground) && has(team_, VehicleKind::Aerial);
     for (int k = 0; k < static_cast<int>(team_.size()); ++k) {
         if (team_[k] == VehicleKind::Ground) {
-            ground_.push_back(Ground{k, UgvPlanner(ugv_planner_params(c_.ugv)), {}, {}, false, {}, {}});
+            ground_.push_back(Ground{k, UgvPlanner(ugv_planner_params(c_.ugv)), {}, {}, {}, false, {}, {}});
         } else {
             const UavConfig u = aerial_config(c_.uav, c_.team, static_cast<int>(aerial_.size()));
             aerial_.push_back(Aerial{k, u, UavPlanner(uav_planner_params(u, c_.team, both_kinds, c_.airspace_free)),
@@ -81,10 +81,15 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     frontiers_.recompute(belief);
 }
 
-const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, const std::vector<VehicleState>& vehicles) const {
+const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, const std::vector<int>& changed,
+                                            const std::vector<VehicleState>& vehicles, std::vector<int>& view_changed) const {
+    view_changed = changed;
     if (ground_.size() < 2) return belief;
     // The other UGVs' planning disks are obstacles: inflated by this UGV's planning radius, the
-    // two keep the sum of their planning radii apart.
+    // two keep the sum of their planning radii apart. The view differs from its last one in the
+    // belief's changes and in the cells of the disks then and now.
+    view_changed.insert(view_changed.end(), m.disk_cells.begin(), m.disk_cells.end());
+    m.disk_cells.clear();
     m.view = belief;
     const GridGeometry& g = belief.geometry();
     const std::vector<Cell> disk = disk_offsets(c_.ugv.planning_radius_m(), g.resolution_m);
@@ -92,8 +97,13 @@ const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, 
         if (other.index == m.index) continue;
         const Cell c = g.cell_at(vehicles[other.index].p);
         for (const Cell& d : disk)
-            if (g.contains(c.x + d.x, c.y + d.y)) m.view.set(g.index(c.x + d.x, c.y + d.y), CellState::Occupied);
+            if (g.contains(c.x + d.x, c.y + d.y)) {
+                const int i = g.index(c.x + d.x, c.y + d.y);
+                m.view.set(i, CellState::Occupied);
+                m.disk_cells.push_back(i);
+            }
     }
+    view_changed.insert(view_changed.end(), m.disk_cells.begin(), m.disk_cells.end());
     return m.view;
 }
 
@@ -134,8 +144,8 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
     frontiers_.update(belief, changed);
     for (Aerial& m : aerial_) m.planner.note_changes(belief, changed);
     for (Ground& m : ground_) {
-        m.planner.update_configuration_space(planning_view(m, belief, vehicles));
-        for (ViewGainCache& c : m.view_gains) c.note_changes(belief, changed);
+        m.planner.update_configuration_space(planning_view(m, belief, changed, vehicles, view_changed_));
+        for (ViewGainCache& c : m.view_gains) c.note_changes(view_of(m, belief), view_changed_);
     }
     const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
     if (!all_idle) stalled_since_ = -1;
@@ -194,7 +204,7 @@ void Coordinator::give_up_reached_target(const BeliefMap& belief, const VehicleS
                 missed.push_back(i);
             }
         for (Ground& m : ground_)
-            for (ViewGainCache& c : m.view_gains) c.note_changes(belief, missed);
+            for (ViewGainCache& c : m.view_gains) c.note_changes(view_of(m, belief), missed);
         me.promised.clear();
         me.view_target = me.has_target = false;
         return;
@@ -274,7 +284,7 @@ UgvPlan Coordinator::ugv_field_plan(const BeliefMap& belief, Ground& m, const st
     }
     if (c_.record_ugv_calls && m.index == ground_.front().index)
         c_.record_ugv_calls->add(now, ugv.p, ugv.v, ugv.a, belief, ugv_ignored_, ignored != &ugv_ignored_ ? ignored : nullptr);
-    const BeliefMap& view = ground_.size() < 2 ? belief : m.view;
+    const BeliefMap& view = view_of(m, belief);
     UgvPlan plan;
     auto solve = [&](const std::vector<std::uint8_t>* leave_out) { plan = solve_field(m, view, ugv.p, leave_out); };
     solve(ignored);
@@ -296,7 +306,7 @@ UgvPlan Coordinator::ugv_paper_plan(const BeliefMap& belief, Ground& m, const st
         }
     }
     if (plan.failure == UgvFailure::NoReachableFrontier) {
-        UgvPlan view = ugv_view_plan(ground_.size() < 2 ? belief : m.view, m, state, promised);
+        UgvPlan view = ugv_view_plan(view_of(m, belief), m, state, promised);
         if (!view.descent_path.empty()) {
             plan = std::move(view);
             selector = Selector::View;
@@ -413,9 +423,8 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const std
     ViewParams params;
     params.laser_range_m = c_.ugv.laser_range_m;
     params.every_cell_last = aerial_.empty();
-    // The caches follow the shared belief's changes (observe); a UGV of several plans on its
-    // own view, which changes with the others' positions, and goes without.
-    const bool alone = ground_.size() < 2;
+    // The caches follow the changes of the UGV's view (observe): the belief's, and in a team of
+    // several UGVs the others' disks then and now.
     // The unknown cells near a flying UAV's target are its claim, as its frontier cells are in
     // the field (ugv.uav_claim_radius_m): its camera sees them long before the UGV would drive
     // there, and a view of them drew the UGV across the map after the UAV. The caches are told
@@ -436,7 +445,8 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const std
     }
     const int laser_rays = static_cast<int>(std::lround(360.0 / c_.ugv.laser_resolution_deg));  // LaserScanner::rays()
     ViewChoice v = best_view_coarse_then_dense(belief, g.index(c), passable_, ugv_view_missed_from_, params, laser_rays,
-                                               alone ? &m.view_gains[0] : nullptr, alone ? &m.view_gains[1] : nullptr, &view_left_out_);
+                                               c_.keep_view_gains ? &m.view_gains[0] : nullptr, c_.keep_view_gains ? &m.view_gains[1] : nullptr,
+                                               &view_left_out_);
     for (int i : claim) view_left_out_[i] = 0;
     m.view_claim = std::move(claim);
     if (v.cells.empty()) return {};

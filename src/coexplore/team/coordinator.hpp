@@ -80,6 +80,10 @@ struct CoordinatorParams {
     bool airspace_free = false;  ///< the UAV may fly over unknown cells (declared free airspace)
     /// When set, every UGV planning call of the paper's planner is recorded (ugv/ugv_call_log.hpp).
     UgvCallWriter* record_ugv_calls = nullptr;
+    /// The UGVs' view gains are kept between calls (ViewGainCache) until a cell within the
+    /// laser's range of them changes; false computes them anew at every call (the same views:
+    /// for tests and benchmarks).
+    bool keep_view_gains = true;
 };
 
 class Coordinator {
@@ -148,6 +152,7 @@ private:
         UgvPlanner planner;
         BernsteinWarmStart ladder;  // its last feasible stretch level
         BeliefMap view;             // the belief with the other UGVs' planning disks occupied (teams of several)
+        std::vector<int> disk_cells;  // the cells of those disks in view
         bool no_frontier = false;   // its last plan reached no frontier and found no view: it takes no frontier from the UAVs
         std::array<ViewGainCache, 2> view_gains;  // its views' gains with the coarse and the laser's fan (alone: the shared belief is its view)
         std::vector<int> view_claim;  // the unknown cells left to the UAVs at its last view search
@@ -166,7 +171,12 @@ private:
         std::vector<std::pair<Vec2, Vec2>> primitives;  // the tree, for PlanDetail
     };
 
-    const BeliefMap& planning_view(Ground& m, const BeliefMap& belief, const std::vector<VehicleState>& vehicles) const;
+    /// m's view of the map after a frame with the belief's `changed` cells: the belief, or in a
+    /// team of several UGVs the belief with the others' planning disks occupied; view_changed:
+    /// the cells in which it may differ from m's last view.
+    const BeliefMap& planning_view(Ground& m, const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles,
+                                   std::vector<int>& view_changed) const;
+    const BeliefMap& view_of(const Ground& m, const BeliefMap& belief) const { return ground_.size() < 2 ? belief : m.view; }
 
     Decision decide_ugv(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
     UgvPlan ugv_field_plan(const BeliefMap& belief, Ground& m, const std::vector<VehicleState>& state, double now);
@@ -227,6 +237,7 @@ private:
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<float> ugv_view_missed_from_;   // per unknown cell a UGV's view promised and did not see: the least distance it was missed from [m]
     std::vector<std::uint8_t> view_left_out_;    // scratch of ugv_view_plan: the UAVs' claims on unknown cells, zero between calls
+    std::vector<int> view_changed_;              // scratch of observe: the cells of a UGV's view that changed
     std::vector<std::uint8_t> passable_;        // per view plan: the UGV's configuration space
     std::vector<int> owner_;                    // per UGV plan (team.ugv_partition): the nearest UGV of each free cell
     std::vector<std::uint8_t> ugv_claimed_;     // ugv_ignored_ plus the others' claims, per plan

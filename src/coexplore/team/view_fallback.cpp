@@ -26,12 +26,15 @@ bool still_promising(const BeliefMap& belief, Vec2 p, int i, const std::vector<f
 
 // The unknown cells a laser at p would reach on the belief, each once, leaving out those a view
 // as near or nearer than retry_distance_factor x missed_from_m missed before.
-// fan: ray_fan(params.rays).
+// fan: ray_fan(params.rays); cast: when given, only the rays k with cast[k] (the others reach
+// no unknown cell: RaysIntoUnknown).
 void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& missed_from_m, const std::vector<std::uint8_t>* left_out,
-                    const ViewParams& params, const std::vector<Vec2>& fan, std::vector<int>& stamp, int generation, std::vector<int>& out) {
+                    const ViewParams& params, const std::vector<Vec2>& fan, std::vector<int>& stamp, int generation, std::vector<int>& out,
+                    const std::vector<std::uint8_t>* cast = nullptr) {
     const GridGeometry& g = belief.geometry();
     out.clear();
     for (int k = 0; k < params.rays; ++k) {
+        if (cast && !(*cast)[k]) continue;
         double unknown_m = 0;
         walk_laser_ray(g, p, fan[k], params.laser_range_m, [&](int i) {
             const CellState s = belief.state(i);
@@ -46,6 +49,67 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& m
         });
     }
 }
+
+// The rays of a view that can reach an unknown cell. A laser ray (walk_laser_ray: 4-connected
+// steps from a free cell) stops at occupied and outside cells, so the first unknown cell it
+// enters, and each one it enters again after free space, has a free 4-neighbour: an entry
+// cell. A ray that passes no entry cell within the range counts nothing; one passes a cell only
+// if its direction lies within the angle that the cell's bounding circle subtends. When the
+// map has few entry cells (the end of an exploration, where a view search that finds nothing
+// costs most), only the rays within those angles are cast: the same gains, bit for bit.
+class RaysIntoUnknown {
+public:
+    static constexpr std::size_t kMaxEntries = 1024;  // beyond it every ray is cast
+    RaysIntoUnknown(const BeliefMap& belief, const ViewParams& params) : range_m_(params.laser_range_m), too_many_(!params.only_rays_into_unknown) {
+        if (too_many_) return;
+        const GridGeometry& g = belief.geometry();
+        res_ = g.resolution_m;
+        const GridBox kb = belief.known_box();
+        for (int y = std::max(kb.y0 - 1, 0); y < std::min(kb.y1 + 1, g.height) && !too_many_; ++y)
+            for (int x = std::max(kb.x0 - 1, 0); x < std::min(kb.x1 + 1, g.width); ++x) {
+                if (belief.state(g.index(x, y)) != CellState::Unknown) continue;
+                bool entry = false;
+                for (int k = 0; k < 4 && !entry; ++k) {
+                    const int nx = x + kDx4[k], ny = y + kDy4[k];
+                    entry = g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Free;
+                }
+                if (!entry) continue;
+                if (entries_.size() == kMaxEntries) {
+                    too_many_ = true;
+                    break;
+                }
+                entries_.push_back(g.center(Cell{x, y}));
+            }
+    }
+    /// The rays of fan(rays) from p to cast (null: all of them); valid until the next call.
+    const std::vector<std::uint8_t>* from(Vec2 p, int rays) {
+        if (too_many_) return nullptr;
+        constexpr double kTwoPi = 6.283185307179586476925286766559;
+        cast_.assign(static_cast<std::size_t>(rays), 0);
+        const double r = 0.5 * std::sqrt(2.0) * res_ * 1.01;  // the bounding circle of a cell, with a margin
+        const double reach = range_m_ + r;
+        for (const Vec2 e : entries_) {
+            const double dx = e.x - p.x, dy = e.y - p.y;
+            if (std::abs(dx) > reach || std::abs(dy) > reach) continue;
+            const double d = std::hypot(dx, dy);
+            if (d > reach) continue;
+            if (d <= r * 1.5) {
+                std::fill(cast_.begin(), cast_.end(), 1);
+                break;
+            }
+            const double a = std::atan2(dy, dx), half = std::asin(r / d) + 1e-9;
+            const int k0 = static_cast<int>(std::floor((a - half) * rays / kTwoPi)), k1 = static_cast<int>(std::ceil((a + half) * rays / kTwoPi));
+            for (int k = k0; k <= k1; ++k) cast_[static_cast<std::size_t>(((k % rays) + rays) % rays)] = 1;
+        }
+        return &cast_;
+    }
+
+private:
+    double range_m_ = 0, res_ = 0;
+    bool too_many_ = false;
+    std::vector<Vec2> entries_;
+    std::vector<std::uint8_t> cast_;
+};
 
 // The octile distance [cells] of each cell to the nearest source: an unknown cell that
 // some view may still promise (still_promising) and has a known free 4-neighbour, where every laser ray that sees unknown space
@@ -174,12 +238,14 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     double best_score = 0;
     int generation = 0, chosen = -1;
     if (cache && !cache->matches(belief, params)) cache->reset(belief, params);
+    RaysIntoUnknown rays_into_unknown(belief, params);
     for (int i : candidates) {
         int gain = 0;
         if (cache && cache->computed_[i] == cache->epoch_[cache->block_of(i)]) {
             gain = cache->gain_[i];
         } else {
-            promised_cells(belief, g.center(i), missed_from_m, left_out, params, fan, stamp, ++generation, cells);
+            promised_cells(belief, g.center(i), missed_from_m, left_out, params, fan, stamp, ++generation, cells,
+                           rays_into_unknown.from(g.center(i), params.rays));
             gain = static_cast<int>(cells.size());
             if (cache) {
                 cache->gain_[i] = gain;

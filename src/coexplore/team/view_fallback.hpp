@@ -37,6 +37,10 @@ struct ViewParams {
     double min_distance_m = 0.5;    ///< views nearer than this are where the UGV already looks from
     /// A cell a view missed from d is counted only by views nearer than this x d (range (0, 1)).
     double retry_distance_factor = 0.5;
+    /// Cast only the rays that can reach an unknown cell, those towards the unknown cells with a
+    /// free 4-neighbour (where every ray enters unknown space), when the map has few of them:
+    /// the same gains with fewer rays. false casts every ray (for tests).
+    bool only_rays_into_unknown = true;
 };
 
 struct ViewChoice {
