@@ -61,6 +61,19 @@ std::vector<Decision> decide_one_period_on(Coordinator& team, const BeliefMap& b
     return team.decide(b, v, t);
 }
 
+// A room of 4 m x 4 m (0.1 m cells) closed on the right by a wall with a 0.3 m gap at y = 2 m,
+// narrower than the UGV's 0.9 m planning disk; unknown beyond it.
+BeliefMap room_with_gap() {
+    BeliefMap b(GridGeometry{80, 40, 0.1, 0.0, 0.0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x <= 40; ++x) {
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 40 && (y < 19 || y > 21));
+            b.set(g.index(x, y), wall ? CellState::Occupied : CellState::Free, wall ? 1.0f : -1.0f);
+        }
+    return b;
+}
+
 // One UGV on strip(1, 6) that observed it and made its first plan from (2, 1.5) at time 0.
 struct LoneUgv {
     BeliefMap b = strip(1.0, 6.0);
@@ -174,14 +187,7 @@ TEST(Coordinator, UgvWithoutAReachableFrontierDrivesToAViewAndDoesNotReturnToIt)
     // frontier beyond it is out of the field's domain. The UGV drives to a view of the gap;
     // standing there, what the view promised and the laser did not see is given up, so the
     // same view is not chosen again.
-    BeliefMap b(GridGeometry{80, 40, 0.1, 0.0, 0.0});
-    const GridGeometry& g = b.geometry();
-    for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x <= 40; ++x) {
-            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 40 && (y < 19 || y > 21));
-            if (wall) b.set(g.index(x, y), CellState::Occupied, 1.0f);
-            else b.set(g.index(x, y), CellState::Free);
-        }
+    const BeliefMap b = room_with_gap();
     Coordinator team(b, {VehicleKind::Ground}, params());
     std::vector<VehicleState> ugv{at_rest(VehicleKind::Ground, {1.0, 0.8})};
     team.observe(b, {}, ugv, 0.0);
@@ -596,13 +602,7 @@ TEST(Coordinator, AUgvsKeptViewGainsFollowTheOtherUgvsDisks) {
     // second stands in a new place at every frame, its disk shading the gap from some views of
     // the first. The first's view gains kept between frames (ViewGainCache), told of the disks'
     // cells then and now, give the decisions of gains computed anew at every frame.
-    BeliefMap b(GridGeometry{80, 40, 0.1, 0.0, 0.0});
-    const GridGeometry& g = b.geometry();
-    for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x <= 40; ++x) {
-            const bool wall = x == 0 || y == 0 || y == g.height - 1 || (x == 40 && (y < 19 || y > 21));
-            b.set(g.index(x, y), wall ? CellState::Occupied : CellState::Free, wall ? 1.0f : -1.0f);
-        }
+    const BeliefMap b = room_with_gap();
     const std::vector<VehicleKind> kinds{VehicleKind::Ground, VehicleKind::Ground};
     CoordinatorParams anew_params = params();
     anew_params.keep_view_gains = false;
