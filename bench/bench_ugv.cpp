@@ -16,10 +16,12 @@ using namespace coex;
 
 // A UGV that has explored for a while: 12 replans of the field-bench loop on the random world.
 // The scene of the README's figures: inflation by the 0.3 m body alone (run plans with 0.45 m,
-// the library's default).
-UgvPlannerParams paper_radius() {
+// the library's default). The field update benchmarks need the iterative solvers' warm start
+// (multigrid then SOR, the planner's solver until 1320c62); the direct solve leaves no iterate.
+UgvPlannerParams paper_radius(FieldSolver solver = FieldSolver::Multigrid) {
     UgvPlannerParams p;
     p.radius_m = 0.3;
+    p.solver = solver;
     return p;
 }
 
@@ -28,10 +30,10 @@ struct MidExploration {
     BeliefMap belief = BeliefMap::for_world(world);
     FrontierMap frontiers;
     LaserScanner laser;
-    UgvPlanner planner{paper_radius()};
+    UgvPlanner planner;
     Vec2 ugv = world.start();
     Observation next_scan;
-    MidExploration() {
+    explicit MidExploration(FieldSolver solver = FieldSolver::Multigrid) : planner(paper_radius(solver)) {
         frontiers.recompute(belief);
         for (int k = 0; k < 12; ++k) {
             frontiers.update(belief, belief.integrate(laser.scan(world, ugv), Observer::Ugv));
@@ -67,12 +69,14 @@ BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, rowwise, UpdateOrder::RowWise, 
 // What the planner runs: multigrid-preconditioned CG, then spreading-order SOR.
 BENCHMARK_CAPTURE(BM_UgvFieldUpdateAfterOneScan, multigrid_then_spreading, UpdateOrder::Spreading, true)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-void BM_UgvWholePlan(benchmark::State& state) {
-    MidExploration m;
+// solver: Multigrid (the planner's until 1320c62), Direct (`run`'s since; its fronts kept from
+// the 12 plans before).
+void BM_UgvWholePlan(benchmark::State& state, FieldSolver solver) {
+    MidExploration m(solver);
     BeliefMap belief = m.belief;
     FrontierMap frontiers = m.frontiers;
     frontiers.update(belief, belief.integrate(m.next_scan, Observer::Ugv));
-    UgvPlanner planner{paper_radius()};
+    UgvPlanner planner{paper_radius(solver)};
     for (auto _ : state) {
         planner = m.planner;  // the warm state before this scan (assignment keeps the buffers, as in a run)
         const auto t0 = std::chrono::steady_clock::now();
@@ -81,6 +85,7 @@ void BM_UgvWholePlan(benchmark::State& state) {
         benchmark::DoNotOptimize(plan.path.data());
     }
 }
-BENCHMARK(BM_UgvWholePlan)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UgvWholePlan, multigrid, FieldSolver::Multigrid)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UgvWholePlan, direct, FieldSolver::Direct)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
