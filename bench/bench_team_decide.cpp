@@ -12,6 +12,7 @@
 //
 //   bench_team_decide [--worlds maze,fence,random,outdoor] [--seeds 100,101,102] [--ugvs 2] [--uavs 2]
 //                     [--time-limit 120] [--config FILE]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -40,7 +41,7 @@ std::vector<std::string> split(const std::string& s) {
 struct Samples {
     std::vector<double> observe, decide, planning, coordinate;
     int plans = 0;
-    double wall_s = 0, sim_s = 0;
+    double wall_s = 0;
 };
 
 std::string cell(const std::vector<double>& v) {
@@ -119,7 +120,6 @@ int main(int argc, char** argv) {
                 const auto t0 = std::chrono::steady_clock::now();
                 const RunResult r = run_exploration(world, o);
                 w.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                w.sim_s += r.sim_time_s;
                 w.observe.insert(w.observe.end(), r.observe_ms.begin(), r.observe_ms.end());
             }
             print(world_name, w);

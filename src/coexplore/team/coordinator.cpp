@@ -83,11 +83,11 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
 
 const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, const std::vector<int>& changed,
                                             const std::vector<VehicleState>& vehicles, std::vector<int>& view_changed) const {
-    view_changed = changed;
     if (ground_.size() < 2) return belief;
     // The other UGVs' planning disks are obstacles: inflated by this UGV's planning radius, the
     // two keep the sum of their planning radii apart. The view differs from its last one in the
     // belief's changes and in the cells of the disks then and now.
+    view_changed = changed;
     view_changed.insert(view_changed.end(), m.disk_cells.begin(), m.disk_cells.end());
     m.disk_cells.clear();
     m.view = belief;
@@ -145,7 +145,7 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
     for (Aerial& m : aerial_) m.planner.note_changes(belief, changed);
     for (Ground& m : ground_) {
         m.planner.update_configuration_space(planning_view(m, belief, changed, vehicles, view_changed_));
-        for (ViewGainCache& c : m.view_gains) c.note_changes(view_of(m, belief), view_changed_);
+        for (ViewGainCache& c : m.view_gains) c.note_changes(view_of(m, belief), ground_.size() < 2 ? changed : view_changed_);
     }
     const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
     if (!all_idle) stalled_since_ = -1;

@@ -172,8 +172,8 @@ private:
     };
 
     /// m's view of the map after a frame with the belief's `changed` cells: the belief, or in a
-    /// team of several UGVs the belief with the others' planning disks occupied; view_changed:
-    /// the cells in which it may differ from m's last view.
+    /// team of several UGVs the belief with the others' planning disks occupied, and then
+    /// view_changed: the cells in which it may differ from m's last view (alone: `changed`).
     const BeliefMap& planning_view(Ground& m, const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles,
                                    std::vector<int>& view_changed) const;
     const BeliefMap& view_of(const Ground& m, const BeliefMap& belief) const { return ground_.size() < 2 ? belief : m.view; }

@@ -24,6 +24,17 @@ bool still_promising(const BeliefMap& belief, Vec2 p, int i, const std::vector<f
     return std::hypot(c.x - p.x, c.y - p.y) < params.retry_distance_factor * missed;
 }
 
+// Whether cell (x, y) has a known free 4-neighbour: for an unknown cell, whether a laser ray can
+// enter it from known space (walk_laser_ray steps 4-connected and stops at obstacles).
+bool borders_free(const BeliefMap& belief, int x, int y) {
+    const GridGeometry& g = belief.geometry();
+    for (int k = 0; k < 4; ++k) {
+        const int nx = x + kDx4[k], ny = y + kDy4[k];
+        if (g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Free) return true;
+    }
+    return false;
+}
+
 // The unknown cells a laser at p would reach on the belief, each once, leaving out those a view
 // as near or nearer than retry_distance_factor x missed_from_m missed before.
 // fan: ray_fan(params.rays); cast: when given, only the rays k with cast[k] (the others reach
@@ -67,13 +78,7 @@ public:
         const GridBox kb = belief.known_box();
         for (int y = std::max(kb.y0 - 1, 0); y < std::min(kb.y1 + 1, g.height) && !too_many_; ++y)
             for (int x = std::max(kb.x0 - 1, 0); x < std::min(kb.x1 + 1, g.width); ++x) {
-                if (belief.state(g.index(x, y)) != CellState::Unknown) continue;
-                bool entry = false;
-                for (int k = 0; k < 4 && !entry; ++k) {
-                    const int nx = x + kDx4[k], ny = y + kDy4[k];
-                    entry = g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Free;
-                }
-                if (!entry) continue;
+                if (belief.state(g.index(x, y)) != CellState::Unknown || !borders_free(belief, x, y)) continue;
                 if (entries_.size() == kMaxEntries) {
                     too_many_ = true;
                     break;
@@ -130,13 +135,7 @@ void near_unknown_distances(const BeliefMap& belief, const std::vector<float>& m
             const int i = g.index(x, y);
             if (belief.state(i) != CellState::Unknown || params.retry_distance_factor * missed_from_m[i] < g.resolution_m || (left_out && (*left_out)[i]))
                 continue;
-            for (int k = 0; k < 4; ++k) {
-                const int nx = x + kDx4[k], ny = y + kDy4[k];
-                if (g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Free) {
-                    dist[i] = 0.0f;
-                    break;
-                }
-            }
+            if (borders_free(belief, x, y)) dist[i] = 0.0f;
         }
     constexpr float kDiagonal = 1.41421356f;
     auto relax = [&](int i, int x, int y, int dx, int dy, float w) {
