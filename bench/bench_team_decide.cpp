@@ -14,10 +14,11 @@
 //                     [--time-limit 120] [--config FILE]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,25 @@ std::vector<std::string> split(const std::string& s) {
     for (std::string item; std::getline(in, item, ',');)
         if (!item.empty()) out.push_back(item);
     return out;
+}
+
+// A whole-string number, or a one-line error naming the option.
+double number(const char* option, const std::string& text) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size()) throw std::invalid_argument(std::string(option) + ": not a number: '" + text + "'");
+    return v;
+}
+
+int whole(const char* option, const std::string& text) {
+    const double v = number(option, text);
+    if (v != std::floor(v) || v < 0 || v > 1e6) throw std::invalid_argument(std::string(option) + ": not a whole number from 0 to 10^6: '" + text + "'");
+    return static_cast<int>(v);
 }
 
 struct Samples {
@@ -65,26 +85,36 @@ int main(int argc, char** argv) {
     int ugvs = 2, uavs = 2;
     double time_limit = 120;
     std::string config_path;
-    for (int i = 1; i < argc; ++i) {
-        const bool has_value = i + 1 < argc;
-        if (!std::strcmp(argv[i], "--worlds") && has_value) worlds = split(argv[++i]);
-        else if (!std::strcmp(argv[i], "--seeds") && has_value) {
-            seeds.clear();
-            for (const std::string& s : split(argv[++i])) seeds.push_back(std::strtoull(s.c_str(), nullptr, 10));
-        } else if (!std::strcmp(argv[i], "--ugvs") && has_value) ugvs = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--uavs") && has_value) uavs = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--time-limit") && has_value) time_limit = std::atof(argv[++i]);
-        else if (!std::strcmp(argv[i], "--config") && has_value) config_path = argv[++i];
-        else {
-            std::fprintf(stderr,
-                         "usage: bench_team_decide [--worlds maze,fence,random,outdoor] [--seeds 100,101,102] [--ugvs N] [--uavs M] [--time-limit S] [--config FILE]\n");
-            return 2;
+    try {
+        for (int i = 1; i < argc; ++i) {
+            const bool has_value = i + 1 < argc;
+            if (!std::strcmp(argv[i], "--worlds") && has_value) worlds = split(argv[++i]);
+            else if (!std::strcmp(argv[i], "--seeds") && has_value) {
+                seeds.clear();
+                for (const std::string& s : split(argv[++i])) seeds.push_back(static_cast<std::uint64_t>(whole("--seeds", s)));
+            } else if (!std::strcmp(argv[i], "--ugvs") && has_value) ugvs = whole("--ugvs", argv[++i]);
+            else if (!std::strcmp(argv[i], "--uavs") && has_value) uavs = whole("--uavs", argv[++i]);
+            else if (!std::strcmp(argv[i], "--time-limit") && has_value) time_limit = number("--time-limit", argv[++i]);
+            else if (!std::strcmp(argv[i], "--config") && has_value) config_path = argv[++i];
+            else {
+                std::fprintf(stderr,
+                             "usage: bench_team_decide [--worlds maze,fence,random,outdoor] [--seeds 100,101,102] [--ugvs N] [--uavs M] [--time-limit S] [--config FILE]\n");
+                return 2;
+            }
         }
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "bench_team_decide: %s\n", e.what());
+        return 2;
     }
     if (ugvs < 0 || uavs < 0 || ugvs + uavs == 0 || !(time_limit > 0) || seeds.empty() || worlds.empty()) {
         std::fprintf(stderr, "bench_team_decide: need a team (--ugvs, --uavs >= 0, not both 0), seeds, worlds and a positive --time-limit\n");
         return 2;
     }
+    for (const std::string& w : worlds)
+        if (std::find(environment_names().begin(), environment_names().end(), w) == environment_names().end()) {
+            std::fprintf(stderr, "bench_team_decide: --worlds: unknown world '%s' (expected maze, fence, random or outdoor)\n", w.c_str());
+            return 2;
+        }
     try {
         const SimConfig base = config_path.empty() ? SimConfig{} : load_sim_config(config_path);
         std::printf("team %d+%d, seeds", ugvs, uavs);
