@@ -249,6 +249,7 @@ TEST(Bernstein, StretchesTimeWhenInfeasibleAndReportsFailure) {
 TEST(Bernstein, StallTestGivesTheSameTrajectoryInFewerIterations) {
     BernsteinParams p;
     p.allocation_fraction = 3.0;  // the first allocations are infeasible
+    p.refute_by_relaxation = false;  // else no infeasible allocation reaches a QP
     const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 4, 4}};
     const BernsteinResult with = plan_bernstein_trajectory(boxes, {0.5, 0.5}, {0.3, 0}, {0, 0}, {3.5, 3.5}, p);
     p.qp_stall_iterations = 0;
@@ -263,6 +264,48 @@ TEST(Bernstein, StallTestGivesTheSameTrajectoryInFewerIterations) {
             EXPECT_DOUBLE_EQ(with.control_points[k][i].x, without.control_points[k][i].x);
             EXPECT_DOUBLE_EQ(with.control_points[k][i].y, without.control_points[k][i].y);
         }
+}
+
+// The relaxation of axis_reach.hpp refuses allocations before their QPs and changes nothing
+// else: over random corridors, start velocities and allocations from feasible to three times
+// too fast, the same attempts, levels and control points (bit for bit) as solving every QP,
+// in fewer interior-point iterations. It fails when the relaxation refuses a solvable axis
+// (for example with its margin made negative, or the joint's velocity scaling left out).
+TEST(Bernstein, RefutingAllocationsByTheRelaxationGivesTheSameTrajectories) {
+    Rng rng(1234);
+    int refused = 0, iterations_with = 0, iterations_without = 0, solved = 0;
+    for (int trial = 0; trial < 120; ++trial) {
+        Vec2 goal;
+        const std::vector<Box> boxes = random_corridor(rng, 2 + trial % 5, goal);
+        const Box& first = boxes.front();
+        const Vec2 start{rng.uniform(first.xmin + 0.1, first.xmax - 0.1), rng.uniform(first.ymin + 0.1, first.ymax - 0.1)};
+        const Vec2 v{rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+        BernsteinParams p;
+        p.allocation_fraction = rng.uniform(0.9, 3.0);
+        BernsteinWarmStart warm_with{trial % 3 == 0, static_cast<double>(trial % 4)}, warm_without = warm_with;
+        const BernsteinResult with = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_with);
+        p.refute_by_relaxation = false;
+        const BernsteinResult without = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_without);
+        ASSERT_EQ(with.ok, without.ok) << "trial " << trial;
+        EXPECT_EQ(with.attempts, without.attempts) << "trial " << trial;
+        EXPECT_EQ(with.retries, without.retries) << "trial " << trial;
+        EXPECT_LE(with.qp_iterations, without.qp_iterations) << "trial " << trial;
+        refused += with.skipped - without.skipped;
+        iterations_with += with.qp_iterations;
+        iterations_without += without.qp_iterations;
+        if (!with.ok) continue;
+        ++solved;
+        EXPECT_EQ(with.stretch_level, without.stretch_level) << "trial " << trial;
+        ASSERT_EQ(with.control_points.size(), without.control_points.size()) << "trial " << trial;
+        for (std::size_t k = 0; k < with.control_points.size(); ++k)
+            for (std::size_t i = 0; i < with.control_points[k].size(); ++i) {
+                EXPECT_EQ(with.control_points[k][i].x, without.control_points[k][i].x) << "trial " << trial;
+                EXPECT_EQ(with.control_points[k][i].y, without.control_points[k][i].y) << "trial " << trial;
+            }
+    }
+    EXPECT_GT(solved, 40);
+    EXPECT_GT(refused, 100);
+    EXPECT_LT(iterations_with, iterations_without);
 }
 
 // A UAV flying at full speed away from a 6 m straight route: only the pieces near the start
@@ -387,6 +430,7 @@ TEST(Bernstein, AllocationsWhoseStartPointsLeaveTheFirstBoxAreRefusedBeforeAQp) 
     // stretched allocations are refused without a QP, and the trajectory found stays inside.
     BernsteinParams p;
     p.max_piece_duration_s = 0.0;
+    p.refute_by_relaxation = false;  // skipped counts the relaxation's refusals too
     const std::vector<Box> boxes{{0, 0, 4, 1}, {3, 0, 4, 4}};
     const Vec2 start{0.5, 0.8}, v0{0.3, 0.1};
     const BernsteinResult r = plan_bernstein_trajectory(boxes, start, v0, {0, 0}, {3.5, 3.5}, p);

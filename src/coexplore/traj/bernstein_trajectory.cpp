@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <numbers>
 
+#include "coexplore/traj/axis_reach.hpp"
 #include "coexplore/traj/qp_solver.hpp"
 #include "coexplore/traj/time_allocation.hpp"
 #include "coexplore/util/error.hpp"
@@ -187,6 +188,28 @@ PieceSchedule schedule_pieces(const std::vector<Box>& boxes, const std::vector<V
     return out;
 }
 
+// One axis of the QP that solve_axis builds for durations T, as the chain whose relaxation
+// axis_chain_infeasible decides (the same limits: the axis's share of the speed, a / sqrt 2).
+AxisChain axis_chain(const PieceSchedule& schedule, const std::vector<double>& T, int axis, double p0, double v0, double a0, double p1,
+                     const BernsteinParams& prm) {
+    AxisChain chain;
+    chain.degree = prm.degree;
+    chain.duration_s = T;
+    const std::vector<double>& share = axis == 0 ? schedule.share_x : schedule.share_y;
+    for (std::size_t k = 0; k < schedule.boxes.size(); ++k) {
+        const Box& b = schedule.boxes[k];
+        chain.box_lo.push_back(axis == 0 ? b.xmin : b.ymin);
+        chain.box_hi.push_back(axis == 0 ? b.xmax : b.ymax);
+        chain.max_speed_mps.push_back(prm.max_speed_mps * share[k]);
+    }
+    chain.max_accel_mps2 = prm.max_accel_mps2 / std::sqrt(2.0);
+    chain.p0 = p0;
+    chain.v0 = v0;
+    chain.a0 = a0;
+    chain.p1 = p1;
+    return chain;
+}
+
 }  // namespace
 
 namespace {
@@ -319,6 +342,22 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
                 ++out.retries;
                 ++out.skipped;
                 return false;
+            }
+            // Most allocations that fail are infeasible on one axis for want of acceleration
+            // (an end at rest or a turn out of reach in the time given); the relaxation of
+            // axis_reach.hpp proves it for almost all of them in a fraction of one QP's time
+            // (95-99 % of the failing QPs of the recorded calls, never a solvable one).
+            for (const int axis : {first_axis, 1 - first_axis}) {
+                if (!prm.refute_by_relaxation) break;
+                const AxisChain chain = axis == 0 ? axis_chain(schedule, T, 0, start.x, start_vel.x, start_acc.x, goal.x, prm)
+                                                  : axis_chain(schedule, T, 1, start.y, start_vel.y, start_acc.y, goal.y, prm);
+                if (axis_chain_infeasible(chain)) {
+                    last = QpStatus::PrimalInfeasible;
+                    first_axis = axis;
+                    ++out.retries;
+                    ++out.skipped;
+                    return false;
+                }
             }
             // The axes' QPs are independent, and an allocation needs both: the axis that failed
             // last in this call goes first, so that a failure costs one QP where it can (the

@@ -48,6 +48,10 @@ struct BernsteinParams {
     /// Range >= 0; 2 by default: the corridor QPs' directions need no more (the same plans on
     /// the recorded calls of tests/data/ugv_calls as with 10), at half the time per iteration.
     int qp_refinement_steps = 2;
+    /// Refuse an allocation before its QPs when an axis's relaxation has no solution
+    /// (axis_reach.hpp): the same trajectories with about one QP per plan instead of three.
+    /// A switch for the tests, which compare it with solving every QP.
+    bool refute_by_relaxation = true;
 };
 
 /// What one plan tells the next of the same vehicle: the stretch level (in steps of
@@ -80,7 +84,9 @@ struct BernsteinResult {
     std::vector<int> piece_box;  ///< per piece, the index of its corridor box
     int retries = 0;  ///< QP attempts that failed (before the one that succeeded, and in its refinement)
     int attempts = 0;  ///< allocations tried (each one or two QPs)
-    int skipped = 0;   ///< of the failed attempts, those refused before a QP: the start state puts a control point outside the first box
+    /// Of the failed attempts, those refused before a QP: the start state puts a control point
+    /// outside the first box, or an axis's relaxation has no solution (axis_reach.hpp).
+    int skipped = 0;
     double stretch_level = 0.0;  ///< of the trajectory returned, in steps of time_stretch
     int qp_iterations = 0;  ///< interior-point iterations over all QPs solved (both axes, every attempt)
     double solve_ms = 0.0;
