@@ -24,6 +24,7 @@ Observation LaserScanner::scan(const World& world, Vec2 p) {
         generation_ = 1;
     }
     Observation out;
+    out.reserve(last_size_ + last_size_ / 4);  // consecutive scans see about as many cells
     const int rays = this->rays();
     for (int k = 0; k < rays; ++k)
         walk_laser_ray(g, p, fan_[k], params_.range_m, [&](int i) {
@@ -35,6 +36,7 @@ Observation LaserScanner::scan(const World& world, Vec2 p) {
             }
             return !obstacle;
         });
+    last_size_ = out.size();
     return out;
 }
 

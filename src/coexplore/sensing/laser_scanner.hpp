@@ -47,6 +47,7 @@ private:
     std::vector<std::uint32_t> stamp_;
     std::vector<Vec2> fan_;  ///< ray_fan(rays()): the directions of the rays
     std::uint32_t generation_ = 0;
+    std::size_t last_size_ = 0;  ///< cells of the last scan: the next one reserves that many
 };
 
 }  // namespace coex
