@@ -41,6 +41,8 @@ uav:
                            # is seen in a narrow strip. Helps on 2D maps with thick walls
                            # (turtlebot3_world); slower teams on the generated worlds (README)
   unseen_obstacle_height_m: 1.0  # expected height of an obstacle only the laser has seen (with the above)
+  raise_missed_tops: true  # a cell missed where the ground was in view, but such a top not, is taken for a top:
+                           # the UAV comes near enough to see it instead of giving it up (docs/design.md)
 team:
   ground_frontiers_to_ugv: true  # the paper's split: every frontier-A cell the UGV can drive to gives
                            # the UAV no gain (false: only those within uav.ugv_claim_radius_m of the

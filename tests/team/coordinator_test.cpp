@@ -371,6 +371,39 @@ TEST(Coordinator, AnUnknownPatchThatMayBeAnUnseenTopIsNotGivenUpFromBesideIt) {
     EXPECT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
 }
 
+TEST(Coordinator, AMissWhereOnlyTheGroundWasInViewRaisesTheCellAndTheUavGoesNearer) {
+    // The patch of the test above, 0.7-1.0 m beside the UAV: with uav.raise_missed_tops such a
+    // miss makes each cell an expected 1 m top and does not count, however long the UAV stays;
+    // the planner then predicts the patch seen only within 0.58 m and heads for it. Without,
+    // each frame counts 1 / kOccludedMissWeight and the patch is given up after
+    // kHopelessAfter x kOccludedMissWeight frames (the UAV passing a wall top it never came
+    // near enough to see: maze-32-32-4 at 0.2 m ended "no target" at 0.977 that way).
+    const BeliefMap b = strip_with_patch();
+    const GridGeometry& g = b.geometry();
+    const std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {3.5, 1.55})};
+    const int frames = Coordinator::kHopelessAfter * Coordinator::kOccludedMissWeight;
+    for (const bool raise : {true, false}) {
+        CoordinatorParams p = params();
+        p.uav.raise_missed_tops = raise;
+        Coordinator team(b, {VehicleKind::Aerial}, p);
+        for (int k = 0; k < (raise ? 2 * frames : frames); ++k) team.observe(b, {}, uav, 0.1 * k);
+        int raised = 0;
+        for (int y = 14; y <= 16; ++y)
+            for (int x = 42; x <= 44; ++x) raised += team.raised()[g.index(x, y)];
+        EXPECT_EQ(raised, raise ? 9 : 0);
+        EXPECT_EQ(patch_hopeless(team, b), raise ? 0 : 9);
+        if (!raise) continue;
+        const Decision d = team.decide(b, uav, 10.0)[0];
+        ASSERT_TRUE(d.plan);
+        ASSERT_EQ(d.plan->outcome, Outcome::Followed) << to_string(d.plan->failure);
+        EXPECT_GT(d.plan->target.x, 3.7);
+        // Right above it, the misses count in full again: given up after kHopelessAfter frames.
+        const std::vector<VehicleState> above{at_rest(VehicleKind::Aerial, {4.35, 1.55})};
+        for (int k = 0; k < Coordinator::kHopelessAfter; ++k) team.observe(b, {}, above, 11.0 + 0.1 * k);
+        EXPECT_EQ(patch_hopeless(team, b), 9);
+    }
+}
+
 TEST(Coordinator, AnUnknownPatchRightBelowThatStaysUnseenIsGivenUp) {
     // The same patch straight below the UAV: a top up to 1 m would be in view, so each frame
     // counts in full; after kHopelessAfter frames it is given up and the UAV has no target.
@@ -386,14 +419,18 @@ TEST(Coordinator, AnUnknownPatchRightBelowThatStaysUnseenIsGivenUp) {
 
 TEST(Coordinator, TheUavTurnsToTheUnknownPatchItHasNotMissed) {
     // Two equal unknown patches 3.2 m apart, the UAV halfway. The camera missed one of them
-    // from beside it (as an unseen top could explain) for 6 frames: that patch weighs
-    // 1 / (1 + kMissDiscount), and the UAV heads for the other; the other way round likewise.
+    // from beside it (as an unseen top could explain) for 6 frames: without uav.raise_missed_tops
+    // that patch weighs 1 / (1 + kMissDiscount), and the UAV heads for the other; the other way
+    // round likewise. With it, the missed patch is predicted seen only from nearer: the same.
+    for (const bool raise : {false, true})
     for (const bool miss_left : {true, false}) {
         BeliefMap b = strip(0.0, 10.0);
         const GridGeometry& g = b.geometry();
         for (int y = 14; y <= 16; ++y)
             for (int x : {30, 31, 32, 62, 63, 64}) b.set(g.index(x, y), CellState::Unknown);
-        Coordinator team(b, {VehicleKind::Aerial}, params());
+        CoordinatorParams p = params();
+        p.uav.raise_missed_tops = raise;
+        Coordinator team(b, {VehicleKind::Aerial}, p);
         const std::vector<VehicleState> beside{at_rest(VehicleKind::Aerial, {miss_left ? 2.35 : 7.15, 1.55})};
         for (int k = 0; k < Coordinator::kOccludedMissWeight; ++k) team.observe(b, {}, beside, 0.1 * k);
         for (int x : {30, 62}) EXPECT_EQ(team.hopeless()[g.index(x, 15)], 0);

@@ -235,6 +235,50 @@ TEST(UavPlanner, GlobalSelectorExactlyWhenNoPrimitiveScores) {
     EXPECT_EQ(planner.plan(m, f, uav).selector, UavSelector::Primitive);
 }
 
+TEST(UavPlanner, RaisedCellsArePredictedSeenOnlyFromTheirTopsFootprint) {
+    // The pocket of the test above, every cell flagged raised (expected 1 m tops): the global
+    // selector's hover gains count a raised cell only within (2 - 1) tan 30 deg = 0.58 m of the
+    // hover point (the formula, computed here cell by cell), so the best score falls; and no
+    // primitive near a raised block gains more than with the flat footprint.
+    BeliefMap m = free_map_with_unknown({{150, 20, 160, 30}});
+    const GridGeometry& g = m.geometry();
+    FrontierMap f;
+    f.recompute(m);
+    UavPlannerParams p;
+    p.raised_top_m = 1.0;
+    UavPlanner planner(p);
+    std::vector<std::uint8_t> raised(static_cast<std::size_t>(g.size()), 0);
+    for (int y = 20; y < 30; ++y)
+        for (int x = 150; x < 160; ++x) raised[g.index(x, y)] = 1;
+    const UavState far{{2, 2}, {0, 0}};
+    const UavPlan flat = planner.plan(m, f, far);
+    const UavPlan high = planner.plan(m, f, far, nullptr, nullptr, nullptr, nullptr, UavTargets::Any, &raised);
+    ASSERT_TRUE(flat.ok && high.ok);
+    ASSERT_EQ(high.selector, UavSelector::Global);
+    DepthCamera cam(p.camera);
+    double best = 0;
+    std::vector<int> cells;
+    for (int c : f.cells()) {
+        const Vec2 q = g.center(c);
+        cam.footprint_cells(g, q, cells);
+        double gain = 0;
+        for (int k : cells)
+            if (!raised[k] || cam.surface_in_view(q, g.center(k), 1.0)) gain += planner.cell_gain(m, f, k);
+        best = std::max(best, gain / std::hypot(q.x - far.p.x, q.y - far.p.y));
+    }
+    EXPECT_NEAR(high.score, best, 1e-9);
+    EXPECT_LT(high.score, flat.score);
+    // 1.5 m beside the block (nothing of it in view now): every primitive gains at most what it
+    // gains with the flat footprint, and the best one less.
+    const UavState beside{{13.5, 2.5}, {0, 0}};
+    const UavPlan near_flat = planner.plan(m, f, beside);
+    const UavPlan near_high = planner.plan(m, f, beside, nullptr, nullptr, nullptr, nullptr, UavTargets::Any, &raised);
+    ASSERT_EQ(near_flat.tree.size(), near_high.tree.size());
+    for (std::size_t k = 0; k < near_flat.tree.size(); ++k) EXPECT_LE(near_high.tree[k].info_gain, near_flat.tree[k].info_gain + 1e-12);
+    ASSERT_GE(near_flat.best, 0);
+    EXPECT_LT(near_high.tree[near_flat.best].info_gain, near_flat.tree[near_flat.best].info_gain);
+}
+
 TEST(UavPlanner, GlobalOnlyTakesTheGlobalTargetWhereAPrimitiveWouldWin) {
     // An unknown cell near the UAV (a primitive scores) and a pocket far away: Any takes the
     // primitive, GlobalOnly a global target (here the pocket's frontier).

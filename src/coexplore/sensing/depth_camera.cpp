@@ -30,8 +30,13 @@ DepthCamera::DepthCamera(CameraParams params) : params_(params) {
     tan_half_y_ = std::tan(deg2rad(params.fov_y_deg) / 2.0);
 }
 
-void DepthCamera::footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1) const {
-    const double hx = params_.altitude_m * tan_half_x_, hy = params_.altitude_m * tan_half_y_;
+void DepthCamera::footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1, double z_m) const {
+    if (!(z_m < params_.altitude_m)) {
+        x0 = y0 = 0;
+        x1 = y1 = -1;
+        return;
+    }
+    const double hx = (params_.altitude_m - z_m) * tan_half_x_, hy = (params_.altitude_m - z_m) * tan_half_y_;
     // The footprint is a rectangle: the cells whose centres lie in it form one range per axis,
     // centre_x(ix) = origin + (ix + 0.5) res within [p.x - hx, p.x + hx].
     auto range = [](double lo_m, double hi_m, double origin, double res, int n, int& first, int& last) {

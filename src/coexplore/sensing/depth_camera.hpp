@@ -52,8 +52,9 @@ public:
     Observation capture(const World& world, Vec2 p) const;
     /// Cells of the flat-ground footprint (no occlusion), used to predict what a pose would see.
     void footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int>& out) const;
-    /// The same footprint as an inclusive cell range (empty when x0 > x1 or y0 > y1).
-    void footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1) const;
+    /// The same footprint as an inclusive cell range (empty when x0 > x1 or y0 > y1); with z_m,
+    /// the cells whose surface at that height is in view (surface_in_view).
+    void footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1, double z_m = 0.0) const;
     /// What a pose is predicted to see (no occlusion): with surface_m (expected heights,
     /// expected_surface_heights) the footprint cells whose surface lies in view at its height;
     /// without, the flat footprint (footprint_cells).

@@ -76,6 +76,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     const auto n = static_cast<std::size_t>(belief.geometry().size());
     camera_misses_.assign(n, 0);
     hopeless_.assign(n, 0);
+    raised_.assign(n, 0);
     ugv_view_missed_from_.assign(n, std::numeric_limits<float>::infinity());
     ugv_ignored_.assign(n, 0);
     frontiers_.recompute(belief);
@@ -136,6 +137,13 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
             // view: farther out it may be such a top (a wall the camera has not yet been over,
             // seen only within (altitude - z) tan(fov / 2)), and it counts as an occluded one.
             const bool top_in_view = m.camera.predicted_in_view(p, g.center(i), std::max(z, unseen));
+            // A miss where the ground was in view but an unseen top was not: the cell is expected to
+            // be such a top (a wall's, seen only from nearer), which says nothing about whether it
+            // can be seen; the planner now predicts it at that height (uav.raise_missed_tops).
+            if (m.config.raise_missed_tops && !occluded && !top_in_view) {
+                raised_[i] = 1;
+                continue;
+            }
             if (camera_misses_[i] == 0) missed_.push_back(i);
             camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded || !top_in_view ? 1 : kOccludedMissWeight));
             if (camera_misses_[i] >= kHopelessAfter * kOccludedMissWeight) hopeless_[i] = 1;
@@ -600,7 +608,8 @@ const std::vector<float>* Coordinator::discounted_by_misses(SparseWeights* weigh
 
 Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in,
                                                     UavTargets targets) {
-    const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, in.left, in.weights, targets);
+    const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, in.left, in.weights, targets,
+                                        m.config.raise_missed_tops ? &raised_ : nullptr);
     UavRoute route;
     for (const TimedWaypoint& w : plan.path) route.waypoints.push_back(w.p);
     route.global = plan.selector == UavSelector::Global;

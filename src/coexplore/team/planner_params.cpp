@@ -36,6 +36,7 @@ UavPlannerParams uav_planner_params(const UavConfig& uav, const TeamConfig& team
     p.global_rate_factor = uav.global_rate_factor;
     p.region_rate_targets = team.region_rate_targets && in_team;
     p.unseen_obstacle_height_m = uav.height_aware_prediction ? uav.unseen_obstacle_height_m : -1.0;
+    p.raised_top_m = uav.unseen_obstacle_height_m;
     return p;
 }
 

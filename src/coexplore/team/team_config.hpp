@@ -57,6 +57,11 @@ struct UavConfig {
     /// cells as hopeless always uses the expected heights (Coordinator::observe).
     bool height_aware_prediction = false;
     double unseen_obstacle_height_m = 1.0;  ///< expected height of an obstacle only the laser has seen
+    /// An unknown cell the camera missed where the ground would have been in view but a top of
+    /// unseen_obstacle_height_m not is expected to be such a top: the planner predicts it seen
+    /// only from that top's footprint, and the miss does not count towards giving it up
+    /// (Coordinator::observe). false: the miss counts 1 / kOccludedMissWeight, the flat footprint.
+    bool raise_missed_tops = true;
 };
 
 /// The rules of the team beyond the paper's split (team mode only).

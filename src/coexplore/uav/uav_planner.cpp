@@ -207,7 +207,7 @@ std::vector<Vec2> UavPlanner::grid_route(const BeliefMap& belief, Vec2 from, Vec
 
 UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target,
                          const std::vector<std::uint8_t>* hopeless, const std::vector<std::uint8_t>* left_to_ugv,
-                         const std::vector<float>* gain_weights, UavTargets targets) {
+                         const std::vector<float>* gain_weights, UavTargets targets, const std::vector<std::uint8_t>* raised) {
     const auto t0 = std::chrono::steady_clock::now();
     const GridGeometry& g = belief.geometry();
     const GridBox w = window(belief, uav);
@@ -291,6 +291,13 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     if (params_.unseen_obstacle_height_m >= 0) {
         expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), w, surface_m_);
         surface = &surface_m_;
+        raised = nullptr;  // the heights include the raised cells' expectation
+    } else if (raised) {
+        surface_m_.resize(static_cast<std::size_t>(g.size()));
+        const auto top = static_cast<float>(params_.raised_top_m);
+        for (int y = w.y0; y < w.y1; ++y)
+            for (int x = w.x0; x < w.x1; ++x) surface_m_[g.index(x, y)] = (*raised)[g.index(x, y)] ? top : 0.0f;
+        surface = &surface_m_;
     }
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
     std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {
@@ -339,29 +346,47 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         // memory between plans (a window that grows would otherwise cost fresh pages each plan).
         const int W = w.x1 - w.x0 + 1;
         const std::size_t entries = static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1);
-        if (gain_sum_.size() < entries) {
-            gain_sum_.clear();
-            gain_sum_.shrink_to_fit();
-            gain_sum_.resize(std::max(entries, static_cast<std::size_t>(g.width + 1) * (g.height + 1)));
-        }
-        std::fill_n(gain_sum_.begin(), W, 0.0);
-        for (int y = w.y0; y < w.y1; ++y) gain_sum_[static_cast<std::size_t>(y - w.y0 + 1) * W] = 0.0;
-        for (int y = w.y0; y < w.y1; ++y) {
-            double row = 0;
-            const int ly = y - w.y0;
-            for (int x = w.x0; x < w.x1; ++x) {
-                row += gain_[g.index(x, y)];
-                const int lx = x - w.x0;
-                gain_sum_[(ly + 1) * W + lx + 1] = gain_sum_[ly * W + lx + 1] + row;
+        // The raised cells (plan()'s `raised`) are seen from a smaller footprint: their gains
+        // go to a table of their own.
+        auto build_table = [&](std::vector<double>& table, bool of_raised) {
+            if (table.size() < entries) {
+                table.clear();
+                table.shrink_to_fit();
+                table.resize(std::max(entries, static_cast<std::size_t>(g.width + 1) * (g.height + 1)));
             }
-        }
+            std::fill_n(table.begin(), W, 0.0);
+            for (int y = w.y0; y < w.y1; ++y) table[static_cast<std::size_t>(y - w.y0 + 1) * W] = 0.0;
+            for (int y = w.y0; y < w.y1; ++y) {
+                double row = 0;
+                const int ly = y - w.y0;
+                for (int x = w.x0; x < w.x1; ++x) {
+                    const int i = g.index(x, y);
+                    if (!raised || ((*raised)[i] != 0) == of_raised) row += gain_[i];
+                    const int lx = x - w.x0;
+                    table[(ly + 1) * W + lx + 1] = table[ly * W + lx + 1] + row;
+                }
+            }
+        };
+        build_table(gain_sum_, false);
+        if (raised) build_table(raised_sum_, true);
         // The footprint's range is clipped to the map already (DepthCamera::footprint_range),
         // and a frontier cell's lies in the window (window()); the clip to it is a guard.
-        auto box_sum = [&](int x0, int x1, int y0, int y1) {
+        auto table_sum = [&](const std::vector<double>& table, int x0, int x1, int y0, int y1) {
             x0 = std::max(x0, w.x0) - w.x0, x1 = std::min(x1, w.x1 - 1) - w.x0;
             y0 = std::max(y0, w.y0) - w.y0, y1 = std::min(y1, w.y1 - 1) - w.y0;
             if (x0 > x1 || y0 > y1) return 0.0;
-            return gain_sum_[(y1 + 1) * W + x1 + 1] - gain_sum_[y0 * W + x1 + 1] - gain_sum_[(y1 + 1) * W + x0] + gain_sum_[y0 * W + x0];
+            return table[(y1 + 1) * W + x1 + 1] - table[y0 * W + x1 + 1] - table[(y1 + 1) * W + x0] + table[y0 * W + x0];
+        };
+        // The gain of hovering at q: the ground footprint's, and the raised cells' within theirs.
+        auto hover_gain = [&](Vec2 q) {
+            int x0, x1, y0, y1;
+            camera_.footprint_range(g, q, x0, x1, y0, y1);
+            double gain = table_sum(gain_sum_, x0, x1, y0, y1);
+            if (raised) {
+                camera_.footprint_range(g, q, x0, x1, y0, y1, params_.raised_top_m);
+                gain += table_sum(raised_sum_, x0, x1, y0, y1);
+            }
+            return gain;
         };
         // With region_rate_targets: each region's gain (its unknown cells and the frontier cells
         // next to it) and its best frontier cell by footprint gain per metre.
@@ -393,9 +418,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             const Vec2 q = g.center(c);
             const double dist = std::hypot(q.x - uav.p.x, q.y - uav.p.y);
             if (dist < 1e-9) continue;
-            int x0, x1, y0, y1;
-            camera_.footprint_range(g, q, x0, x1, y0, y1);
-            const double gain = box_sum(x0, x1, y0, y1);
+            const double gain = hover_gain(q);
             if (gain < 1e-9) continue;  // rounding of the table: an all-zero footprint gains nothing
             if (gain / dist > best_score) {
                 best_score = gain / dist;

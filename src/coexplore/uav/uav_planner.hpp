@@ -47,6 +47,9 @@ struct UavPlannerParams {
     /// (expected_surface_heights, obstacles only the laser saw taken this tall): an obstacle top
     /// close below the camera is seen in a narrow strip only. < 0: the flat ground footprint.
     double unseen_obstacle_height_m = -1.0;
+    /// Height of the top the planner expects at a cell flagged `raised` in plan() [m] (the team's
+    /// uav.unseen_obstacle_height_m).
+    double raised_top_m = 1.0;
     CameraParams camera;
 };
 
@@ -106,9 +109,14 @@ public:
     /// it can drive to, cells its laser is expected to see soon): they count nothing for the UAV.
     /// gain_weights: optional per-cell factors on the Eq. UAV_info_gain weights (the team's
     /// far_from_ugv_weights). targets: GlobalOnly scores the tree but takes no primitive.
+    /// raised: optional per-cell flags of unknown cells expected to be obstacle tops of
+    /// raised_top_m (the camera missed them where the ground would have been in view): without
+    /// height-aware prediction, they are predicted seen only within (altitude - raised_top_m)
+    /// tan(fov / 2), by the primitives and by the global selector's hover footprints.
     UavPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, const UavState& uav, const Vec2* ugv_target = nullptr,
                  const std::vector<std::uint8_t>* hopeless = nullptr, const std::vector<std::uint8_t>* left_to_ugv = nullptr,
-                 const std::vector<float>* gain_weights = nullptr, UavTargets targets = UavTargets::Any);
+                 const std::vector<float>* gain_weights = nullptr, UavTargets targets = UavTargets::Any,
+                 const std::vector<std::uint8_t>* raised = nullptr);
     /// The cells plan() reads (its window): the known part of the map (BeliefMap::known_box) and
     /// the UAV's cell, grown by the reach of the primitive tree and a camera footprint's half
     /// extent, clipped to the map. Every frontier cell is known, so every footprint plan()
@@ -144,7 +152,8 @@ private:
     std::vector<int> seen_count_;
     std::vector<int> footprint_;
     std::vector<double> gain_;
-    std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector
+    std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector (without the raised cells)
+    std::vector<double> raised_sum_;  ///< the same of the raised cells' gains
     UnknownRegions regions_;        ///< with region_rate_targets
     std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
     std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in reach_window_)
