@@ -142,6 +142,7 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
             // can be seen; the planner now predicts it at that height (uav.raise_missed_tops).
             if (m.config.raise_missed_tops && !occluded && !top_in_view) {
                 raised_[i] = 1;
+                any_raised_ = true;
                 continue;
             }
             if (camera_misses_[i] == 0) missed_.push_back(i);
@@ -609,7 +610,7 @@ const std::vector<float>* Coordinator::discounted_by_misses(SparseWeights* weigh
 Coordinator::UavRoute Coordinator::uav_paper_route(const BeliefMap& belief, Aerial& m, const VehicleState& uav, const UavGainInputs& in,
                                                     UavTargets targets) {
     const UavPlan plan = m.planner.plan(belief, frontiers_, UavState{uav.p, uav.v}, nullptr, &hopeless_, in.left, in.weights, targets,
-                                        m.config.raise_missed_tops ? &raised_ : nullptr);
+                                        any_raised_ ? &raised_ : nullptr);  // none raised: the same plan, without the passes
     UavRoute route;
     for (const TimedWaypoint& w : plan.path) route.waypoints.push_back(w.p);
     route.global = plan.selector == UavSelector::Global;

@@ -131,7 +131,8 @@ public:
     const std::vector<std::uint8_t>& ugv_ignored() const { return ugv_ignored_; }
     /// Unknown cells the UAVs have given up on (a flag per cell): their camera missed them too often.
     const std::vector<std::uint8_t>& hopeless() const { return hopeless_; }
-    /// Per cell: unknown and expected to be an obstacle top (uav.raise_missed_tops).
+    /// Per cell: missed by a UAV's camera while unknown where the ground, but not a top, was in
+    /// view, so expected to be an obstacle top (uav.raise_missed_tops; the flag stays once known).
     const std::vector<std::uint8_t>& raised() const { return raised_; }
     /// Mean SOR sweeps and multigrid CG iterations per UGV field solve (0 before any).
     double field_iterations_mean() const { return field_solves_ > 0 ? field_iterations_ / field_solves_ : 0.0; }
@@ -235,7 +236,8 @@ private:
     std::vector<Intent> intent_;
     std::vector<int> footprint_;
     std::vector<std::uint16_t> camera_misses_;
-    std::vector<std::uint8_t> raised_;          // unknown cells expected to be obstacle tops (uav.raise_missed_tops)
+    std::vector<std::uint8_t> raised_;          // cells missed while unknown, expected to be obstacle tops (uav.raise_missed_tops)
+    bool any_raised_ = false;
     std::vector<std::uint8_t> hopeless_;
     std::vector<std::uint8_t> ugv_ignored_;
     std::vector<float> ugv_view_missed_from_;   // per unknown cell a UGV's view promised and did not see: the least distance it was missed from [m]

@@ -109,7 +109,7 @@ public:
     /// it can drive to, cells its laser is expected to see soon): they count nothing for the UAV.
     /// gain_weights: optional per-cell factors on the Eq. UAV_info_gain weights (the team's
     /// far_from_ugv_weights). targets: GlobalOnly scores the tree but takes no primitive.
-    /// raised: optional per-cell flags of unknown cells expected to be obstacle tops of
+    /// raised: optional per-cell flags of cells expected to be obstacle tops of
     /// raised_top_m (the camera missed them where the ground would have been in view): without
     /// height-aware prediction, they are predicted seen only within (altitude - raised_top_m)
     /// tan(fov / 2), by the primitives and by the global selector's hover footprints.
