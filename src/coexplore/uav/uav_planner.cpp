@@ -293,12 +293,36 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         surface = &surface_m_;
         raised = nullptr;  // the heights include the raised cells' expectation
     } else if (raised) {
-        surface_m_.resize(static_cast<std::size_t>(g.size()));
-        const auto top = static_cast<float>(params_.raised_top_m);
-        for (int y = w.y0; y < w.y1; ++y)
-            for (int x = w.x0; x < w.x1; ++x) surface_m_[g.index(x, y)] = (*raised)[g.index(x, y)] ? top : 0.0f;
-        surface = &surface_m_;
+        // Summed-area counts of the raised cells over the window: most footprints hold none,
+        // and keep every cell without a look at each.
+        const int W = w.x1 - w.x0 + 1;
+        raised_count_.assign(static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1), 0);
+        for (int y = w.y0; y < w.y1; ++y) {
+            int row = 0;
+            for (int x = w.x0; x < w.x1; ++x) {
+                row += (*raised)[g.index(x, y)] != 0;
+                raised_count_[(y - w.y0 + 1) * W + x - w.x0 + 1] = raised_count_[(y - w.y0) * W + x - w.x0 + 1] + row;
+            }
+        }
     }
+    // What a pose at p is predicted to see: the footprint, less the raised cells beyond their
+    // tops' footprint (surface_in_view at raised_top_m), or by the expected heights.
+    auto predict = [&](Vec2 p, std::vector<int>& cells) {
+        if (!raised) {
+            camera_.predicted_cells(g, p, surface, cells);
+            return;
+        }
+        camera_.footprint_cells(g, p, cells);
+        int x0, x1, y0, y1;
+        camera_.footprint_range(g, p, x0, x1, y0, y1);
+        x0 = std::max(x0, w.x0) - w.x0, x1 = std::min(x1, w.x1 - 1) - w.x0;
+        y0 = std::max(y0, w.y0) - w.y0, y1 = std::min(y1, w.y1 - 1) - w.y0;
+        const int W = w.x1 - w.x0 + 1;
+        if (x0 > x1 || y0 > y1 ||
+            raised_count_[(y1 + 1) * W + x1 + 1] - raised_count_[y0 * W + x1 + 1] - raised_count_[(y1 + 1) * W + x0] + raised_count_[y0 * W + x0] == 0)
+            return;
+        std::erase_if(cells, [&](int i) { return (*raised)[i] && !camera_.surface_in_view(p, g.center(i), params_.raised_top_m); });
+    };
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
     std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {
         Primitive& p = out.tree[id];
@@ -306,7 +330,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         counted.clear();
         for (int k = 1; k <= params_.camera_samples; ++k) {
             const UavState q = propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples);
-            camera_.predicted_cells(g, q.p, surface, footprint_);
+            predict(q.p, footprint_);
             for (int c : footprint_) {
                 if (seen_count_[c]++ == 0) gain += gain_[c];
                 counted.push_back(c);
@@ -322,7 +346,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     };
     // The cells under the UAV now are seen already: they count for no primitive.
     std::vector<int> here;
-    camera_.predicted_cells(g, uav.p, surface, here);
+    predict(uav.p, here);
     for (int c : here) ++seen_count_[c];
     for (int child : children[0])
         if (out.tree[child].trimmed == TrimReason::None) accumulate(child, 0.0, 0.0);
@@ -347,8 +371,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         const int W = w.x1 - w.x0 + 1;
         const std::size_t entries = static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1);
         // The raised cells (plan()'s `raised`) are seen from a smaller footprint: their gains
-        // go to a table of their own.
-        auto build_table = [&](std::vector<double>& table, bool of_raised) {
+        // go to a table of their own, built in the same pass.
+        auto reserve = [&](std::vector<double>& table) {
             if (table.size() < entries) {
                 table.clear();
                 table.shrink_to_fit();
@@ -356,19 +380,24 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             }
             std::fill_n(table.begin(), W, 0.0);
             for (int y = w.y0; y < w.y1; ++y) table[static_cast<std::size_t>(y - w.y0 + 1) * W] = 0.0;
-            for (int y = w.y0; y < w.y1; ++y) {
-                double row = 0;
-                const int ly = y - w.y0;
-                for (int x = w.x0; x < w.x1; ++x) {
-                    const int i = g.index(x, y);
-                    if (!raised || ((*raised)[i] != 0) == of_raised) row += gain_[i];
-                    const int lx = x - w.x0;
-                    table[(ly + 1) * W + lx + 1] = table[ly * W + lx + 1] + row;
-                }
-            }
         };
-        build_table(gain_sum_, false);
-        if (raised) build_table(raised_sum_, true);
+        reserve(gain_sum_);
+        if (raised) reserve(raised_sum_);
+        for (int y = w.y0; y < w.y1; ++y) {
+            double row = 0, row_raised = 0;
+            const int ly = y - w.y0;
+            for (int x = w.x0; x < w.x1; ++x) {
+                const int i = g.index(x, y);
+                const std::size_t at = static_cast<std::size_t>(ly + 1) * W + (x - w.x0) + 1, above = at - W;
+                if (raised && (*raised)[i]) {
+                    row_raised += gain_[i];
+                } else {
+                    row += gain_[i];
+                }
+                gain_sum_[at] = gain_sum_[above] + row;
+                if (raised) raised_sum_[at] = raised_sum_[above] + row_raised;
+            }
+        }
         // The footprint's range is clipped to the map already (DepthCamera::footprint_range),
         // and a frontier cell's lies in the window (window()); the clip to it is a guard.
         auto table_sum = [&](const std::vector<double>& table, int x0, int x1, int y0, int y1) {

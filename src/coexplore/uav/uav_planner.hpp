@@ -154,6 +154,7 @@ private:
     std::vector<double> gain_;
     std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector (without the raised cells)
     std::vector<double> raised_sum_;  ///< the same of the raised cells' gains
+    std::vector<int> raised_count_;   ///< summed-area counts of the raised cells over the window
     UnknownRegions regions_;        ///< with region_rate_targets
     std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
     std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in reach_window_)
