@@ -14,30 +14,30 @@ namespace {
 struct State {
     double x, u;
 };
-using Polygon = std::vector<State>;  // convex, counter-clockwise; 1 or 2 vertices when degenerate
+using Polygon = std::vector<State>;  // convex, counter-clockwise, vertices may repeat or lie on an edge; 1 or 2 when degenerate
 
-double cross(const State& o, const State& a, const State& b) { return (a.x - o.x) * (b.u - o.u) - (a.u - o.u) * (b.x - o.x); }
-
-// Convex hull of the points (Andrew's monotone chain), counter-clockwise, collinear points dropped.
-void hull(Polygon& pts, Polygon& out) {
-    std::sort(pts.begin(), pts.end(), [](const State& a, const State& b) { return a.x < b.x || (a.x == b.x && a.u < b.u); });
-    pts.erase(std::unique(pts.begin(), pts.end(), [](const State& a, const State& b) { return a.x == b.x && a.u == b.u; }), pts.end());
+// The polygon widened along u by [-w, w] (its Minkowski sum with that segment), in linear time:
+// from the lowest-leftmost vertex to the highest-rightmost one (the lower chain, counter-
+// clockwise) shifted down by w, then the rest of the way round shifted up. A polygon of one or
+// two points (a point, a segment) gives a segment or a parallelogram the same way.
+void widen(const Polygon& poly, double w, Polygon& out) {
     out.clear();
-    if (pts.size() <= 2) {
-        out = pts;
-        return;
+    const std::size_t m = poly.size();
+    if (m == 0) return;
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t k = 1; k < m; ++k) {
+        const State& p = poly[k];
+        if (p.x < poly[lo].x || (p.x == poly[lo].x && p.u < poly[lo].u)) lo = k;
+        if (p.x > poly[hi].x || (p.x == poly[hi].x && p.u > poly[hi].u)) hi = k;
     }
-    out.resize(2 * pts.size());
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        while (k >= 2 && cross(out[k - 2], out[k - 1], pts[i]) <= 0) --k;
-        out[k++] = pts[i];
+    for (std::size_t k = lo;; k = (k + 1) % m) {
+        out.push_back({poly[k].x, poly[k].u - w});
+        if (k == hi) break;
     }
-    for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-        while (k >= lower && cross(out[k - 2], out[k - 1], pts[i]) <= 0) --k;
-        out[k++] = pts[i];
+    for (std::size_t k = hi;; k = (k + 1) % m) {
+        out.push_back({poly[k].x, poly[k].u + w});
+        if (k == lo) break;
     }
-    out.resize(k - 1);
 }
 
 // Keeps the part of the polygon where a x + b u <= c (Sutherland-Hodgman against one line).
@@ -116,13 +116,8 @@ bool axis_chain_infeasible(const AxisChain& ch, double margin) {
         if (poly.empty()) return true;
         for (++i; i <= n; ++i) {
             // The next difference within the acceleration bound of the last one.
-            const double w = second_bound(k);
-            b.clear();
-            for (const State& st : poly) {
-                b.push_back({st.x, st.u - w});
-                b.push_back({st.x, st.u + w});
-            }
-            hull(b, poly);
+            widen(poly, second_bound(k), b);
+            poly.swap(b);
             speed(k);
             shear();
             in_box(k);
