@@ -69,26 +69,25 @@ bool axis_chain_infeasible(const AxisChain& ch, double margin) {
     auto second_bound = [&](std::size_t k) { return ch.max_accel_mps2 * ch.duration_s[k] * ch.duration_s[k] / n2 + margin; };
     thread_local Polygon poly, a, b;  // working memory, reused by the next call on this thread
     poly.clear();
-    auto in_box = [&](std::size_t k) {
-        clip(poly, a, 1.0, 0.0, ch.box_hi[k] + margin);
-        clip(poly, a, -1.0, 0.0, -(ch.box_lo[k] - margin));
+    // The polygon's part with the control point x, or the difference u, in [lo, hi].
+    auto keep_x = [&](double lo, double hi) {
+        clip(poly, a, 1.0, 0.0, hi);
+        clip(poly, a, -1.0, 0.0, -lo);
     };
-    auto speed = [&](std::size_t k) {
-        const double d = first_bound(k);
-        clip(poly, a, 0.0, 1.0, d);
-        clip(poly, a, 0.0, -1.0, d);
+    auto keep_u = [&](double lo, double hi) {
+        clip(poly, a, 0.0, 1.0, hi);
+        clip(poly, a, 0.0, -1.0, -lo);
     };
+    auto in_box = [&](std::size_t k) { keep_x(ch.box_lo[k] - margin, ch.box_hi[k] + margin); };
+    auto speed = [&](std::size_t k) { keep_u(-first_bound(k), first_bound(k)); };
     auto shear = [&] {
         for (State& s : poly) s.x += s.u;
     };
     // At rest at p1 from control point n - 2 of the last piece on.
     auto at_goal = [&](std::size_t k, int i) {
         if (k + 1 != K || i < n - 2) return;
-        clip(poly, a, 1.0, 0.0, ch.p1 + margin);
-        clip(poly, a, -1.0, 0.0, -(ch.p1 - margin));
-        if (i < n - 1) return;
-        clip(poly, a, 0.0, 1.0, margin);
-        clip(poly, a, 0.0, -1.0, margin);
+        keep_x(ch.p1 - margin, ch.p1 + margin);
+        if (i >= n - 1) keep_u(-margin, margin);
     };
     // The start state fixes c(0, 0..2) (solve_axis): c1 = c0 + v0 T / n, c2 = 2 c1 - c0 + a0 T^2 / (n (n - 1));
     // their speed and acceleration bounds hold by construction.

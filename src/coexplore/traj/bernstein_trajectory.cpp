@@ -347,18 +347,18 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             // (an end at rest or a turn out of reach in the time given); the relaxation of
             // axis_reach.hpp proves it for almost all of them in a fraction of one QP's time
             // (95-99 % of the failing QPs of the recorded calls, never a solvable one).
-            for (const int axis : {first_axis, 1 - first_axis}) {
-                if (!prm.refute_by_relaxation) break;
-                const AxisChain chain = axis == 0 ? axis_chain(schedule, T, 0, start.x, start_vel.x, start_acc.x, goal.x, prm)
-                                                  : axis_chain(schedule, T, 1, start.y, start_vel.y, start_acc.y, goal.y, prm);
-                if (axis_chain_infeasible(chain)) {
-                    last = QpStatus::PrimalInfeasible;
-                    first_axis = axis;
-                    ++out.retries;
-                    ++out.skipped;
-                    return false;
+            if (prm.refute_by_relaxation)
+                for (const int axis : {first_axis, 1 - first_axis}) {
+                    const AxisChain chain = axis == 0 ? axis_chain(schedule, T, 0, start.x, start_vel.x, start_acc.x, goal.x, prm)
+                                                      : axis_chain(schedule, T, 1, start.y, start_vel.y, start_acc.y, goal.y, prm);
+                    if (axis_chain_infeasible(chain)) {
+                        last = QpStatus::PrimalInfeasible;
+                        first_axis = axis;
+                        ++out.retries;
+                        ++out.skipped;
+                        return false;
+                    }
                 }
-            }
             // The axes' QPs are independent, and an allocation needs both: the axis that failed
             // last in this call goes first, so that a failure costs one QP where it can (the
             // binding axis mostly stays the same along the ladder; the solutions do not depend

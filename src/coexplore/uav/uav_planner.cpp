@@ -1,6 +1,7 @@
 #include "coexplore/uav/uav_planner.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -287,6 +288,16 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             for (int x = w.x0; x < w.x1; ++x)
                 if (claim_[g.index(x, y)]) gain_[g.index(x, y)] = 0.0;
     }
+    // Sum over the cell range [x0, x1] x [y0, y1], clipped to the window, of a summed-area table
+    // over the window (entry (ly + 1) W + lx + 1 holds the sum over local cells [0, lx] x [0, ly]).
+    const int W = w.x1 - w.x0 + 1;
+    auto window_sum = [&](const auto& table, int x0, int x1, int y0, int y1) {
+        x0 = std::max(x0, w.x0) - w.x0, x1 = std::min(x1, w.x1 - 1) - w.x0;
+        y0 = std::max(y0, w.y0) - w.y0, y1 = std::min(y1, w.y1 - 1) - w.y0;
+        using Value = std::decay_t<decltype(table[0])>;
+        if (x0 > x1 || y0 > y1) return Value{0};
+        return table[(y1 + 1) * W + x1 + 1] - table[y0 * W + x1 + 1] - table[(y1 + 1) * W + x0] + table[y0 * W + x0];
+    };
     const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {
         expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), w, surface_m_);
@@ -295,7 +306,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     } else if (raised) {
         // Summed-area counts of the raised cells over the window: most footprints hold none,
         // and keep every cell without a look at each.
-        const int W = w.x1 - w.x0 + 1;
         raised_count_.assign(static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1), 0);
         for (int y = w.y0; y < w.y1; ++y) {
             int row = 0;
@@ -315,12 +325,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         camera_.footprint_cells(g, p, cells);
         int x0, x1, y0, y1;
         camera_.footprint_range(g, p, x0, x1, y0, y1);
-        x0 = std::max(x0, w.x0) - w.x0, x1 = std::min(x1, w.x1 - 1) - w.x0;
-        y0 = std::max(y0, w.y0) - w.y0, y1 = std::min(y1, w.y1 - 1) - w.y0;
-        const int W = w.x1 - w.x0 + 1;
-        if (x0 > x1 || y0 > y1 ||
-            raised_count_[(y1 + 1) * W + x1 + 1] - raised_count_[y0 * W + x1 + 1] - raised_count_[(y1 + 1) * W + x0] + raised_count_[y0 * W + x0] == 0)
-            return;
+        if (window_sum(raised_count_, x0, x1, y0, y1) == 0) return;
         std::erase_if(cells, [&](int i) { return (*raised)[i] && !camera_.surface_in_view(p, g.center(i), params_.raised_top_m); });
     };
     std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
@@ -368,7 +373,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         // in O(1).
         // Every entry is written but the first row and column (zeros); the table keeps its
         // memory between plans (a window that grows would otherwise cost fresh pages each plan).
-        const int W = w.x1 - w.x0 + 1;
         const std::size_t entries = static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1);
         // The raised cells (plan()'s `raised`) are seen from a smaller footprint: their gains
         // go to a table of their own, built in the same pass.
@@ -399,21 +403,15 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             }
         }
         // The footprint's range is clipped to the map already (DepthCamera::footprint_range),
-        // and a frontier cell's lies in the window (window()); the clip to it is a guard.
-        auto table_sum = [&](const std::vector<double>& table, int x0, int x1, int y0, int y1) {
-            x0 = std::max(x0, w.x0) - w.x0, x1 = std::min(x1, w.x1 - 1) - w.x0;
-            y0 = std::max(y0, w.y0) - w.y0, y1 = std::min(y1, w.y1 - 1) - w.y0;
-            if (x0 > x1 || y0 > y1) return 0.0;
-            return table[(y1 + 1) * W + x1 + 1] - table[y0 * W + x1 + 1] - table[(y1 + 1) * W + x0] + table[y0 * W + x0];
-        };
+        // and a frontier cell's lies in the window (window()); window_sum's clip is a guard.
         // The gain of hovering at q: the ground footprint's, and the raised cells' within theirs.
         auto hover_gain = [&](Vec2 q) {
             int x0, x1, y0, y1;
             camera_.footprint_range(g, q, x0, x1, y0, y1);
-            double gain = table_sum(gain_sum_, x0, x1, y0, y1);
+            double gain = window_sum(gain_sum_, x0, x1, y0, y1);
             if (raised) {
                 camera_.footprint_range(g, q, x0, x1, y0, y1, params_.raised_top_m);
-                gain += table_sum(raised_sum_, x0, x1, y0, y1);
+                gain += window_sum(raised_sum_, x0, x1, y0, y1);
             }
             return gain;
         };
