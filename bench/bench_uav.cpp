@@ -38,7 +38,7 @@ BeliefMap fence_belief(const World& world, bool wide) {
 // global_rate_factor: 0 is the paper's (the global selector runs only when no primitive gains);
 // 3 is run's (and the library default), where the global selector runs on every plan.
 // region_rate_targets: the team's global targets, which label the unknown regions on every plan.
-void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wide, bool region_rate_targets = false) {
+void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wide, bool region_rate_targets = false, bool rectangle_gains = true) {
     const World world = generate_world("fence", 1);
     const BeliefMap belief = fence_belief(world, wide);
     FrontierMap frontiers;
@@ -52,6 +52,7 @@ void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wid
     params.airspace_free = world.airspace_free();
     params.global_rate_factor = global_rate_factor;
     params.region_rate_targets = region_rate_targets;
+    params.rectangle_gains = rectangle_gains;
     UavPlanner planner(params);
     const UavState uav{{9.0, 3.0}, {0.4, 0.2}};
     UavPlan plan;
@@ -67,6 +68,10 @@ void uav_whole_plan(benchmark::State& state, double global_rate_factor, bool wid
 
 void BM_UavWholePlan(benchmark::State& state) { uav_whole_plan(state, 0.0, false); }
 BENCHMARK(BM_UavWholePlan)->Unit(benchmark::kMillisecond);
+
+// The same with the primitives' gains counted cell by cell (UavPlannerParams::rectangle_gains).
+void BM_UavWholePlanCellByCell(benchmark::State& state) { uav_whole_plan(state, 0.0, false, false, false); }
+BENCHMARK(BM_UavWholePlanCellByCell)->Unit(benchmark::kMillisecond);
 
 void BM_UavWholePlanGlobalRateFactor3(benchmark::State& state) { uav_whole_plan(state, 3.0, false); }
 BENCHMARK(BM_UavWholePlanGlobalRateFactor3)->Unit(benchmark::kMillisecond);

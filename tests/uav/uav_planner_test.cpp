@@ -279,6 +279,54 @@ TEST(UavPlanner, RaisedCellsArePredictedSeenOnlyFromTheirTopsFootprint) {
     EXPECT_LT(near_high.tree[near_flat.best].info_gain, near_flat.tree[near_flat.best].info_gain);
 }
 
+TEST(UavPlanner, RectangleGainsEqualTheCellByCellCountBitForBit) {
+    // UavPlannerParams::rectangle_gains against the count per cell, on random beliefs (unknown,
+    // free and occupied cells), random gain weights and raised cells, from random states: every
+    // primitive's gain, score and the plan are the same, bit for bit. The depth-3 tree with three
+    // samples per primitive overlaps up to ten footprints on a path.
+    Rng rng(7);
+    for (int trial = 0; trial < 12; ++trial) {
+        BeliefMap m(GridGeometry{120, 100, 0.1, 0, 0});
+        const GridGeometry& g = m.geometry();
+        std::vector<std::uint8_t> raised(static_cast<std::size_t>(g.size()), 0);
+        std::vector<float> weights(static_cast<std::size_t>(g.size()), 1.0f);
+        const double raised_share = trial % 3 == 0 ? 0.0 : 0.05 * (trial % 3);
+        for (int i = 0; i < g.size(); ++i) {
+            const double u = rng.uniform(0.0, 1.0);
+            if (u < 0.35) m.set(i, CellState::Free);
+            else if (u < 0.40) m.set(i, CellState::Occupied, 0.5f);
+            if (m.state(i) == CellState::Unknown && rng.uniform(0.0, 1.0) < raised_share) raised[i] = 1;
+            weights[i] = static_cast<float>(rng.uniform(1.0, 2.0));
+        }
+        FrontierMap f;
+        f.recompute(m);
+        UavPlannerParams p;
+        p.airspace_free = true;
+        p.depth = trial % 2 == 0 ? 2 : 3;
+        p.accel_levels = trial % 2 == 0 ? 5 : 3;
+        p.camera_samples = trial % 2 == 0 ? 2 : 3;
+        const UavState uav{{rng.uniform(3.0, 9.0), rng.uniform(3.0, 7.0)}, {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)}};
+        UavPlannerParams q = p;
+        q.rectangle_gains = false;
+        UavPlanner by_rectangle(p), by_cell(q);
+        const std::vector<std::uint8_t>* r = raised_share > 0 ? &raised : nullptr;
+        const UavPlan a = by_rectangle.plan(m, f, uav, nullptr, nullptr, nullptr, &weights, UavTargets::Any, r);
+        const UavPlan b = by_cell.plan(m, f, uav, nullptr, nullptr, nullptr, &weights, UavTargets::Any, r);
+        ASSERT_EQ(a.tree.size(), b.tree.size());
+        double total = 0;
+        for (std::size_t k = 0; k < a.tree.size(); ++k) {
+            ASSERT_EQ(a.tree[k].info_gain, b.tree[k].info_gain) << trial << " " << k;
+            ASSERT_EQ(a.tree[k].score, b.tree[k].score) << trial << " " << k;
+            total += a.tree[k].info_gain;
+        }
+        EXPECT_GT(total, 0.0);
+        EXPECT_EQ(a.best, b.best);
+        EXPECT_EQ(a.selector, b.selector);
+        EXPECT_EQ(a.target.x, b.target.x);
+        EXPECT_EQ(a.target.y, b.target.y);
+    }
+}
+
 TEST(UavPlanner, GlobalOnlyTakesTheGlobalTargetWhereAPrimitiveWouldWin) {
     // An unknown cell near the UAV (a primitive scores) and a pocket far away: Any takes the
     // primitive, GlobalOnly a global target (here the pocket's frontier).

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "coexplore/map/box_fill.hpp"
 #include "coexplore/map/claim.hpp"
@@ -328,34 +329,129 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         if (window_sum(raised_count_, x0, x1, y0, y1) == 0) return;
         std::erase_if(cells, [&](int i) { return (*raised)[i] && !camera_.surface_in_view(p, g.center(i), params_.raised_top_m); });
     };
-    std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
-    std::function<void(int, double, double)> accumulate = [&](int id, double gain, double cost) {
-        Primitive& p = out.tree[id];
-        std::vector<int>& counted = counted_at[p.depth];
-        counted.clear();
-        for (int k = 1; k <= params_.camera_samples; ++k) {
-            const UavState q = propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples);
-            predict(q.p, footprint_);
-            for (int c : footprint_) {
-                if (seen_count_[c]++ == 0) gain += gain_[c];
-                counted.push_back(c);
+    if (surface || !params_.rectangle_gains) {
+        // Cell by cell: a count per cell of the sightings on the path so far.
+        std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
+        auto accumulate = [&](auto& self, int id, double gain, double cost) -> void {
+            Primitive& p = out.tree[id];
+            std::vector<int>& counted = counted_at[p.depth];
+            counted.clear();
+            for (int k = 1; k <= params_.camera_samples; ++k) {
+                const UavState q = propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples);
+                predict(q.p, footprint_);
+                for (int c : footprint_) {
+                    if (seen_count_[c]++ == 0) gain += gain_[c];
+                    counted.push_back(c);
+                }
             }
-        }
-        cost += (params_.r_accel * (p.accel.x * p.accel.x + p.accel.y * p.accel.y) + params_.rho) * params_.tau_s;
-        p.info_gain = gain;
-        p.cost = cost;
-        p.score = gain / cost;
-        for (int child : children[id + 1])
-            if (out.tree[child].trimmed == TrimReason::None) accumulate(child, gain, cost);
-        for (int c : counted_at[p.depth]) --seen_count_[c];
-    };
-    // The cells under the UAV now are seen already: they count for no primitive.
-    std::vector<int> here;
-    predict(uav.p, here);
-    for (int c : here) ++seen_count_[c];
-    for (int child : children[0])
-        if (out.tree[child].trimmed == TrimReason::None) accumulate(child, 0.0, 0.0);
-    for (int c : here) --seen_count_[c];
+            cost += (params_.r_accel * (p.accel.x * p.accel.x + p.accel.y * p.accel.y) + params_.rho) * params_.tau_s;
+            p.info_gain = gain;
+            p.cost = cost;
+            p.score = gain / cost;
+            for (int child : children[id + 1])
+                if (out.tree[child].trimmed == TrimReason::None) self(self, child, gain, cost);
+            for (int c : counted_at[p.depth]) --seen_count_[c];
+        };
+        // The cells under the UAV now are seen already: they count for no primitive.
+        std::vector<int> here;
+        predict(uav.p, here);
+        for (int c : here) ++seen_count_[c];
+        for (int child : children[0])
+            if (out.tree[child].trimmed == TrimReason::None) accumulate(accumulate, child, 0.0, 0.0);
+        for (int c : here) --seen_count_[c];
+    } else {
+        // The flat footprint is a rectangle of cells, and a raised cell is predicted seen only in
+        // the smaller rectangle of its top's view (surface_in_view at raised_top_m, separable in
+        // x and y): a cell is new to a path when no earlier rectangle on it (for a raised cell:
+        // no earlier top view) holds it. Each footprint's new cells are added in the order of
+        // the count above (rows, then columns), so the sums are the same, bit for bit, without
+        // a count per cell.
+        struct Sight {
+            int x0, x1, y0, y1;      // the footprint's cells
+            int tx0, tx1, ty0, ty1;  // the raised cells' view within it (when `raised`)
+            Vec2 p;
+            bool raised;  // its rectangle holds raised cells
+        };
+        std::vector<Sight> sights;  // the UAV's pose now, then the samples along the path
+        sights.reserve(static_cast<std::size_t>(params_.depth * params_.camera_samples) + 1);
+        const double top = params_.raised_top_m;
+        auto push_sight = [&](Vec2 p) {
+            Sight s{0, -1, 0, -1, 0, -1, 0, -1, p, false};
+            camera_.footprint_range(g, p, s.x0, s.x1, s.y0, s.y1);
+            s.raised = raised && window_sum(raised_count_, s.x0, s.x1, s.y0, s.y1) != 0;
+            if (s.raised) {
+                s.tx0 = s.ty0 = std::numeric_limits<int>::max();
+                s.tx1 = s.ty1 = std::numeric_limits<int>::min();
+                for (int x = s.x0; x <= s.x1; ++x)
+                    if (camera_.surface_in_view(p, Vec2{g.center(Cell{x, 0}).x, p.y}, top)) s.tx0 = std::min(s.tx0, x), s.tx1 = std::max(s.tx1, x);
+                for (int y = s.y0; y <= s.y1; ++y)
+                    if (camera_.surface_in_view(p, Vec2{p.x, g.center(Cell{0, y}).y}, top)) s.ty0 = std::min(s.ty0, y), s.ty1 = std::max(s.ty1, y);
+            }
+            sights.push_back(s);
+        };
+        std::vector<std::pair<int, int>> runs;  // of a row: the columns earlier footprints cover
+        std::vector<std::uint8_t> cover;        // of a row with raised cells: 1 in an earlier footprint, 2 in an earlier top view
+        auto add_new_cells = [&](double& gain) {
+            const std::size_t before = sights.size() - 1;
+            const Sight& s = sights.back();
+            for (int y = s.y0; y <= s.y1; ++y) {
+                const int row = g.index(0, y);
+                if (!s.raised) {
+                    // No raised cell here: the cells outside the runs of the earlier footprints,
+                    // run by run from the left.
+                    runs.clear();
+                    for (std::size_t j = 0; j < before; ++j) {
+                        const Sight& e = sights[j];
+                        if (y >= e.y0 && y <= e.y1 && e.x1 >= s.x0 && e.x0 <= s.x1) runs.emplace_back(e.x0, e.x1);
+                    }
+                    std::sort(runs.begin(), runs.end());
+                    int x = s.x0;
+                    for (const auto& [from, to] : runs) {
+                        for (const int end = std::min(from - 1, s.x1); x <= end; ++x) gain += gain_[row + x];
+                        x = std::max(x, to + 1);
+                    }
+                    for (; x <= s.x1; ++x) gain += gain_[row + x];
+                    continue;
+                }
+                cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);
+                auto mark = [&](int from, int to, std::uint8_t bit) {
+                    for (int x = std::max(from, s.x0); x <= std::min(to, s.x1); ++x) cover[x - s.x0] |= bit;
+                };
+                for (std::size_t j = 0; j < before; ++j) {
+                    const Sight& e = sights[j];
+                    if (y >= e.y0 && y <= e.y1) mark(e.x0, e.x1, 1);
+                    if (e.raised && y >= e.ty0 && y <= e.ty1) mark(e.tx0, e.tx1, 2);
+                }
+                const bool top_row = y >= s.ty0 && y <= s.ty1;
+                for (int x = s.x0; x <= s.x1; ++x) {
+                    const int i = row + x;
+                    const std::uint8_t c = cover[x - s.x0];
+                    if ((*raised)[i]) {
+                        if (top_row && x >= s.tx0 && x <= s.tx1 && !(c & 2)) gain += gain_[i];
+                    } else if (!(c & 1)) {
+                        gain += gain_[i];
+                    }
+                }
+            }
+        };
+        auto accumulate = [&](auto& self, int id, double gain, double cost) -> void {
+            Primitive& p = out.tree[id];
+            for (int k = 1; k <= params_.camera_samples; ++k) {
+                push_sight(propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples).p);
+                add_new_cells(gain);
+            }
+            cost += (params_.r_accel * (p.accel.x * p.accel.x + p.accel.y * p.accel.y) + params_.rho) * params_.tau_s;
+            p.info_gain = gain;
+            p.cost = cost;
+            p.score = gain / cost;
+            for (int child : children[id + 1])
+                if (out.tree[child].trimmed == TrimReason::None) self(self, child, gain, cost);
+            sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples));
+        };
+        push_sight(uav.p);  // seen already: it counts for no primitive
+        for (int child : children[0])
+            if (out.tree[child].trimmed == TrimReason::None) accumulate(accumulate, child, 0.0, 0.0);
+    }
 
     for (int id = 0; id < out.primitives; ++id) {
         const Primitive& p = out.tree[id];

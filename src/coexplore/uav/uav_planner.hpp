@@ -50,6 +50,11 @@ struct UavPlannerParams {
     /// Height of the top the planner expects at a cell flagged `raised` in plan() [m] (the team's
     /// uav.unseen_obstacle_height_m).
     double raised_top_m = 1.0;
+    /// How the primitives' gains are summed over their flat footprints (not with
+    /// unseen_obstacle_height_m >= 0): true, rectangle by rectangle, skipping the runs of cells
+    /// the path saw before; false, cell by cell with a count of sightings (the reference the
+    /// tests compare with). The same sums, bit for bit.
+    bool rectangle_gains = true;
     CameraParams camera;
 };
 
