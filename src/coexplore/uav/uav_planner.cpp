@@ -396,9 +396,9 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             const Sight& s = sights.back();
             for (int y = s.y0; y <= s.y1; ++y) {
                 const int row = g.index(0, y);
-                if (!s.raised) {
-                    // No raised cell here: the cells outside the runs of the earlier footprints,
-                    // run by run from the left.
+                if (!s.raised || window_sum(raised_count_, s.x0, s.x1, y, y) == 0) {
+                    // No raised cell on this row of the footprint: the cells outside the runs of
+                    // the earlier footprints, run by run from the left.
                     runs.clear();
                     for (std::size_t j = 0; j < before; ++j) {
                         const Sight& e = sights[j];
