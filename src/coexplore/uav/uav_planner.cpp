@@ -258,12 +258,13 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     // rest are weighted by gain_weights (one pass over the grid).
     // Only the window is read (window()).
     gain_.resize(static_cast<std::size_t>(g.size()));
-    for (int y = w.y0; y < w.y1; ++y)
-        for (int x = w.x0; x < w.x1; ++x) {
-            const int i = g.index(x, y);
+    for (int y = w.y0; y < w.y1; ++y) {
+        const int row = g.index(0, y);
+        for (int i = row + w.x0; i < row + w.x1; ++i) {
             const bool none = (hopeless && (*hopeless)[i]) || (left_to_ugv && (*left_to_ugv)[i]);
             gain_[i] = none ? 0.0 : gain_weights ? cell_gain(belief, frontiers, i) * (*gain_weights)[i] : cell_gain(belief, frontiers, i);
         }
+    }
     if (hopeless) {
         // A frontier cell of either type whose unknown neighbours are all hopeless cannot be
         // resolved by flying over it (else the UAV shuttles over it for ever).
@@ -307,12 +308,18 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     } else if (raised) {
         // Summed-area counts of the raised cells over the window: most footprints hold none,
         // and keep every cell without a look at each.
-        raised_count_.assign(static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1), 0);
+        // Every entry is written but the first row and column (zeros).
+        raised_count_.resize(std::max(raised_count_.size(), static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1)));
+        std::fill_n(raised_count_.begin(), W, 0);
         for (int y = w.y0; y < w.y1; ++y) {
+            int* const at = raised_count_.data() + static_cast<std::size_t>(y - w.y0 + 1) * W + 1;  // at[k]: cell w.x0 + k of this row
+            const int* const above = at - W;
+            const std::uint8_t* const flags = raised->data() + g.index(w.x0, y);
+            at[-1] = 0;
             int row = 0;
-            for (int x = w.x0; x < w.x1; ++x) {
-                row += (*raised)[g.index(x, y)] != 0;
-                raised_count_[(y - w.y0 + 1) * W + x - w.x0 + 1] = raised_count_[(y - w.y0) * W + x - w.x0 + 1] + row;
+            for (int k = 0; k < W - 1; ++k) {
+                row += flags[k] != 0;
+                at[k] = above[k] + row;
             }
         }
     }
@@ -484,18 +491,32 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         reserve(gain_sum_);
         if (raised) reserve(raised_sum_);
         for (int y = w.y0; y < w.y1; ++y) {
-            double row = 0, row_raised = 0;
-            const int ly = y - w.y0;
-            for (int x = w.x0; x < w.x1; ++x) {
-                const int i = g.index(x, y);
-                const std::size_t at = static_cast<std::size_t>(ly + 1) * W + (x - w.x0) + 1, above = at - W;
-                if (raised && (*raised)[i]) {
-                    row_raised += gain_[i];
-                } else {
-                    row += gain_[i];
+            // Entry k of a row is that of cell w.x0 + k (the table's column k + 1).
+            const std::size_t first = static_cast<std::size_t>(y - w.y0 + 1) * W + 1;
+            double* const at = gain_sum_.data() + first;
+            const double* const above = at - W;
+            const double* const cell = gain_.data() + g.index(w.x0, y);
+            const int n = W - 1;
+            double row = 0;
+            if (!raised) {
+                for (int k = 0; k < n; ++k) {
+                    row += cell[k];
+                    at[k] = above[k] + row;
                 }
-                gain_sum_[at] = gain_sum_[above] + row;
-                if (raised) raised_sum_[at] = raised_sum_[above] + row_raised;
+                continue;
+            }
+            double* const at_raised = raised_sum_.data() + first;
+            const double* const above_raised = at_raised - W;
+            const std::uint8_t* const flags = raised->data() + g.index(w.x0, y);
+            double row_raised = 0;
+            for (int k = 0; k < n; ++k) {
+                if (flags[k]) {
+                    row_raised += cell[k];
+                } else {
+                    row += cell[k];
+                }
+                at[k] = above[k] + row;
+                at_raised[k] = above_raised[k] + row_raised;
             }
         }
         // The footprint's range is clipped to the map already (DepthCamera::footprint_range),
