@@ -388,6 +388,38 @@ TEST(MinimumJerk, TenWaypointsThroughEveryOneWithinLimitsAndC4) {
     EXPECT_NEAR(t.jerk_cost(), numeric, 1e-6 * numeric);
 }
 
+TEST(MinimumJerk, TheKeptAnalysisGivesTheSameCoefficientsWhateverWasSolvedBefore) {
+    // minimum_jerk_for_durations keeps the sparse LU's analysis of the last pattern (the piece
+    // count): a system solved first, again after others of the same and of other sizes, and
+    // after one of its own size with other numbers, gives the same coefficients, bit for bit.
+    Rng rng(11);
+    auto random_system = [&](int pieces, std::vector<Vec2>& wp, std::vector<double>& T) {
+        wp = {{0.0, 0.0}};
+        T.clear();
+        for (int k = 0; k < pieces; ++k) {
+            wp.push_back({wp.back().x + rng.uniform(0.2, 1.5), wp.back().y + rng.uniform(-1.0, 1.0)});
+            T.push_back(rng.uniform(0.3, 2.0));
+        }
+    };
+    auto coefficients = [](const PiecewisePolynomial& p) {
+        std::vector<double> c;
+        for (const PolynomialPiece& q : p.piece_list())
+            for (int j = 0; j < 6; ++j) c.insert(c.end(), {q.x[j], q.y[j]});
+        return c;
+    };
+    std::vector<Vec2> wp, other_wp;
+    std::vector<double> T, other_T;
+    random_system(5, wp, T);
+    const std::vector<double> first = coefficients(minimum_jerk_for_durations(wp, T, {0.3, -0.2}, {0.1, 0.0}));
+    for (const int pieces : {5, 3, 5, 9, 1, 5}) {
+        random_system(pieces, other_wp, other_T);
+        const PiecewisePolynomial other = minimum_jerk_for_durations(other_wp, other_T, {0.0, 0.0}, {0.0, 0.0});
+        ASSERT_EQ(other.pieces(), pieces);
+        EXPECT_NEAR(other.evaluate(other.duration()).x, other_wp.back().x, 1e-9);
+        EXPECT_EQ(coefficients(minimum_jerk_for_durations(wp, T, {0.3, -0.2}, {0.1, 0.0})), first) << pieces;
+    }
+}
+
 TEST(MinimumJerk, AGridRouteOf300CellsPassesThroughEveryCellAndIsC4) {
     // The UAV's last global fallback: a waypoint at every cell centre of a grid route, 0.1 s a
     // piece. The sparse solve gives the same conditions as on ten waypoints, at any length.

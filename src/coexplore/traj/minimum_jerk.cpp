@@ -67,10 +67,24 @@ Eigen::MatrixXd solve_axes(const std::vector<Vec2>& w, const std::vector<double>
         }
     Eigen::SparseMatrix<double> a(n, n);
     a.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-    lu.compute(a);
-    require(lu.info() == Eigen::Success, "minimum_jerk: singular system (a zero duration?)");
-    return lu.solve(b);
+    a.makeCompressed();
+    // The pattern depends on the number of pieces only (durations are positive): its analysis
+    // (the COLAMD ordering) is kept for the last pattern seen on this thread, and only the
+    // numbers are factorised anew, as compute() would factorise them after the same analysis.
+    struct Analysed {
+        std::vector<int> outer, inner;
+        Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    };
+    thread_local Analysed cache;
+    const std::vector<int> outer(a.outerIndexPtr(), a.outerIndexPtr() + n + 1), inner(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+    if (outer != cache.outer || inner != cache.inner) {
+        cache.lu.analyzePattern(a);
+        cache.outer = outer;
+        cache.inner = inner;
+    }
+    cache.lu.factorize(a);
+    require(cache.lu.info() == Eigen::Success, "minimum_jerk: singular system (a zero duration?)");
+    return cache.lu.solve(b);
 }
 
 }  // namespace

@@ -61,7 +61,9 @@ double UavPlanner::cell_gain(const BeliefMap& belief, const FrontierMap& frontie
     switch (frontiers.type(i)) {
         case FrontierType::A: return params_.w_a;
         case FrontierType::B: return params_.w_b;
-        default: return belief.state(i) == CellState::Unknown ? params_.w_u : 0.0;
+        // The index is the frontier map's, unchecked there too: no bounds check per cell of
+        // the window pass below.
+        default: return belief.states()[static_cast<std::size_t>(i)] == CellState::Unknown ? params_.w_u : 0.0;
     }
 }
 
