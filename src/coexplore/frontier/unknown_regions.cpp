@@ -24,8 +24,9 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
     fill_box(g, window_, -1, label_);  // -1 everywhere now
     window_ = window;
     cell_count_.clear();
+    const std::vector<CellState>& states = belief.states();  // i is a cell of the window: no bounds check per cell
     auto open = [&](int i, int x, int y) {
-        return window.contains(x, y) && label_[i] < 0 && belief.state(i) == CellState::Unknown && !(excluded && (*excluded)[i]);
+        return window.contains(x, y) && label_[i] < 0 && states[static_cast<std::size_t>(i)] == CellState::Unknown && !(excluded && (*excluded)[i]);
     };
     for (int y = window.y0; y < window.y1; ++y)
         for (int x = window.x0; x < window.x1; ++x) {

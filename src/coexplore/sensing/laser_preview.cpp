@@ -12,11 +12,12 @@ void preview_laser_view(const BeliefMap& belief, const std::vector<Vec2>& poses,
     require(params.range_m > 0 && params.rays >= 1 && params.max_unknown_m >= 0, "preview_laser_view: bad parameters");
     require(seen.size() == static_cast<std::size_t>(g.size()), "preview_laser_view: one flag per cell expected");
     const std::vector<Vec2> fan = ray_fan(params.rays);
+    const std::vector<CellState>& states = belief.states();  // the walk gives cells of the grid only
     for (const Vec2 p : poses)
         for (int k = 0; k < params.rays; ++k) {
             double unknown_m = 0;
             walk_laser_ray(g, p, fan[k], params.range_m, [&](int i) {
-                const CellState s = belief.state(i);
+                const CellState s = states[static_cast<std::size_t>(i)];
                 if (s == CellState::Occupied || s == CellState::Outside) return false;
                 if (s == CellState::Unknown && (unknown_m += g.resolution_m) > params.max_unknown_m) return false;
                 seen[i] = 1;
