@@ -400,26 +400,39 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         };
         std::vector<std::pair<int, int>> runs;  // of a row: the columns earlier footprints cover
         std::vector<std::uint8_t> cover;        // of a row with raised cells: 1 in an earlier footprint, 2 in an earlier top view
+        std::vector<std::pair<int, int>> fresh;  // of a band of rows: the columns no earlier footprint covers
         auto add_new_cells = [&](double& gain) {
             const std::size_t before = sights.size() - 1;
             const Sight& s = sights.back();
+            // Bands of rows over which the same earlier footprints cover the row: their uncovered
+            // runs are found once per band.
+            int band_end = s.y0 - 1;
             for (int y = s.y0; y <= s.y1; ++y) {
                 const int row = g.index(0, y);
-                if (!s.raised || window_sum(raised_count_, s.x0, s.x1, y, y) == 0) {
-                    // No raised cell on this row of the footprint: the cells outside the runs of
-                    // the earlier footprints, run by run from the left.
+                if (y > band_end) {
+                    band_end = s.y1;
                     runs.clear();
                     for (std::size_t j = 0; j < before; ++j) {
                         const Sight& e = sights[j];
-                        if (y >= e.y0 && y <= e.y1 && e.x1 >= s.x0 && e.x0 <= s.x1) runs.emplace_back(e.x0, e.x1);
+                        if (e.y0 > y) band_end = std::min(band_end, e.y0 - 1);  // covers from e.y0 on
+                        if (y < e.y0 || y > e.y1) continue;
+                        band_end = std::min(band_end, e.y1);  // covers up to e.y1
+                        if (e.x1 >= s.x0 && e.x0 <= s.x1) runs.emplace_back(e.x0, e.x1);
                     }
                     std::sort(runs.begin(), runs.end());
+                    fresh.clear();
                     int x = s.x0;
                     for (const auto& [from, to] : runs) {
-                        for (const int end = std::min(from - 1, s.x1); x <= end; ++x) gain += gain_[row + x];
+                        if (from > x) fresh.emplace_back(x, std::min(from - 1, s.x1));
                         x = std::max(x, to + 1);
                     }
-                    for (; x <= s.x1; ++x) gain += gain_[row + x];
+                    if (x <= s.x1) fresh.emplace_back(x, s.x1);
+                }
+                if (!s.raised || window_sum(raised_count_, s.x0, s.x1, y, y) == 0) {
+                    // No raised cell on this row of the footprint: the cells outside the runs of
+                    // the earlier footprints, from the left.
+                    for (const auto& [from, to] : fresh)
+                        for (int x = from; x <= to; ++x) gain += gain_[row + x];
                     continue;
                 }
                 cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);
