@@ -11,7 +11,8 @@ void preview_laser_view(const BeliefMap& belief, const std::vector<Vec2>& poses,
     const GridGeometry& g = belief.geometry();
     require(params.range_m > 0 && params.rays >= 1 && params.max_unknown_m >= 0, "preview_laser_view: bad parameters");
     require(seen.size() == static_cast<std::size_t>(g.size()), "preview_laser_view: one flag per cell expected");
-    const std::vector<Vec2> fan = ray_fan(params.rays);
+    thread_local std::vector<Vec2> fan;  // ray_fan(params.rays), kept between calls of the same ray count
+    if (static_cast<int>(fan.size()) != params.rays) fan = ray_fan(params.rays);
     const std::vector<CellState>& states = belief.states();  // the walk gives cells of the grid only
     for (const Vec2 p : poses)
         for (int k = 0; k < params.rays; ++k) {
