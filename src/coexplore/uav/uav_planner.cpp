@@ -338,35 +338,43 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         if (window_sum(raised_count_, x0, x1, y0, y1) == 0) return;
         std::erase_if(cells, [&](int i) { return (*raised)[i] && !camera_.surface_in_view(p, g.center(i), params_.raised_top_m); });
     };
-    if (surface || !params_.rectangle_gains) {
-        // Cell by cell: a count per cell of the sightings on the path so far.
-        std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
-        auto accumulate = [&](auto& self, int id, double gain, double cost) -> void {
+    // The tree walked depth first from the root: see(pose, depth, gain) adds to gain what a camera
+    // pose of a primitive at that depth newly sees on its path, forget(depth) drops that
+    // primitive's poses once its subtree is done.
+    auto score_tree = [&](auto&& see, auto&& forget) {
+        auto visit = [&](auto& self, int id, double gain, double cost) -> void {
             Primitive& p = out.tree[id];
-            std::vector<int>& counted = counted_at[p.depth];
-            counted.clear();
-            for (int k = 1; k <= params_.camera_samples; ++k) {
-                const UavState q = propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples);
-                predict(q.p, footprint_);
-                for (int c : footprint_) {
-                    if (seen_count_[c]++ == 0) gain += gain_[c];
-                    counted.push_back(c);
-                }
-            }
+            for (int k = 1; k <= params_.camera_samples; ++k) see(propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples).p, p.depth, gain);
             cost += (params_.r_accel * (p.accel.x * p.accel.x + p.accel.y * p.accel.y) + params_.rho) * params_.tau_s;
             p.info_gain = gain;
             p.cost = cost;
             p.score = gain / cost;
             for (int child : children[id + 1])
                 if (out.tree[child].trimmed == TrimReason::None) self(self, child, gain, cost);
-            for (int c : counted_at[p.depth]) --seen_count_[c];
+            forget(p.depth);
         };
+        for (int child : children[0])
+            if (out.tree[child].trimmed == TrimReason::None) visit(visit, child, 0.0, 0.0);
+    };
+    if (surface || !params_.rectangle_gains) {
+        // Cell by cell: a count per cell of the sightings on the path so far.
+        std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
         // The cells under the UAV now are seen already: they count for no primitive.
         std::vector<int> here;
         predict(uav.p, here);
         for (int c : here) ++seen_count_[c];
-        for (int child : children[0])
-            if (out.tree[child].trimmed == TrimReason::None) accumulate(accumulate, child, 0.0, 0.0);
+        score_tree(
+            [&](Vec2 q, int depth, double& gain) {
+                predict(q, footprint_);
+                for (int c : footprint_) {
+                    if (seen_count_[c]++ == 0) gain += gain_[c];
+                    counted_at[depth].push_back(c);
+                }
+            },
+            [&](int depth) {
+                for (int c : counted_at[depth]) --seen_count_[c];
+                counted_at[depth].clear();
+            });
         for (int c : here) --seen_count_[c];
     } else {
         // The flat footprint is a rectangle of cells, and a raised cell is predicted seen only in
@@ -456,23 +464,13 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 }
             }
         };
-        auto accumulate = [&](auto& self, int id, double gain, double cost) -> void {
-            Primitive& p = out.tree[id];
-            for (int k = 1; k <= params_.camera_samples; ++k) {
-                push_sight(propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples).p);
-                add_new_cells(gain);
-            }
-            cost += (params_.r_accel * (p.accel.x * p.accel.x + p.accel.y * p.accel.y) + params_.rho) * params_.tau_s;
-            p.info_gain = gain;
-            p.cost = cost;
-            p.score = gain / cost;
-            for (int child : children[id + 1])
-                if (out.tree[child].trimmed == TrimReason::None) self(self, child, gain, cost);
-            sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples));
-        };
         push_sight(uav.p);  // seen already: it counts for no primitive
-        for (int child : children[0])
-            if (out.tree[child].trimmed == TrimReason::None) accumulate(accumulate, child, 0.0, 0.0);
+        score_tree(
+            [&](Vec2 q, int, double& gain) {
+                push_sight(q);
+                add_new_cells(gain);
+            },
+            [&](int) { sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples)); });
     }
 
     for (int id = 0; id < out.primitives; ++id) {
