@@ -569,12 +569,12 @@ SparseWeights* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const st
     if (c_.team.far_from_ugv_gain <= 0) return nullptr;
     ugv_far_.resize(ground_.size());
     std::vector<SparseWeights*> computed;
+    const std::vector<CellState>& states = belief.states();
     for (std::size_t k = 0; k < ground_.size(); ++k) {
         const Ground& u = ground_[k];
         const Cell uc = g.cell_at(state[u.index].p);
         if (!g.contains(uc)) continue;
         // Where the UGV may drive, unknown cells included (asked only of cells of the grid).
-        const std::vector<CellState>& states = belief.states();
         const auto drivable = [&](int i) {
             const CellState st = states[static_cast<std::size_t>(i)];
             return st == CellState::Unknown || (st == CellState::Free && u.planner.traversable(i));

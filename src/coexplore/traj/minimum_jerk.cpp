@@ -3,10 +3,9 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
-#include <vector>
-
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "coexplore/traj/time_allocation.hpp"
 #include "coexplore/util/error.hpp"
@@ -76,11 +75,15 @@ Eigen::MatrixXd solve_axes(const std::vector<Vec2>& w, const std::vector<double>
         Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
     };
     thread_local Analysed cache;
-    const std::vector<int> outer(a.outerIndexPtr(), a.outerIndexPtr() + n + 1), inner(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
-    if (outer != cache.outer || inner != cache.inner) {
+    const int* const outer = a.outerIndexPtr();
+    const int* const inner = a.innerIndexPtr();
+    const std::size_t nnz = static_cast<std::size_t>(a.nonZeros());
+    const bool same = cache.outer.size() == static_cast<std::size_t>(n) + 1 && cache.inner.size() == nnz &&
+                      std::equal(cache.outer.begin(), cache.outer.end(), outer) && std::equal(cache.inner.begin(), cache.inner.end(), inner);
+    if (!same) {
         cache.lu.analyzePattern(a);
-        cache.outer = outer;
-        cache.inner = inner;
+        cache.outer.assign(outer, outer + n + 1);
+        cache.inner.assign(inner, inner + nnz);
     }
     cache.lu.factorize(a);
     require(cache.lu.info() == Eigen::Success, "minimum_jerk: singular system (a zero duration?)");

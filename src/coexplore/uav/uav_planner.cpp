@@ -4,7 +4,6 @@
 #include <type_traits>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <limits>
 
 #include "coexplore/map/box_fill.hpp"
@@ -406,7 +405,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             }
             sights.push_back(s);
         };
-        std::vector<std::pair<int, int>> runs;  // of a row: the columns earlier footprints cover
+        std::vector<std::pair<int, int>> runs;  // of a band of rows: the columns earlier footprints cover
         std::vector<std::uint8_t> cover;        // of a row with raised cells: 1 in an earlier footprint, 2 in an earlier top view
         std::vector<std::pair<int, int>> fresh;  // of a band of rows: the columns no earlier footprint covers
         auto add_new_cells = [&](double& gain) {
