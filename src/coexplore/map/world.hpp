@@ -22,6 +22,10 @@ public:
     bool explorable(Cell c) const { return explorable(index_checked(c)); }
     /// Free for a ground vehicle: inside the explorable area and not an obstacle.
     bool is_free(int i) const { return explorable(i) && !is_obstacle(i); }
+    /// One flag per cell (index order), for loops that read millions of cells: is_obstacle and
+    /// explorable without the bounds check.
+    const std::vector<unsigned char>& obstacle_flags() const { return obstacle_; }
+    const std::vector<unsigned char>& explorable_flags() const { return explorable_; }
 
     void set_obstacle(int i, double height_m);
     void set_free(int i);

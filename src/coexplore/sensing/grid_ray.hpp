@@ -85,29 +85,121 @@ std::vector<Vec2> shortcut_path(const std::vector<Vec2>& raw, Visible&& visible)
     return path;
 }
 
-/// One laser ray from p along the unit `direction` (cos angle, sin angle; ray_fan gives a fan of
-/// them once for every cast): its cells in order up to `range_m`, measured to the cell centre
-/// (so that a full turn of rays covers the disk of the range); a cell outside the grid ends it.
-/// Calls visit(index, entry_m), entry_m the distance along the ray at which it enters the cell,
-/// and stops when visit returns false.
+/// The cells a laser ray from p may enter: those of the grid whose centres lie within range_m
+/// of p, `(cx - p.x)^2 + (cy - p.y)^2 <= (range_m + 1e-9)^2` in doubles (cx, cy the centre as
+/// GridGeometry::center computes it). Built once per pose, as one interval of columns per row,
+/// so that a ray's walk tests each cell with two integer comparisons instead of the distance.
+/// The intervals are exact: along a row the computed x offset of the centre only grows with the
+/// column, so its square falls to a minimum (the valley) and rises again, and the cells within
+/// range are one run around the valley, whose ends a binary search finds on each side.
+class LaserDisk {
+public:
+    LaserDisk() = default;
+    LaserDisk(const GridGeometry& g, Vec2 p, double range_m) { reset(g, p, range_m); }
+    void reset(const GridGeometry& g, Vec2 p, double range_m) {
+        p_ = p;
+        range_m_ = range_m;
+        const double range2 = (range_m + 1e-9) * (range_m + 1e-9);
+        rows_ = 0;
+        // Candidate columns and rows: those within the range's cell count (and 2 more) of p's cell, in the grid.
+        const double reach = std::ceil(range_m / g.resolution_m) + 2;
+        const double fx = std::floor((p.x - g.origin_x_m) / g.resolution_m), fy = std::floor((p.y - g.origin_y_m) / g.resolution_m);
+        const double x0 = std::max(fx - reach, 0.0), x1 = std::min(fx + reach, g.width - 1.0);
+        const double y0 = std::max(fy - reach, 0.0), y1 = std::min(fy + reach, g.height - 1.0);
+        if (!(x0 <= x1 && y0 <= y1)) return;  // no candidate (p far outside the grid, or NaN)
+        x0_ = static_cast<int>(x0);
+        y0_ = static_cast<int>(y0);
+        const int nx = static_cast<int>(x1) - x0_ + 1, ny = static_cast<int>(y1) - y0_ + 1;
+        dxx_.resize(static_cast<std::size_t>(nx));
+        int valley = 0;
+        for (int k = 0; k < nx; ++k) {
+            const double dx = g.center(Cell{x0_ + k, 0}).x - p.x;
+            dxx_[k] = dx * dx;
+            if (dxx_[k] < dxx_[valley]) valley = k;
+        }
+        lo_.resize(static_cast<std::size_t>(ny));
+        hi_.resize(static_cast<std::size_t>(ny));
+        for (int r = 0; r < ny; ++r) {
+            const double dy = g.center(Cell{0, y0_ + r}).y - p.y, dyy = dy * dy;
+            const auto in = [&](int k) { return !(dxx_[k] + dyy > range2); };
+            if (!in(valley)) {
+                lo_[r] = 1;
+                hi_[r] = 0;
+                continue;
+            }
+            int a = valley, b = nx - 1;  // the last column within range: in(a), and in(b) or past it
+            if (in(b)) a = b;
+            while (b - a > 1) {
+                const int m = a + (b - a) / 2;
+                (in(m) ? a : b) = m;
+            }
+            hi_[r] = x0_ + a;
+            a = 0;
+            b = valley;  // the first: in(b), and in(a) or before it
+            if (in(a)) b = a;
+            while (b - a > 1) {
+                const int m = a + (b - a) / 2;
+                (in(m) ? b : a) = m;
+            }
+            lo_[r] = x0_ + b;
+        }
+        rows_ = static_cast<unsigned>(ny);
+    }
+    /// Whether cell (x, y) lies in the grid and within range of p.
+    bool inside(int x, int y) const {
+        const unsigned r = static_cast<unsigned>(y - y0_);
+        return r < rows_ && x >= lo_[r] && x <= hi_[r];
+    }
+    Vec2 origin() const { return p_; }
+    double range_m() const { return range_m_; }
+
+    /// inside() on copies of the disk's fields, for the walk's inner loop: a compiler must
+    /// reload a member after every store through a char pointer (a walk's visit marks cells in
+    /// byte arrays), but not a local.
+    struct View {
+        const int* lo;
+        const int* hi;
+        int y0;
+        unsigned rows;
+        bool inside(int x, int y) const {
+            const unsigned r = static_cast<unsigned>(y - y0);
+            return r < rows && x >= lo[r] && x <= hi[r];
+        }
+    };
+    View view() const { return {lo_.data(), hi_.data(), y0_, rows_}; }
+
+private:
+    Vec2 p_{};
+    double range_m_ = 0;
+    int x0_ = 0, y0_ = 0;
+    unsigned rows_ = 0;
+    std::vector<double> dxx_;    // squared x offset of each candidate column's centre
+    std::vector<int> lo_, hi_;   // per row from y0_: the columns within range (lo > hi: none)
+};
+
+/// One laser ray from the disk's origin p along the unit `direction` (cos angle, sin angle;
+/// ray_fan gives a fan of them once for every cast): its cells in order up to the disk's range,
+/// measured to the cell centre (so that a full turn of rays covers the disk of the range); a
+/// cell outside the grid ends it. Calls visit(index, entry_m), entry_m the distance along the
+/// ray at which it enters the cell, and stops when visit returns false.
 template <typename Visit>
-void walk_laser_ray_entries(const GridGeometry& g, Vec2 p, Vec2 direction, double range_m, Visit&& visit) {
+void walk_laser_ray_entries(const GridGeometry& g, const LaserDisk& disk, Vec2 direction, Visit&& visit) {
+    const Vec2 p = disk.origin();
+    const double range_m = disk.range_m();
     const Vec2 end{p.x + range_m * direction.x, p.y + range_m * direction.y};
-    const double range2 = (range_m + 1e-9) * (range_m + 1e-9);
+    const LaserDisk::View in = disk.view();
+    const int width = g.width;
     traverse_segment(g, p, end, [&](Cell c, double t) {
-        if (!g.contains(c)) return false;
-        const Vec2 centre = g.center(c);
-        const double dx = centre.x - p.x, dy = centre.y - p.y;
-        if (dx * dx + dy * dy > range2) return false;
-        return visit(g.index(c), t * range_m);
+        if (!in.inside(c.x, c.y)) return false;
+        return visit(c.y * width + c.x, t * range_m);
     });
 }
 
-/// The same walk calling visit(index). Shared by LaserScanner (over the ground truth) and
-/// preview_laser_view (over the belief map).
+/// The same walk calling visit(index). Shared by LaserScanner (over the ground truth),
+/// preview_laser_view and the view fallback (over the belief map) and the observable reference.
 template <typename Visit>
-void walk_laser_ray(const GridGeometry& g, Vec2 p, Vec2 direction, double range_m, Visit&& visit) {
-    walk_laser_ray_entries(g, p, direction, range_m, [&](int i, double) { return visit(i); });
+void walk_laser_ray(const GridGeometry& g, const LaserDisk& disk, Vec2 direction, Visit&& visit) {
+    walk_laser_ray_entries(g, disk, direction, [&](int i, double) { return visit(i); });
 }
 
 /// The unit directions of `rays` rays evenly around the circle, ray k at angle 2 pi k / rays

@@ -26,12 +26,18 @@ Observation LaserScanner::scan(const World& world, Vec2 p) {
     Observation out;
     out.reserve(last_size_ + last_size_ / 4);  // consecutive scans see about as many cells
     const int rays = this->rays();
+    disk_.reset(g, p, params_.range_m);
+    // Locals, not members, in the loop: the stores into stamp and out could alias the members.
+    const unsigned char* explorable = world.explorable_flags().data();
+    const unsigned char* obstacles = world.obstacle_flags().data();
+    std::uint32_t* stamp = stamp_.data();
+    const std::uint32_t generation = generation_;
     for (int k = 0; k < rays; ++k)
-        walk_laser_ray(g, p, fan_[k], params_.range_m, [&](int i) {
-            if (!world.explorable(i)) return false;
-            const bool obstacle = world.is_obstacle(i);
-            if (stamp_[i] != generation_) {
-                stamp_[i] = generation_;
+        walk_laser_ray(g, disk_, fan_[k], [&](int i) {
+            if (!explorable[i]) return false;
+            const bool obstacle = obstacles[i] != 0;
+            if (stamp[i] != generation) {
+                stamp[i] = generation;
                 out.push_back({i, obstacle ? CellState::Occupied : CellState::Free, -1.0f});
             }
             return !obstacle;
@@ -61,11 +67,12 @@ LaserRanges LaserScanner::ranges(const World& world, Vec2 p) const {
     LaserRanges out;
     out.range_m.resize(static_cast<std::size_t>(rays));
     out.obstacle.resize(static_cast<std::size_t>(rays));
+    const LaserDisk disk(g, p, params_.range_m);
     for (int k = 0; k < rays; ++k) {
         // The entry of the last cell observed and of the cell after it (where the ray stopped).
         double last = -1, after = std::numeric_limits<double>::infinity();
         bool stopped = false, hit = false;
-        walk_laser_ray_entries(g, p, fan_[k], params_.range_m, [&](int i, double entry) {
+        walk_laser_ray_entries(g, disk, fan_[k], [&](int i, double entry) {
             if (stopped) {
                 after = entry;
                 return false;
@@ -103,11 +110,12 @@ Observation LaserScanner::observe_ranges(const GridGeometry& g, Vec2 p, const La
     }
     Observation out;
     std::vector<int> cells;
+    disk_.reset(g, p, params_.range_m);
     for (int k = 0; k < rays; ++k) {
         const double range = r.range_m[k];
         if (std::isnan(range)) continue;  // no reading
         cells.clear();
-        walk_laser_ray_entries(g, p, fan_[k], params_.range_m, [&](int i, double entry) {
+        walk_laser_ray_entries(g, disk_, fan_[k], [&](int i, double entry) {
             if (!(entry < range)) return false;
             cells.push_back(i);
             return true;

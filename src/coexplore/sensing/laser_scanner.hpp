@@ -7,6 +7,7 @@
 
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/world.hpp"
+#include "coexplore/sensing/grid_ray.hpp"
 
 namespace coex {
 
@@ -46,6 +47,7 @@ private:
     LaserParams params_;
     std::vector<std::uint32_t> stamp_;
     std::vector<Vec2> fan_;  ///< ray_fan(rays()): the directions of the rays
+    LaserDisk disk_;         ///< the cells within range of the last scan's position
     std::uint32_t generation_ = 0;
     std::size_t last_size_ = 0;  ///< cells of the last scan: the next one reserves that many
 };

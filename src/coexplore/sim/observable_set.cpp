@@ -74,13 +74,20 @@ std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<V
     const int rays = static_cast<int>(std::ceil(2.0 * std::numbers::pi / step_rad));
     std::vector<std::uint8_t> seen(static_cast<std::size_t>(n), 0);
     const std::vector<Vec2> fan = ray_fan(rays);
-    for (const Vec2& p : poses)
+    LaserDisk disk;
+    // Raw pointers: the marks are bytes, which may alias anything but a local (LaserDisk::View).
+    const unsigned char* explorable = world.explorable_flags().data();
+    const unsigned char* obstacle = world.obstacle_flags().data();
+    std::uint8_t* mark = seen.data();
+    for (const Vec2& p : poses) {
+        disk.reset(g, p, reach.laser.range_m);
         for (int k = 0; k < rays; ++k)
-            walk_laser_ray(g, p, fan[k], reach.laser.range_m, [&](int i) {
-                if (!world.explorable(i)) return false;
-                seen[i] = 1;
-                return !world.is_obstacle(i);
+            walk_laser_ray(g, disk, fan[k], [&](int i) {
+                if (!explorable[i]) return false;
+                mark[i] = 1;
+                return !obstacle[i];
             });
+    }
     return seen;
 }
 

@@ -44,10 +44,12 @@ void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& m
                     const std::vector<std::uint8_t>* cast = nullptr) {
     const GridGeometry& g = belief.geometry();
     out.clear();
+    thread_local LaserDisk disk;
+    disk.reset(g, p, params.laser_range_m);
     for (int k = 0; k < params.rays; ++k) {
         if (cast && !(*cast)[k]) continue;
         double unknown_m = 0;
-        walk_laser_ray(g, p, fan[k], params.laser_range_m, [&](int i) {
+        walk_laser_ray(g, disk, fan[k], [&](int i) {
             const CellState s = belief.state(i);
             if (s == CellState::Occupied || s == CellState::Outside) return false;
             if (s != CellState::Unknown) return true;
