@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "coexplore/sensing/grid_ray.hpp"
@@ -75,27 +76,38 @@ TEST(LaserDisk, ResetGivesTheSameCellsAsANewDisk) {
 }
 
 TEST(LaserDisk, RaysWalkTheCellsOfTheSegmentUntilTheRange) {
-    // A ray's cells are those traverse_segment gives, up to the first one out of the grid or
-    // out of range: compared with that walk written out, for a fan of rays from three poses.
+    // A ray's cells and entries are those traverse_segment gives, up to the first cell out of
+    // the grid or out of range: compared with that walk written out, bit for bit, for fans of
+    // rays (the axes and diagonals among them) from poses inside, at a cell centre, on a cell
+    // corner (rays through corners: the x-or-y tie), at the border and outside the grid.
     const GridGeometry g{50, 40, 0.1, 0.3, -0.2};
-    const std::vector<Vec2> fan = ray_fan(720);
-    for (const Vec2 p : {Vec2{2.8, 1.8}, Vec2{0.35, -0.15}, Vec2{4.0, 0.6}}) {
-        const double range = 2.5;
-        const LaserDisk disk(g, p, range);
-        for (const Vec2& d : fan) {
-            std::vector<int> got, expected;
-            walk_laser_ray(g, disk, d, [&](int i) {
-                got.push_back(i);
-                return true;
-            });
-            traverse_segment(g, p, {p.x + range * d.x, p.y + range * d.y}, [&](Cell c, double) {
-                if (!within_range(g, p, range, c.x, c.y)) return false;
-                expected.push_back(g.index(c));
-                return true;
-            });
-            ASSERT_EQ(got, expected);
-        }
-    }
+    int rays = 0;
+    for (const int n : {720, 240, 7})
+        for (const Vec2 p : {Vec2{2.8, 1.8}, Vec2{0.35, -0.15}, Vec2{4.0, 0.6}, Vec2{0.3 + 1.55, -0.2 + 2.05}, Vec2{0.3 + 2.0, -0.2 + 1.0},
+                             Vec2{0.31, 3.79}, Vec2{-1.0, 1.0}})
+            for (const double range : {2.5, 6.0, 0.1}) {
+                const LaserDisk disk(g, p, range);
+                for (const Vec2& d : ray_fan(n)) {
+                    std::vector<std::pair<int, double>> got, expected;
+                    walk_laser_ray_entries(g, disk, d, [&](int i, double entry) {
+                        got.emplace_back(i, entry);
+                        return true;
+                    });
+                    traverse_segment(g, p, {p.x + range * d.x, p.y + range * d.y}, [&](Cell c, double t) {
+                        if (!within_range(g, p, range, c.x, c.y)) return false;
+                        expected.emplace_back(g.index(c), t * range);
+                        return true;
+                    });
+                    ASSERT_EQ(got, expected) << "p " << p.x << "," << p.y << " range " << range;
+                    ++rays;
+                }
+            }
+    EXPECT_EQ(rays, (720 + 240 + 7) * 7 * 3);
+    // walk_laser_ray stops where its visit says so.
+    const LaserDisk disk(g, {2.8, 1.8}, 2.5);
+    int visited = 0;
+    walk_laser_ray(g, disk, {1.0, 0.0}, [&](int) { return ++visited < 4; });
+    EXPECT_EQ(visited, 4);
 }
 
 }  // namespace coex

@@ -99,6 +99,9 @@ public:
     void reset(const GridGeometry& g, Vec2 p, double range_m) {
         p_ = p;
         range_m_ = range_m;
+        // What traverse_segment computes of the segment's start, the same for every ray.
+        ax_ = (p.x - g.origin_x_m) / g.resolution_m;
+        ay_ = (p.y - g.origin_y_m) / g.resolution_m;
         const double range2 = (range_m + 1e-9) * (range_m + 1e-9);
         rows_ = 0;
         // Candidate columns and rows: those within the range's cell count (and 2 more) of p's cell, in the grid.
@@ -167,10 +170,14 @@ public:
         }
     };
     View view() const { return {lo_.data(), hi_.data(), y0_, rows_}; }
+    /// p in cells from the grid's origin, as traverse_segment computes it.
+    double ax() const { return ax_; }
+    double ay() const { return ay_; }
 
 private:
     Vec2 p_{};
     double range_m_ = 0;
+    double ax_ = 0, ay_ = 0;
     int x0_ = 0, y0_ = 0;
     unsigned rows_ = 0;
     std::vector<double> dxx_;    // squared x offset of each candidate column's centre
@@ -182,6 +189,9 @@ private:
 /// measured to the cell centre (so that a full turn of rays covers the disk of the range); a
 /// cell outside the grid ends it. Calls visit(index, entry_m), entry_m the distance along the
 /// ray at which it enters the cell, and stops when visit returns false.
+/// The walk is traverse_segment(p, p + range_m direction) in the same arithmetic, the cells and
+/// the entries bit for bit, with what depends on p alone taken from the disk. (A step chosen
+/// without a branch was slower: bench_sensing's scan 85 -> 95 us.)
 template <typename Visit>
 void walk_laser_ray_entries(const GridGeometry& g, const LaserDisk& disk, Vec2 direction, Visit&& visit) {
     const Vec2 p = disk.origin();
@@ -189,10 +199,31 @@ void walk_laser_ray_entries(const GridGeometry& g, const LaserDisk& disk, Vec2 d
     const Vec2 end{p.x + range_m * direction.x, p.y + range_m * direction.y};
     const LaserDisk::View in = disk.view();
     const int width = g.width;
-    traverse_segment(g, p, end, [&](Cell c, double t) {
-        if (!in.inside(c.x, c.y)) return false;
-        return visit(c.y * width + c.x, t * range_m);
-    });
+    const double ax = disk.ax(), ay = disk.ay();
+    const double dx = (end.x - p.x) / g.resolution_m, dy = (end.y - p.y) / g.resolution_m;
+    int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
+    const int end_x = static_cast<int>(std::floor(ax + dx)), end_y = static_cast<int>(std::floor(ay + dy));
+    const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const double t_delta_x = dx != 0 ? std::abs(1.0 / dx) : inf;
+    const double t_delta_y = dy != 0 ? std::abs(1.0 / dy) : inf;
+    double t_max_x = dx != 0 ? ((step_x > 0 ? (cx + 1 - ax) : (ax - cx)) * t_delta_x) : inf;
+    double t_max_y = dy != 0 ? ((step_y > 0 ? (cy + 1 - ay) : (ay - cy)) * t_delta_y) : inf;
+    double t = 0.0;
+    for (int guard = 0; guard < 1 << 20; ++guard) {
+        if (!in.inside(cx, cy) || !visit(cy * width + cx, t * range_m)) return;
+        if (cx == end_x && cy == end_y) return;
+        if (t_max_x < t_max_y) {
+            t = t_max_x;
+            t_max_x += t_delta_x;
+            cx += step_x;
+        } else {
+            t = t_max_y;
+            t_max_y += t_delta_y;
+            cy += step_y;
+        }
+        if (t > 1.0) return;
+    }
 }
 
 /// The same walk calling visit(index). Shared by LaserScanner (over the ground truth),
