@@ -31,16 +31,31 @@ TEST(GridDijkstra, BucketDistancesWithinARangeEqualDijkstrasBitForBit) {
     Rng rng(4);
     // Reused across the cases, as callers do; pairs of trials share a grid size (then only the
     // cells the last call touched are reset).
+    // Starts inside, at a corner and on an edge (the search's window clipped by the grid),
+    // ranges from inside the grid to beyond it; the predicate with and without coordinates.
     GridDistances buckets;
-    for (int trial = 0; trial < 6; ++trial) {
+    for (int trial = 0; trial < 10; ++trial) {
         const GridGeometry g{40 + trial / 2, 35, 0.1, 0, 0};
         std::vector<std::uint8_t> free(static_cast<std::size_t>(g.size()));
         for (auto& f : free) f = rng.uniform() > 0.25;
-        const int start = g.index(20 - 6 * (trial % 2), 17);
-        const double max_cells = 6.5 + 3 * trial;
+        const Cell starts[] = {{20 - 6 * (trial % 2), 17}, {0, 0}, {g.width - 1, g.height - 1}, {0, 17}, {25, g.height - 1}};
+        const Cell sc = starts[trial / 2 % 5];
+        const int start = g.index(sc);
+        for (int k = 0; k < 8; ++k)  // a way out of the start
+            if (g.contains(sc.x + kDx8[k], sc.y + kDy8[k])) free[g.index(sc.x + kDx8[k], sc.y + kDy8[k])] = 1;
+        const double max_cells = trial < 6 ? 6.5 + 3 * trial : 40.0 + trial;
         auto passable = [&](int i) { return free[i] != 0; };
         const GridDijkstra heap = grid_dijkstra_inline(g, start, passable, [&](int, double d) { return d <= max_cells; });
-        grid_distances_within(g, start, passable, max_cells, buckets);
+        if (trial % 2)
+            grid_distances_within(g, start, passable, max_cells, buckets);
+        else
+            grid_distances_within(
+                g, start,
+                [&](int x, int y, int i) {
+                    EXPECT_EQ(i, g.index(x, y));
+                    return free[i] != 0;
+                },
+                max_cells, buckets);
         int within = 0;
         for (int i = 0; i < g.size(); ++i) {
             // Settled cells and the tentative values around them alike.

@@ -1,11 +1,13 @@
 #pragma once
 // Shortest grid paths (Dijkstra) over 8-connected cells, without cutting corners: a diagonal
 // step needs both cells beside it passable. Step lengths 1 and sqrt 2, in cells.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
+#include <type_traits>
 #include <vector>
 
 #include "coexplore/map/grid.hpp"
@@ -101,11 +103,15 @@ GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& p
 /// grid_distances_within's result and working memory, reused across calls.
 struct GridDistances {
     std::vector<double> distance_cells;  ///< infinity where unreached
-    std::vector<std::uint8_t> settled;
-    std::vector<std::vector<int>> buckets;
     std::vector<int> touched;  ///< the cells the last call gave a distance: the next call resets only these
-    std::vector<std::uint8_t> passable_memo;  ///< per call: 0 not asked yet, 1 passable, 2 not
-    std::vector<int> asked;                   ///< the cells whose passable_memo is set
+    // The search's window (the cells within reach of the start, and a ring of impassable
+    // cells around them), row by row: passability, settled, distance and each cell's grid index.
+    // (A state byte instead of filling the distances was slower: 0.24 -> 0.27 ms.)
+    std::vector<std::uint8_t> window_passable, window_settled;
+    std::vector<double> window_distance;
+    std::vector<int> window_index;
+    std::vector<int> window_touched;
+    std::vector<std::vector<int>> buckets;  ///< of window cells
 };
 
 /// The distances grid_dijkstra_inline gives with settle = (d <= max_cells), by Dial's bucket
@@ -115,60 +121,86 @@ struct GridDistances {
 /// Dijkstra's algorithm, bit for bit (ties between equal sums give equal values). Cells beyond
 /// max_cells keep the tentative value their settled neighbours gave them (> max_cells), or
 /// infinity.
+/// The search runs in a window: a settled cell lies at most max_cells steps (chessboard) from
+/// the start, since every step is at least one cell long, and a tentative one a step further.
+/// passability is asked once of every cell of that window, as passable(x, y, index) when the
+/// predicate takes a cell's coordinates (no division) and else passable(index), and stored with
+/// a ring of impassable cells around it, so that a step needs neither a bounds test nor a cell's
+/// coordinates.
 template <typename Passable>
 void grid_distances_within(const GridGeometry& g, int start, Passable&& passable, double max_cells, GridDistances& out) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
     std::vector<double>& distance = out.distance_cells;
     // The search reaches a few thousand cells of a large map: reset only what the last call
-    // touched (the whole arrays when the grid changed size).
-    if (distance.size() != static_cast<std::size_t>(g.size()) || out.settled.size() != distance.size() ||
-        out.passable_memo.size() != distance.size()) {
-        distance.assign(static_cast<std::size_t>(g.size()), std::numeric_limits<double>::infinity());
-        out.settled.assign(static_cast<std::size_t>(g.size()), 0);
-        out.passable_memo.assign(static_cast<std::size_t>(g.size()), 0);
-    } else {
-        for (int i : out.touched) {
-            distance[i] = std::numeric_limits<double>::infinity();
-            out.settled[i] = 0;
-        }
-        for (int i : out.asked) out.passable_memo[i] = 0;
-    }
+    // touched (the whole array when the grid changed size).
+    if (distance.size() != static_cast<std::size_t>(g.size())) distance.assign(static_cast<std::size_t>(g.size()), kInf);
+    else
+        for (int i : out.touched) distance[i] = kInf;
     out.touched.clear();
-    out.asked.clear();
-    // Each cell is asked about by up to eight neighbours (and twice more for diagonal steps):
-    // passable(i) is called once per cell and remembered.
-    auto memo_passable = [&](int j) {
-        std::uint8_t& m = out.passable_memo[j];
-        if (m == 0) {
-            m = passable(j) ? 1 : 2;
-            out.asked.push_back(j);
-        }
-        return m == 1;
-    };
     const int last = static_cast<int>(std::floor(max_cells)) + 2;  // a step from the last settled bucket lands at most here
+    const Cell s = g.cell_of_index(start);
+    const int reach = static_cast<int>(std::floor(max_cells)) + 1;
+    const int x0 = std::max(s.x - reach, 0), x1 = std::min(s.x + reach, g.width - 1);
+    const int y0 = std::max(s.y - reach, 0), y1 = std::min(s.y + reach, g.height - 1);
+    const int stride = x1 - x0 + 3, rows = y1 - y0 + 3;  // the window and its ring
+    const std::size_t cells = static_cast<std::size_t>(stride) * static_cast<std::size_t>(rows);
+    out.window_passable.assign(cells, 0);
+    out.window_settled.assign(cells, 0);
+    out.window_distance.assign(cells, kInf);
+    out.window_index.resize(cells);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const int i = g.index(x, y);
+            const std::size_t w = static_cast<std::size_t>(y - y0 + 1) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(x - x0 + 1);
+            bool ok;
+            if constexpr (std::is_invocable_v<Passable&, int, int, int>) ok = passable(x, y, i);
+            else ok = passable(i);
+            out.window_passable[w] = ok ? 1 : 0;
+            out.window_index[w] = i;
+        }
+    // kDx8 / kDy8's order (the 4-neighbours first) as offsets in the window.
+    int offset[8];
+    for (int k = 0; k < 8; ++k) offset[k] = kDy8[k] * stride + kDx8[k];
+    const std::uint8_t* pass = out.window_passable.data();
+    std::uint8_t* settled = out.window_settled.data();
+    double* wd = out.window_distance.data();
+    out.window_touched.clear();
     out.buckets.resize(static_cast<std::size_t>(last + 1));
     for (auto& bucket : out.buckets) bucket.clear();
-    distance[start] = 0;
-    out.touched.push_back(start);
-    out.buckets[0].push_back(start);
+    const int ws = (s.y - y0 + 1) * stride + (s.x - x0 + 1);
+    wd[ws] = 0;
+    out.window_touched.push_back(ws);
+    out.buckets[0].push_back(ws);
+    const double diagonal = std::sqrt(2.0);
     for (int b = 0; b <= last; ++b) {
         std::vector<int>& bucket = out.buckets[b];
         for (std::size_t q = 0; q < bucket.size(); ++q) {
             const int i = bucket[q];
-            const double d = distance[i];
+            const double d = wd[i];
             // An entry improved since (into an earlier bucket), a second entry of the same
             // cell, or one beyond the range: nothing to settle.
-            if (out.settled[i] || static_cast<int>(std::floor(d)) != b || d > max_cells) continue;
-            out.settled[i] = 1;
-            for_each_grid_step(g, i, memo_passable, [&](int j, double step) {
-                const double nd = d + step;
-                if (nd < distance[j]) {
-                    if (distance[j] == std::numeric_limits<double>::infinity()) out.touched.push_back(j);
-                    distance[j] = nd;
+            if (settled[i] || static_cast<int>(std::floor(d)) != b || d > max_cells) continue;
+            settled[i] = 1;
+            // for_each_grid_step's steps: passable 8-neighbours, a diagonal one only where both
+            // cells beside it are passable (the ring stands for the grid's edge).
+            for (int k = 0; k < 8; ++k) {
+                const int j = i + offset[k];
+                if (!pass[j]) continue;
+                if (k >= 4 && !(pass[i + kDx8[k]] && pass[i + kDy8[k] * stride])) continue;
+                const double nd = d + (k < 4 ? 1.0 : diagonal);
+                if (nd < wd[j]) {
+                    if (wd[j] == kInf) out.window_touched.push_back(j);
+                    wd[j] = nd;
                     const int nb = static_cast<int>(std::floor(nd));
                     if (nb <= last) out.buckets[nb].push_back(j);
                 }
-            });
+            }
         }
+    }
+    for (int w : out.window_touched) {
+        const int i = out.window_index[w];
+        distance[i] = wd[w];
+        out.touched.push_back(i);
     }
 }
 

@@ -574,10 +574,11 @@ SparseWeights* Coordinator::far_from_ugv_gains(const BeliefMap& belief, const st
         const Ground& u = ground_[k];
         const Cell uc = g.cell_at(state[u.index].p);
         if (!g.contains(uc)) continue;
-        // Where the UGV may drive, unknown cells included (asked only of cells of the grid).
-        const auto drivable = [&](int i) {
+        // Where the UGV may drive, unknown cells included (asked only of cells of the grid, with
+        // their coordinates).
+        const auto drivable = [&](int x, int y, int i) {
             const CellState st = states[static_cast<std::size_t>(i)];
-            return st == CellState::Unknown || (st == CellState::Free && u.planner.traversable(i));
+            return st == CellState::Unknown || (st == CellState::Free && u.planner.traversable_at(x, y, i));
         };
         far_from_ugv_weights(g, g.index(uc), drivable, frontiers_, FarFromUgvParams{c_.team.far_from_ugv_gain, c_.team.far_from_ugv_distance_m},
                              ugv_far_[k]);

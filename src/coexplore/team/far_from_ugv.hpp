@@ -43,8 +43,9 @@ struct SparseWeights {
     }
 };
 
-/// drivable(i): whether the UGV may drive over cell i (8-connected, no corner cutting); it is
-/// asked only for cells within distance_m and their neighbours. A cell the UGV cannot reach
+/// drivable(i), or drivable(x, y, i) with the cell's coordinates: whether the UGV may drive over
+/// cell i (8-connected, no corner cutting); it is asked only of cells within distance_m (chessboard)
+/// and their neighbours. A cell the UGV cannot reach
 /// weighs as one at distance_m. out gets one weight per cell, 1 + gain but within distance_m
 /// and at frontier-B cells: the cost is those cells, whatever the map's size.
 template <typename Drivable>
