@@ -283,10 +283,13 @@ TEST(UavPlanner, RectangleGainsEqualTheCellByCellCountBitForBit) {
     // UavPlannerParams::rectangle_gains against the count per cell, on random beliefs (unknown,
     // free and occupied cells), random gain weights and raised cells, from random states: every
     // primitive's gain, score and the plan are the same, bit for bit. The depth-3 tree with three
-    // samples per primitive overlaps up to ten footprints on a path.
+    // samples per primitive overlaps up to ten footprints on a path. Resolutions from 0.1 m (a
+    // footprint row of 23 cells) to 0.03 m (77: more than the 64 bits of the rows' masks).
     Rng rng(7);
-    for (int trial = 0; trial < 12; ++trial) {
-        BeliefMap m(GridGeometry{120, 100, 0.1, 0, 0});
+    const double resolutions[] = {0.1, 0.05, 0.036, 0.03};
+    for (int trial = 0; trial < 16; ++trial) {
+        const double res = resolutions[trial / 4];
+        BeliefMap m(GridGeometry{static_cast<int>(12.0 / res), static_cast<int>(10.0 / res), res, 0, 0});
         const GridGeometry& g = m.geometry();
         std::vector<std::uint8_t> raised(static_cast<std::size_t>(g.size()), 0);
         std::vector<float> weights(static_cast<std::size_t>(g.size()), 1.0f);

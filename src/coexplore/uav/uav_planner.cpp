@@ -442,6 +442,32 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                         for (int x = from; x <= to; ++x) gain += gain_[row + x];
                     continue;
                 }
+                const bool top_row = y >= s.ty0 && y <= s.ty1;
+                if (s.x1 - s.x0 < 64) {
+                    // The same marks as bits of two words, one per kind of earlier rectangle
+                    // (a footprint's row fits in 64 cells at the usual resolutions).
+                    std::uint64_t in_footprint = 0, in_top_view = 0;
+                    auto bits = [&](int from, int to) {  // columns [from, to] of the row, as bits from s.x0
+                        from = std::max(from, s.x0) - s.x0;
+                        to = std::min(to, s.x1) - s.x0;
+                        return from > to ? std::uint64_t{0} : (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from);
+                    };
+                    for (std::size_t j = 0; j < before; ++j) {
+                        const Sight& e = sights[j];
+                        if (y >= e.y0 && y <= e.y1) in_footprint |= bits(e.x0, e.x1);
+                        if (e.raised && y >= e.ty0 && y <= e.ty1) in_top_view |= bits(e.tx0, e.tx1);
+                    }
+                    for (int x = s.x0; x <= s.x1; ++x) {
+                        const int i = row + x;
+                        const std::uint64_t bit = std::uint64_t{1} << (x - s.x0);
+                        if ((*raised)[i]) {
+                            if (top_row && x >= s.tx0 && x <= s.tx1 && !(in_top_view & bit)) gain += gain_[i];
+                        } else if (!(in_footprint & bit)) {
+                            gain += gain_[i];
+                        }
+                    }
+                    continue;
+                }
                 cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);
                 auto mark = [&](int from, int to, std::uint8_t bit) {
                     for (int x = std::max(from, s.x0); x <= std::min(to, s.x1); ++x) cover[x - s.x0] |= bit;
@@ -451,7 +477,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     if (y >= e.y0 && y <= e.y1) mark(e.x0, e.x1, 1);
                     if (e.raised && y >= e.ty0 && y <= e.ty1) mark(e.tx0, e.tx1, 2);
                 }
-                const bool top_row = y >= s.ty0 && y <= s.ty1;
                 for (int x = s.x0; x <= s.x1; ++x) {
                     const int i = row + x;
                     const std::uint8_t c = cover[x - s.x0];
