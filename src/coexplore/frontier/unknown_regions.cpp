@@ -31,7 +31,8 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
     for (int y = window.y0; y < window.y1; ++y)
         for (int x = window.x0; x < window.x1; ++x) {
             const int seed = g.index(x, y);
-            if (!open(seed, x, y)) continue;
+            // open's tests, the cheapest and most selective first (most cells are known).
+            if (states[static_cast<std::size_t>(seed)] != CellState::Unknown || label_[seed] >= 0 || (excluded && (*excluded)[seed])) continue;
             const int id = static_cast<int>(cell_count_.size());
             int count = 0;
             span_fill(g, seed, open,

@@ -581,9 +581,11 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         if (params_.region_rate_targets) {
             regions_.label(belief, hopeless, w);
             by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
-            for (int y = w.y0; y < w.y1; ++y)
-                for (int x = w.x0; x < w.x1; ++x)
-                    if (const int i = g.index(x, y); regions_.region_of(i) >= 0) by_region[regions_.region_of(i)].gain += gain_[i];
+            for (int y = w.y0; y < w.y1; ++y) {
+                const int row = g.index(0, y);
+                for (int i = row + w.x0; i < row + w.x1; ++i)
+                    if (const int r = regions_.region_of(i); r >= 0) by_region[r].gain += gain_[i];
+            }
             region_next_to_frontier.resize(frontier_cells.size());
             for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
                 const int r = region_next_to_frontier[k] = regions_.region_next_to(g, frontier_cells[k]);
