@@ -7,16 +7,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "coexplore/map/grid.hpp"
 
 namespace coex {
 
+/// The traversal in cells: from (ax, ay) along (dx, dy), both in cells from the grid's origin.
 template <typename Visit>
-void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit, bool corners_both = false) {
-    const double ax = (a.x - g.origin_x_m) / g.resolution_m, ay = (a.y - g.origin_y_m) / g.resolution_m;
-    const double dx = (b.x - a.x) / g.resolution_m, dy = (b.y - a.y) / g.resolution_m;
+void traverse_cells(double ax, double ay, double dx, double dy, Visit&& visit, bool corners_both = false) {
     int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
     const int end_x = static_cast<int>(std::floor(ax + dx)), end_y = static_cast<int>(std::floor(ay + dy));
     const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
@@ -51,6 +51,12 @@ void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit, bool
         }
         if (t > 1.0) return;
     }
+}
+
+template <typename Visit>
+void traverse_segment(const GridGeometry& g, Vec2 a, Vec2 b, Visit&& visit, bool corners_both = false) {
+    traverse_cells((a.x - g.origin_x_m) / g.resolution_m, (a.y - g.origin_y_m) / g.resolution_m, (b.x - a.x) / g.resolution_m,
+                   (b.y - a.y) / g.resolution_m, std::forward<Visit>(visit), corners_both);
 }
 
 /// Whether every cell the segment a-b touches (corners included) lies in the grid and satisfies ok(index).
@@ -190,8 +196,7 @@ private:
 /// cell outside the grid ends it. Calls visit(index, entry_m), entry_m the distance along the
 /// ray at which it enters the cell, and stops when visit returns false.
 /// The walk is traverse_segment(p, p + range_m direction) in the same arithmetic, the cells and
-/// the entries bit for bit, with what depends on p alone taken from the disk. (A step chosen
-/// without a branch was slower: bench_sensing's scan 85 -> 95 us.)
+/// the entries bit for bit, with the start in cells (what depends on p alone) taken from the disk.
 template <typename Visit>
 void walk_laser_ray_entries(const GridGeometry& g, const LaserDisk& disk, Vec2 direction, Visit&& visit) {
     const Vec2 p = disk.origin();
@@ -199,31 +204,10 @@ void walk_laser_ray_entries(const GridGeometry& g, const LaserDisk& disk, Vec2 d
     const Vec2 end{p.x + range_m * direction.x, p.y + range_m * direction.y};
     const LaserDisk::View in = disk.view();
     const int width = g.width;
-    const double ax = disk.ax(), ay = disk.ay();
-    const double dx = (end.x - p.x) / g.resolution_m, dy = (end.y - p.y) / g.resolution_m;
-    int cx = static_cast<int>(std::floor(ax)), cy = static_cast<int>(std::floor(ay));
-    const int end_x = static_cast<int>(std::floor(ax + dx)), end_y = static_cast<int>(std::floor(ay + dy));
-    const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    const double t_delta_x = dx != 0 ? std::abs(1.0 / dx) : inf;
-    const double t_delta_y = dy != 0 ? std::abs(1.0 / dy) : inf;
-    double t_max_x = dx != 0 ? ((step_x > 0 ? (cx + 1 - ax) : (ax - cx)) * t_delta_x) : inf;
-    double t_max_y = dy != 0 ? ((step_y > 0 ? (cy + 1 - ay) : (ay - cy)) * t_delta_y) : inf;
-    double t = 0.0;
-    for (int guard = 0; guard < 1 << 20; ++guard) {
-        if (!in.inside(cx, cy) || !visit(cy * width + cx, t * range_m)) return;
-        if (cx == end_x && cy == end_y) return;
-        if (t_max_x < t_max_y) {
-            t = t_max_x;
-            t_max_x += t_delta_x;
-            cx += step_x;
-        } else {
-            t = t_max_y;
-            t_max_y += t_delta_y;
-            cy += step_y;
-        }
-        if (t > 1.0) return;
-    }
+    traverse_cells(disk.ax(), disk.ay(), (end.x - p.x) / g.resolution_m, (end.y - p.y) / g.resolution_m, [&](Cell c, double t) {
+        if (!in.inside(c.x, c.y)) return false;
+        return visit(c.y * width + c.x, t * range_m);
+    });
 }
 
 /// The same walk calling visit(index). Shared by LaserScanner (over the ground truth),
