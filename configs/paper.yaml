@@ -43,6 +43,8 @@ uav:
   unseen_obstacle_height_m: 1.0  # expected height of an obstacle only the laser has seen (with the above)
   raise_missed_tops: true  # a cell missed where the ground was in view, but such a top not, is taken for a top:
                            # the UAV comes near enough to see it instead of giving it up (docs/design.md)
+  hidden_floor_misses_occluded: false  # (off: docs/experiments.md) a cell expected at its neighbours' top, missed where that top was in
+                           # view but a known obstacle hid the floor: an occluded miss (a narrow corridor's floor)
 team:
   ground_frontiers_to_ugv: true  # the paper's split: every frontier-A cell the UGV can drive to gives
                            # the UAV no gain (false: only those within uav.ugv_claim_radius_m of the

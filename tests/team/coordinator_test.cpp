@@ -417,6 +417,40 @@ TEST(Coordinator, AnUnknownPatchRightBelowThatStaysUnseenIsGivenUp) {
     EXPECT_EQ(d.plan->failure, PlanFailure::NoTarget);
 }
 
+TEST(Coordinator, WithHiddenFloorMissesOccludedACorridorFloorBetweenWallsIsNotGivenUpFromBesideIt) {
+    // A 0.2 m corridor (cells x 50-51, y 10-20) between known 1 m walls (x 48-49 and 52-53),
+    // its floor unknown: expected at the walls' top (1 m), which the camera would see from
+    // 0.45 m beside it, unoccluded; but the walls hide the floor from there. Without
+    // uav.hidden_floor_misses_occluded each frame is a full miss and the floor is given up after
+    // kHopelessAfter frames (maze-32-32-2 at 0.1 m ended "no target" at 0.976 that way); with it
+    // the misses count 1 / kOccludedMissWeight. Straight above the corridor nothing hides the
+    // floor, and the misses count in full again.
+    BeliefMap b = strip(0.0, 10.0);
+    const GridGeometry& g = b.geometry();
+    for (int y = 10; y <= 20; ++y) {
+        for (int x : {48, 49, 52, 53}) b.set(g.index(x, y), CellState::Occupied, 1.0f);
+        for (int x : {50, 51}) b.set(g.index(x, y), CellState::Unknown);
+    }
+    auto corridor_hopeless = [&](const Coordinator& team) {
+        int n = 0;
+        for (int y = 12; y <= 18; ++y)
+            for (int x : {50, 51}) n += team.hopeless()[g.index(x, y)];
+        return n;
+    };
+    const std::vector<VehicleState> beside{at_rest(VehicleKind::Aerial, {4.6, 1.55})};
+    for (const bool rule : {true, false}) {
+        CoordinatorParams p = params();
+        p.uav.hidden_floor_misses_occluded = rule;
+        Coordinator team(b, {VehicleKind::Aerial}, p);
+        for (int k = 0; k < 2 * Coordinator::kHopelessAfter; ++k) team.observe(b, {}, beside, 0.1 * k);
+        EXPECT_EQ(corridor_hopeless(team), rule ? 0 : 14) << rule;
+        if (!rule) continue;
+        const std::vector<VehicleState> above{at_rest(VehicleKind::Aerial, {5.05, 1.55})};
+        for (int k = 0; k < Coordinator::kHopelessAfter; ++k) team.observe(b, {}, above, 2.0 + 0.1 * k);
+        EXPECT_EQ(corridor_hopeless(team), 14);
+    }
+}
+
 TEST(Coordinator, TheUavTurnsToTheUnknownPatchItHasNotMissed) {
     // Two equal unknown patches 3.2 m apart, the UAV halfway. The camera missed one of them
     // from beside it (as an unseen top could explain) for 6 frames: without uav.raise_missed_tops

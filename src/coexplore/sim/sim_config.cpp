@@ -93,6 +93,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"global_rate_factor", number(&c.uav.global_rate_factor, 0, false, 1e6, "the global target also wins when it gains this many times more per second than the best primitive (0: the paper, only as the fallback)")},
           {"height_aware_prediction", flag(&c.uav.height_aware_prediction, "predict what a pose sees with the cells' expected surface heights (the rule for giving up on cells as hopeless always uses them)")},
           {"unseen_obstacle_height_m", number(&c.uav.unseen_obstacle_height_m, 0, false, 1000, "expected height of an obstacle only the laser has seen (for height_aware_prediction and the hopeless rule)")},
+          {"hidden_floor_misses_occluded", flag(&c.uav.hidden_floor_misses_occluded, "an unknown cell expected at its neighbours' top, missed where that top was in view but a known obstacle hid the floor beneath it, counts as an occluded miss (it may be floor between walls, seen only from nearer)")},
           {"raise_missed_tops", flag(&c.uav.raise_missed_tops, "an unknown cell the camera missed where the ground was in view but a top of unseen_obstacle_height_m was not is taken for such a top: predicted seen only from that top's footprint, and the miss does not count towards giving it up")}}},
         {"team",
          {{"ground_frontiers_to_ugv", flag(&c.team.ground_frontiers_to_ugv, "the paper's split: frontier-A cells the UGV can drive to give the UAV no gain")},

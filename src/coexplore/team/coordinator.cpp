@@ -129,10 +129,11 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
             const float z = expected_surface_height(belief, i, unseen);
             if (!m.camera.predicted_in_view(p, g.center(i), z)) continue;
             // A known obstacle (one seen only by the laser counts as `unseen` tall) explains it.
-            const bool occluded = sight_line_blocked(g, p, h, i, z, [&](int j) {
+            const auto known_top = [&](int j) {
                 if (belief.state(j) != CellState::Occupied) return -std::numeric_limits<double>::infinity();
                 return static_cast<double>(belief.height_m(j) >= 0 ? belief.height_m(j) : unseen);
-            });
+            };
+            const bool occluded = sight_line_blocked(g, p, h, i, z, known_top);
             // A miss counts in full only where even an unseen top of `unseen` would have been in
             // view: farther out it may be such a top (a wall the camera has not yet been over,
             // seen only within (altitude - z) tan(fov / 2)), and it counts as an occluded one.
@@ -145,8 +146,12 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
                 any_raised_ = true;
                 continue;
             }
+            // A cell expected at its neighbours' top that was in view may be floor between them,
+            // which a known obstacle hid (uav.hidden_floor_misses_occluded): the miss says it is
+            // no top there, not that it cannot be seen from nearer.
+            const bool floor_hidden = m.config.hidden_floor_misses_occluded && z > 0 && !occluded && sight_line_blocked(g, p, h, i, 0.0, known_top);
             if (camera_misses_[i] == 0) missed_.push_back(i);
-            camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded || !top_in_view ? 1 : kOccludedMissWeight));
+            camera_misses_[i] = static_cast<std::uint16_t>(camera_misses_[i] + (occluded || floor_hidden || !top_in_view ? 1 : kOccludedMissWeight));
             if (camera_misses_[i] >= kHopelessAfter * kOccludedMissWeight) hopeless_[i] = 1;
         }
     }

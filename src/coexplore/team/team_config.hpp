@@ -62,6 +62,11 @@ struct UavConfig {
     /// only from that top's footprint, and the miss does not count towards giving it up
     /// (Coordinator::observe). false: the miss counts 1 / kOccludedMissWeight, the flat footprint.
     bool raise_missed_tops = true;
+    /// An unknown cell expected at its neighbours' top (expected_surface_height) that the camera
+    /// missed where that top was in view, but where a known obstacle hid the floor beneath it,
+    /// may be floor between walls (a narrow corridor's, seen only from nearly above it or along
+    /// it): the miss counts 1 / kOccludedMissWeight (Coordinator::observe). false: in full.
+    bool hidden_floor_misses_occluded = false;
 };
 
 /// The rules of the team beyond the paper's split (team mode only).
