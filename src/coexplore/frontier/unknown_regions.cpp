@@ -25,14 +25,13 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
     window_ = window;
     cell_count_.clear();
     const std::vector<CellState>& states = belief.states();  // i is a cell of the window: no bounds check per cell
-    auto open = [&](int i, int x, int y) {
-        return window.contains(x, y) && label_[i] < 0 && states[static_cast<std::size_t>(i)] == CellState::Unknown && !(excluded && (*excluded)[i]);
-    };
+    // An unknown cell not yet labelled nor excluded (the state first: most cells are known).
+    auto unlabelled = [&](int i) { return states[static_cast<std::size_t>(i)] == CellState::Unknown && label_[i] < 0 && !(excluded && (*excluded)[i]); };
+    auto open = [&](int i, int x, int y) { return window.contains(x, y) && unlabelled(i); };
     for (int y = window.y0; y < window.y1; ++y)
         for (int x = window.x0; x < window.x1; ++x) {
             const int seed = g.index(x, y);
-            // open's tests, the cheapest and most selective first (most cells are known).
-            if (states[static_cast<std::size_t>(seed)] != CellState::Unknown || label_[seed] >= 0 || (excluded && (*excluded)[seed])) continue;
+            if (!unlabelled(seed)) continue;  // open(seed, x, y): the window holds it
             const int id = static_cast<int>(cell_count_.size());
             int count = 0;
             span_fill(g, seed, open,

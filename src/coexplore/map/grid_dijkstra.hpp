@@ -137,9 +137,10 @@ void grid_distances_within(const GridGeometry& g, int start, Passable&& passable
     else
         for (int i : out.touched) distance[i] = kInf;
     out.touched.clear();
-    const int last = static_cast<int>(std::floor(max_cells)) + 2;  // a step from the last settled bucket lands at most here
+    const int settled_reach = static_cast<int>(std::floor(max_cells));  // the last bucket that settles, and its chessboard reach
+    const int last = settled_reach + 2;  // a step from the last settled bucket lands at most here
     const Cell s = g.cell_of_index(start);
-    const int reach = static_cast<int>(std::floor(max_cells)) + 1;
+    const int reach = settled_reach + 1;  // a tentative cell lies a step beyond
     const int x0 = std::max(s.x - reach, 0), x1 = std::min(s.x + reach, g.width - 1);
     const int y0 = std::max(s.y - reach, 0), y1 = std::min(s.y + reach, g.height - 1);
     const int stride = x1 - x0 + 3, rows = y1 - y0 + 3;  // the window and its ring

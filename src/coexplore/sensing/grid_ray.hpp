@@ -112,7 +112,7 @@ public:
         rows_ = 0;
         // Candidate columns and rows: those within the range's cell count (and 2 more) of p's cell, in the grid.
         const double reach = std::ceil(range_m / g.resolution_m) + 2;
-        const double fx = std::floor((p.x - g.origin_x_m) / g.resolution_m), fy = std::floor((p.y - g.origin_y_m) / g.resolution_m);
+        const double fx = std::floor(ax_), fy = std::floor(ay_);
         const double x0 = std::max(fx - reach, 0.0), x1 = std::min(fx + reach, g.width - 1.0);
         const double y0 = std::max(fy - reach, 0.0), y1 = std::min(fy + reach, g.height - 1.0);
         if (!(x0 <= x1 && y0 <= y1)) return;  // no candidate (p far outside the grid, or NaN)
@@ -155,10 +155,7 @@ public:
         rows_ = static_cast<unsigned>(ny);
     }
     /// Whether cell (x, y) lies in the grid and within range of p.
-    bool inside(int x, int y) const {
-        const unsigned r = static_cast<unsigned>(y - y0_);
-        return r < rows_ && x >= lo_[r] && x <= hi_[r];
-    }
+    bool inside(int x, int y) const { return view().inside(x, y); }
     Vec2 origin() const { return p_; }
     double range_m() const { return range_m_; }
 

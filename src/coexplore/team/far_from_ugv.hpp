@@ -44,10 +44,10 @@ struct SparseWeights {
 };
 
 /// drivable(i), or drivable(x, y, i) with the cell's coordinates: whether the UGV may drive over
-/// cell i (8-connected, no corner cutting); it is asked only of cells within distance_m (chessboard)
-/// and their neighbours. A cell the UGV cannot reach
-/// weighs as one at distance_m. out gets one weight per cell, 1 + gain but within distance_m
-/// and at frontier-B cells: the cost is those cells, whatever the map's size.
+/// cell i (8-connected, no corner cutting); it is asked only of cells within distance_m
+/// (chessboard) and their neighbours. A cell the UGV cannot reach weighs as one at distance_m.
+/// out gets one weight per cell, 1 + gain but within distance_m and at frontier-B cells: the
+/// cost is those cells, whatever the map's size.
 template <typename Drivable>
 void far_from_ugv_weights(const GridGeometry& g, int ugv_cell, Drivable&& drivable, const FrontierMap& frontiers, const FarFromUgvParams& params,
                           SparseWeights& out) {

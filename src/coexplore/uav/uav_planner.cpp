@@ -406,7 +406,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             sights.push_back(s);
         };
         std::vector<std::pair<int, int>> runs;  // of a band of rows: the columns earlier footprints cover
-        std::vector<std::uint8_t> cover;        // of a row with raised cells: 1 in an earlier footprint, 2 in an earlier top view
+        std::vector<std::uint8_t> cover;        // of a row with raised cells wider than 64: 1 in an earlier footprint, 2 in an earlier top view
         std::vector<std::pair<int, int>> fresh;  // of a band of rows: the columns no earlier footprint covers
         auto add_new_cells = [&](double& gain) {
             const std::size_t before = sights.size() - 1;
@@ -442,50 +442,43 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                         for (int x = from; x <= to; ++x) gain += gain_[row + x];
                     continue;
                 }
+                // The row cell by cell, with the marks of the earlier rectangles on it: kind 0 an
+                // earlier footprint, kind 1 an earlier top view. covered(kind, x) reads them.
                 const bool top_row = y >= s.ty0 && y <= s.ty1;
-                if (s.x1 - s.x0 < 64) {
-                    // The same marks as bits of two words, one per kind of earlier rectangle
-                    // (a footprint's row fits in 64 cells at the usual resolutions).
-                    std::uint64_t in_footprint = 0, in_top_view = 0;
-                    auto bits = [&](int from, int to) {  // columns [from, to] of the row, as bits from s.x0
-                        from = std::max(from, s.x0) - s.x0;
-                        to = std::min(to, s.x1) - s.x0;
-                        return from > to ? std::uint64_t{0} : (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from);
-                    };
+                auto mark_earlier = [&](auto&& mark) {  // mark(from, to, kind) for each earlier rectangle on the row
                     for (std::size_t j = 0; j < before; ++j) {
                         const Sight& e = sights[j];
-                        if (y >= e.y0 && y <= e.y1) in_footprint |= bits(e.x0, e.x1);
-                        if (e.raised && y >= e.ty0 && y <= e.ty1) in_top_view |= bits(e.tx0, e.tx1);
+                        if (y >= e.y0 && y <= e.y1) mark(e.x0, e.x1, 0);
+                        if (e.raised && y >= e.ty0 && y <= e.ty1) mark(e.tx0, e.tx1, 1);
                     }
+                };
+                auto add_row = [&](auto&& covered) {
                     for (int x = s.x0; x <= s.x1; ++x) {
                         const int i = row + x;
-                        const std::uint64_t bit = std::uint64_t{1} << (x - s.x0);
                         if ((*raised)[i]) {
-                            if (top_row && x >= s.tx0 && x <= s.tx1 && !(in_top_view & bit)) gain += gain_[i];
-                        } else if (!(in_footprint & bit)) {
+                            if (top_row && x >= s.tx0 && x <= s.tx1 && !covered(1, x)) gain += gain_[i];
+                        } else if (!covered(0, x)) {
                             gain += gain_[i];
                         }
                     }
+                };
+                if (s.x1 - s.x0 < 64) {
+                    // The marks as bits of two words (a footprint's row fits in 64 cells at the
+                    // usual resolutions).
+                    std::uint64_t word[2] = {0, 0};
+                    mark_earlier([&](int from, int to, int kind) {  // columns [from, to] of the row, as bits from s.x0
+                        from = std::max(from, s.x0) - s.x0;
+                        to = std::min(to, s.x1) - s.x0;
+                        if (from <= to) word[kind] |= (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from);
+                    });
+                    add_row([&](int kind, int x) { return (word[kind] >> (x - s.x0) & 1) != 0; });
                     continue;
                 }
                 cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);
-                auto mark = [&](int from, int to, std::uint8_t bit) {
-                    for (int x = std::max(from, s.x0); x <= std::min(to, s.x1); ++x) cover[x - s.x0] |= bit;
-                };
-                for (std::size_t j = 0; j < before; ++j) {
-                    const Sight& e = sights[j];
-                    if (y >= e.y0 && y <= e.y1) mark(e.x0, e.x1, 1);
-                    if (e.raised && y >= e.ty0 && y <= e.ty1) mark(e.tx0, e.tx1, 2);
-                }
-                for (int x = s.x0; x <= s.x1; ++x) {
-                    const int i = row + x;
-                    const std::uint8_t c = cover[x - s.x0];
-                    if ((*raised)[i]) {
-                        if (top_row && x >= s.tx0 && x <= s.tx1 && !(c & 2)) gain += gain_[i];
-                    } else if (!(c & 1)) {
-                        gain += gain_[i];
-                    }
-                }
+                mark_earlier([&](int from, int to, int kind) {
+                    for (int x = std::max(from, s.x0); x <= std::min(to, s.x1); ++x) cover[x - s.x0] |= static_cast<std::uint8_t>(1 << kind);
+                });
+                add_row([&](int kind, int x) { return (cover[x - s.x0] >> kind & 1) != 0; });
             }
         };
         push_sight(uav.p);  // seen already: it counts for no primitive
