@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "coexplore/util/rng.hpp"
 
@@ -114,6 +115,39 @@ TEST(DirectField, AComponentWithoutAPositiveValueIsExactlyZeroAndNotAnUnderflow)
     for (int x = 26; x <= 50; ++x) EXPECT_EQ(f.psi(c.g.index(x, 1)), 0.0) << x;
     EXPECT_GT(f.psi(c.g.index(24, 1)), 0.0);
     EXPECT_FALSE(f.underflow());
+}
+
+TEST(DirectField, AZeroComponentIsToldWithoutTheWholeFieldsCheck) {
+    // 2000 cells cut at 1500: cells 1..1499 hold the source's field, down to about 1e-858
+    // (beyond double), cells 1501..2000 see only zeros. Reading the zero part answers -infinity
+    // from its component alone: no whole-field check, no long-double solve.
+    Corridor c(2000);
+    c.kind[c.g.index(1500, 1)] = FieldCellKind::Fixed;
+    DirectField f(c.g);
+    f.solve(c.kind, c.fixed);
+    for (const int x : {1501, 1750, 2000}) {
+        EXPECT_TRUE(f.zero_component(c.g.index(x, 1))) << x;
+        EXPECT_EQ(f.log_psi(c.g.index(x, 1)), -std::numeric_limits<double>::infinity()) << x;
+    }
+    EXPECT_FALSE(f.long_double());
+    EXPECT_FALSE(f.zero_component(c.g.index(1, 1)));
+    EXPECT_FALSE(f.zero_component(c.g.index(1499, 1)));
+    EXPECT_FALSE(f.zero_component(c.g.index(1500, 1)));  // a fixed cell
+    EXPECT_FALSE(f.zero_component(c.g.index(0, 1)));
+    EXPECT_FALSE(f.long_double());
+    // The part holding the source, read at its far end, still needs the whole field.
+    EXPECT_GT(f.log_psi(c.g.index(1499, 1)), -std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(f.long_double());
+    EXPECT_FALSE(f.underflow());
+    // Answers are per solve: with the cut moved beyond the end, every cell has the source.
+    Corridor whole(2000);
+    f.solve(whole.kind, whole.fixed);
+    EXPECT_FALSE(f.zero_component(whole.g.index(1750, 1)));
+    // And a positive value beyond the cut makes that part positive too.
+    c.fixed[c.g.index(2001, 1)] = 1.0;
+    f.solve(c.kind, c.fixed);
+    EXPECT_FALSE(f.zero_component(c.g.index(1750, 1)));
+    EXPECT_GT(f.log_psi(c.g.index(1750, 1)), -std::numeric_limits<double>::infinity());
 }
 
 TEST(DirectField, SolvesAgainAfterTheDomainChangesAndIsReproducible) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "coexplore/frontier/frontier_map.hpp"
 
 namespace coex {
@@ -125,6 +127,47 @@ TEST(UgvPlanner, AKeptPlannerOnALargeMapPlansAsAFreshOneWhileTheKnownPartGrowsAn
                 ASSERT_EQ(kept.field_log_psi(g.index(x, y)), fresh.field_log_psi(g.index(x, y))) << step << " " << x << "," << y;
             }
     }
+}
+
+TEST(UgvPlanner, AUgvShutInWithoutAFrontierFailsWithoutSolvingAndTheFieldIsSolvedWhenRead) {
+    // A known 12 x 6 m room split by a wall at x = 6 m; the right half opens onto unknown space
+    // at x = 12 m (frontier), the left half is closed. From the left half: no reachable
+    // frontier, told without a solve; the field, read afterwards, is the solved one (positive in
+    // the right half, 0 in the left). A plan from the right half then equals a fresh planner's:
+    // the skipped solve left nothing stale behind.
+    const GridGeometry g{140, 80, 0.1, 0.0, 0.0};
+    BeliefMap belief(g);
+    for (int y = 5; y < 65; ++y)
+        for (int x = 5; x < 125; ++x) {
+            const bool wall = y == 5 || y == 64 || x == 5 || x == 60;
+            belief.set(g.index(x, y), wall ? CellState::Occupied : CellState::Free, wall ? 1.0f : -1.0f);
+        }
+    FrontierMap f;
+    f.recompute(belief);
+    UgvPlannerParams p;
+    p.radius_m = 0.45;
+    UgvPlanner planner(p);
+    const UgvPlan shut = planner.plan(belief, f, {3.0, 3.0});
+    EXPECT_FALSE(shut.reached_frontier);
+    EXPECT_EQ(shut.failure, UgvFailure::NoReachableFrontier);
+    EXPECT_TRUE(shut.stats.field_skipped);
+    ASSERT_EQ(shut.descent_path.size(), 1u);
+    EXPECT_EQ(shut.descent_path[0], (Vec2{3.0, 3.0}));
+    EXPECT_EQ(planner.field_kind(g.index(90, 30)), FieldCellKind::Solved);
+    EXPECT_GT(planner.field_log_psi(g.index(90, 30)), -std::numeric_limits<double>::infinity());
+    EXPECT_EQ(planner.field_log_psi(g.index(30, 30)), -std::numeric_limits<double>::infinity());
+    const UgvPlan again = planner.extract_plan(f, {3.0, 3.0});
+    EXPECT_EQ(again.failure, UgvFailure::NoReachableFrontier);
+    EXPECT_EQ(again.descent_path, shut.descent_path);
+    // From the right half the frontier is next to the UGV's component: the field is solved.
+    const UgvPlan open = planner.plan(belief, f, {9.0, 3.0});
+    ASSERT_TRUE(open.reached_frontier) << to_string(open.failure);
+    EXPECT_FALSE(open.stats.field_skipped);
+    UgvPlanner fresh(p);
+    const UgvPlan reference = fresh.plan(belief, f, {9.0, 3.0});
+    EXPECT_EQ(open.descent_path, reference.descent_path);
+    EXPECT_EQ(open.path, reference.path);
+    for (int i = 0; i < g.size(); ++i) ASSERT_EQ(planner.field_log_psi(i), fresh.field_log_psi(i)) << i;
 }
 
 TEST(UgvPlanner, ParsesFieldSolverNames) {

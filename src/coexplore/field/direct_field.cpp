@@ -176,6 +176,7 @@ double DirectField::log_psi(int i) const {
             // the rest of the field (the substitutions add non-negative terms: one lost below
             // 1e-308 changes it by a relative 1e-28 at most). Others need the whole check.
             if (!(v > 0.0 && v >= kNearRange * max_fixed_) && !exact_checked_) {
+                if (!(v > 0.0) && zero_component(i)) return kMinusInf;  // 0, not underflowed
                 ensure_exact();
                 if (long_double_) return log_psi_[i];
             }
@@ -210,6 +211,7 @@ DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, cons
     }
     long_double_ = false;
     underflow_ = false;
+    zero_.reset();
     const int n = static_cast<int>(order_.size());
     stats.unknowns = n;
     exact_checked_ = n == 0;

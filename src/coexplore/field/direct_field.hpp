@@ -39,6 +39,7 @@
 
 #include "coexplore/field/harmonic_field.hpp"
 #include "coexplore/field/multifrontal_laplace.hpp"
+#include "coexplore/field/zero_components.hpp"
 #include "coexplore/map/grid.hpp"
 
 namespace coex {
@@ -82,6 +83,12 @@ public:
     /// Whether domain cells connected to a positive boundary value came out as 0 (the field
     /// fell below the range of long double along the way). Checks the whole field.
     bool underflow() const;
+    /// Whether domain cell i lies in a component of the domain (4-connected solved cells)
+    /// that touches no positive boundary value: psi is 0 on all of it (maximum principle), so
+    /// log_psi answers -infinity there without the whole field's check, and a UGV in it has no
+    /// reachable frontier rather than an underflowed field. False for any other cell
+    /// (ZeroComponents).
+    bool zero_component(int i) const { return zero_.zero(g_, kind_, fixed_, i); }
     /// Whether the values read since the last solve needed the long-double solve.
     bool long_double() const { return long_double_; }
 
@@ -109,6 +116,7 @@ private:
     mutable bool long_double_ = false;
     mutable bool exact_checked_ = true;  // ensure_exact ran since the last solve
     mutable bool underflow_ = false;
+    mutable ZeroComponents zero_;  // zero_component's answers for the last solve
     GridBox window_;             // of the last solve
     std::vector<int> order_;     // domain cells in elimination order
     std::vector<int> previous_order_;  // of the solve before: where mask_ and rhs_ are cleared

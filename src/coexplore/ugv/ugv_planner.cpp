@@ -93,6 +93,8 @@ void UgvPlanner::set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, con
     // Outside box_ every cell is unknown: Outside, as set once (and the UGV's last cell again).
     const auto& lines = frontiers.lines();
     const Cell uc = g_.cell_at(ugv);
+    field_pending_ = false;  // the kinds and values of an unsolved field are replaced
+    zero_.reset();
     if (g_.contains(uc)) box_ = box_.with(uc.x, uc.y);
     if (ugv_cell_ >= 0) {
         kind_[ugv_cell_] = FieldCellKind::Outside;
@@ -124,15 +126,36 @@ void UgvPlanner::set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, con
     }
 }
 
+void UgvPlanner::settle_field() const {
+    if (!field_pending_) return;
+    field_pending_ = false;
+    solve_direct();
+}
+
+bool UgvPlanner::zero_around(int ugv_cell) {
+    const Cell c = g_.cell_of_index(ugv_cell);
+    for (int k = -1; k < 8; ++k) {
+        const int nx = k < 0 ? c.x : c.x + kDx8[k], ny = k < 0 ? c.y : c.y + kDy8[k];
+        if (!g_.contains(nx, ny)) continue;
+        const int j = g_.index(nx, ny);
+        if (kind_[j] == FieldCellKind::Fixed ? fixed_[j] > 0.0 : !zero_.zero(g_, kind_, fixed_, j)) return false;
+    }
+    return true;
+}
+
 double UgvPlanner::field_log_psi(int i) const {
+    settle_field();
     if (used_ == FieldSolver::Direct) return direct_.log_psi(i);
     const double v = field_.psi(i);
     return v > 0.0 ? std::log(v) : -std::numeric_limits<double>::infinity();
 }
 
-FieldCellKind UgvPlanner::field_kind(int i) const { return used_ == FieldSolver::Direct ? direct_.kind(i) : field_.kind(i); }
+FieldCellKind UgvPlanner::field_kind(int i) const {
+    settle_field();
+    return used_ == FieldSolver::Direct ? direct_.kind(i) : field_.kind(i);
+}
 
-DirectFieldStats UgvPlanner::solve_direct() {
+DirectFieldStats UgvPlanner::solve_direct() const {
     const DirectFieldStats ds = direct_.solve(kind_, fixed_, box_);
     used_ = FieldSolver::Direct;
     return ds;
@@ -143,6 +166,22 @@ UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     if (params_.solver == FieldSolver::Direct) {
         update_configuration_space(belief);  // the SOR field's boundary values are not needed
         set_boundary_values(frontiers, ugv, ignored);
+        // Nothing positive around the UGV (no frontier next to its component of the domain):
+        // the field is 0 there, exactly, so the descent cannot leave its cell. The plan that
+        // extract_plan would make, without the solve; the field is solved if it is read.
+        const Cell c = g_.cell_at(ugv);
+        if (g_.contains(c) && known_[g_.index(c)] == CellState::Free && zero_around(g_.index(c))) {
+            UgvPlan plan;
+            plan.descent_path = {ugv};
+            plan.failure = UgvFailure::NoReachableFrontier;
+            field_pending_ = true;
+            used_ = FieldSolver::Direct;
+            plan.stats.solver = FieldSolver::Direct;
+            plan.stats.field_skipped = true;
+            plan.stats.ms_setup = ms_since(t0);
+            plan.stats.ms_total = plan.stats.ms_setup;
+            return plan;
+        }
     } else {
         prepare(belief, frontiers, ugv, ignored);
     }
@@ -208,6 +247,7 @@ UgvPlan UgvPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
 }
 
 UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
+    settle_field();
     UgvPlan plan;
     const auto t0 = std::chrono::steady_clock::now();
     const Cell start = g_.cell_at(ugv);
@@ -252,9 +292,22 @@ UgvPlan UgvPlanner::extract_plan(const FrontierMap& frontiers, Vec2 ugv) const {
         for (int i : cells) plan.descent_path.push_back(g_.center(i));
         plan.descent_path.front() = ugv;
         plan.stalled = used_ == FieldSolver::Direct ? value > kZero : std::exp(value) > params_.field.zero_floor;
-        plan.failure = plan.stalled                                          ? UgvFailure::DescentStalled
-                       : used_ == FieldSolver::Direct && direct_.underflow() ? UgvFailure::FieldUnderflow
-                                                                             : UgvFailure::NoReachableFrontier;
+        // Not stalled: no cell around the UGV's has a positive value. Where all of them lie in
+        // components of the domain without a positive boundary value that is exact (no
+        // frontier), and the whole field need not be checked for an underflow.
+        auto exactly_zero_around = [&] {
+            const Cell c = g_.cell_of_index(current);
+            for (int k = -1; k < 8; ++k) {
+                const int nx = k < 0 ? c.x : c.x + kDx8[k], ny = k < 0 ? c.y : c.y + kDy8[k];
+                if (!g_.contains(nx, ny)) continue;
+                const int j = g_.index(nx, ny);
+                if (field_kind(j) == FieldCellKind::Solved && !direct_.zero_component(j)) return false;
+            }
+            return true;
+        };
+        plan.failure = plan.stalled ? UgvFailure::DescentStalled
+                       : used_ == FieldSolver::Direct && !exactly_zero_around() && direct_.underflow() ? UgvFailure::FieldUnderflow
+                                                                                                     : UgvFailure::NoReachableFrontier;
         plan.stats.ms_path = ms_since(t0);
         return plan;
     }

@@ -49,6 +49,7 @@ struct UgvPlanStats {
     FieldSolveStats field;    ///< the SOR solvers
     DirectFieldStats direct;  ///< the direct solver
     FieldSolver solver = FieldSolver::Auto;  ///< the solver that made the field of the plan (Direct, Multigrid or Sor)
+    bool field_skipped = false;  ///< the direct solve was left out: no frontier next to the UGV's component (the field is 0 around it)
     double ms_setup = 0, ms_field = 0, ms_path = 0, ms_corridor = 0, ms_total = 0;
 };
 
@@ -84,7 +85,8 @@ public:
     HarmonicField& field() { return field_; }
     const HarmonicField& field() const { return field_; }
     /// The field of the last plan, whichever solver made it: ln psi (-infinity where psi = 0)
-    /// and the cell kind.
+    /// and the cell kind. A plan that found no frontier next to the UGV's component left its
+    /// field unsolved (UgvPlanStats::field_skipped); the first of these reads solves it.
     double field_log_psi(int i) const;
     FieldCellKind field_kind(int i) const;
     /// Whether a vehicle centre may be in cell i (free, known, not within the radius of an
@@ -110,14 +112,21 @@ public:
     void update_configuration_space(const BeliefMap& belief);
 
 private:
-    DirectFieldStats solve_direct();  // direct_ from kind_, fixed_; used_ = Direct
+    DirectFieldStats solve_direct() const;  // direct_ from kind_, fixed_; used_ = Direct
+    // The plan left the field unsolved: solve it now (the readers of the field).
+    void settle_field() const;
+    // Whether no cell around the UGV's (its own and its 8-neighbours) is a positive boundary
+    // value or lies in a domain component with one (zero_): the field is 0 around it.
+    bool zero_around(int ugv_cell);
     void set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored);  // fills kind_, fixed_
 
     UgvPlannerParams params_;
     GridGeometry g_;
     HarmonicField field_;
-    DirectField direct_;
-    FieldSolver used_ = FieldSolver::Sor;  // the solver of the current field
+    mutable DirectField direct_;
+    mutable FieldSolver used_ = FieldSolver::Sor;  // the solver of the current field
+    mutable bool field_pending_ = false;  // kind_ and fixed_ are the last plan's, not yet solved
+    ZeroComponents zero_;                 // of kind_ and fixed_ (set_boundary_values resets it)
     std::vector<double> warm_;             // the direct field as the SOR field's warm start
     std::vector<CellState> known_;       // belief states at the last update (Unknown for Outside
                                          // cells outside box_: both are Outside to the field)
