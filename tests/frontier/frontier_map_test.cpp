@@ -11,13 +11,19 @@ namespace coex {
 
 namespace {
 void expect_same(const FrontierMap& a, const FrontierMap& b, int n) {
-    for (int i = 0; i < n; ++i) ASSERT_EQ(a.type(i), b.type(i)) << "cell " << i;
+    for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(a.type(i), b.type(i)) << "cell " << i;
+        ASSERT_EQ(a.line_of(i), b.line_of(i)) << "cell " << i;
+    }
     ASSERT_EQ(a.cells(), b.cells());
+    ASSERT_EQ(a.count(FrontierType::A), b.count(FrontierType::A));
+    ASSERT_EQ(a.count(FrontierType::B), b.count(FrontierType::B));
     ASSERT_EQ(a.lines().size(), b.lines().size());
     for (std::size_t k = 0; k < a.lines().size(); ++k) {
         EXPECT_EQ(a.lines()[k].type, b.lines()[k].type);
         EXPECT_EQ(a.lines()[k].cells, b.lines()[k].cells);
-        EXPECT_DOUBLE_EQ(a.lines()[k].length_m, b.lines()[k].length_m);
+        EXPECT_EQ(a.lines()[k].length_m, b.lines()[k].length_m);  // bit for bit
+        EXPECT_EQ(a.lines()[k].centroid, b.lines()[k].centroid);
     }
 }
 }  // namespace
@@ -64,6 +70,33 @@ TEST(Frontiers, IncrementalUpdateEqualsFullRecompute) {
             expect_same(incremental, full, w.geometry().size());
         }
         EXPECT_GT(full.count(FrontierType::A) + full.count(FrontierType::B), 0);
+    }
+}
+
+TEST(Frontiers, IncrementalUpdateEqualsFullRecomputeAsSingleCellsSplitMergeAndRetypeLines) {
+    // A 24 x 18 map, random cells set one to four at a time to a random state: lines split
+    // (a cell of a line becomes known inside), merge (a cell joins two lines), change type
+    // (free <-> occupied next to unknown) and vanish; after each step the incremental map must
+    // equal a full recompute, line numbers and centroids included.
+    const GridGeometry g{24, 18, 0.1, -1.0, 2.0};
+    BeliefMap m(g);
+    Rng rng(11);
+    for (int i = 0; i < g.size(); ++i)
+        if (rng.uniform() < 0.6) m.set(i, rng.uniform() < 0.7 ? CellState::Free : CellState::Occupied);
+    FrontierMap incremental, full;
+    incremental.recompute(m);
+    const CellState states[3] = {CellState::Free, CellState::Occupied, CellState::Unknown};
+    for (int step = 0; step < 3000; ++step) {
+        std::vector<int> changed;
+        const int k = 1 + static_cast<int>(rng.uniform() * 4);
+        for (int c = 0; c < k; ++c) {
+            const int i = std::min(g.size() - 1, static_cast<int>(rng.uniform() * g.size()));
+            if (m.set(i, states[std::min(2, static_cast<int>(rng.uniform() * 3))])) changed.push_back(i);
+        }
+        incremental.update(m, changed);
+        full.recompute(m);
+        expect_same(incremental, full, g.size());
+        if (::testing::Test::HasFatalFailure()) FAIL() << "step " << step;
     }
 }
 

@@ -24,8 +24,9 @@ public:
     /// Classifies every cell of the map and groups the lines.
     void recompute(const BeliefMap& map);
     /// Updates after the cells in `changed` changed (the list BeliefMap::integrate returns):
-    /// reclassifies those cells and their 4-neighbours, then regroups the lines. Equal to
-    /// recompute() on the same map.
+    /// reclassifies those cells and their 4-neighbours, then regroups the lines those that
+    /// changed type belong to or touch (the others are kept). Equal to recompute() on the same
+    /// map, bit for bit.
     void update(const BeliefMap& map, const std::vector<int>& changed);
 
     FrontierType type(int i) const { return type_[i]; }
@@ -38,7 +39,14 @@ public:
 
 private:
     FrontierType classify(const BeliefMap& map, int i) const;
-    void group_lines();
+    void group_lines();  // every line, from cells_ (line_of_ all -1)
+    void regroup();      // the lines retyped_ affects (update)
+    FrontierLine grow_line(int seed, int id);  // the line of seed over cells with line_of_ -1, marked id
+
+    struct Retyped {
+        int cell;
+        FrontierType old;
+    };
 
     GridGeometry geometry_;
     std::vector<FrontierType> type_;
@@ -47,6 +55,9 @@ private:
     std::vector<FrontierLine> lines_;
     int count_a_ = 0;
     int count_b_ = 0;
+    std::vector<Retyped> retyped_;       // update: the cells whose type changed
+    std::vector<std::uint8_t> affected_;  // regroup: per line, whether it is grouped again
+    std::vector<int> seeds_;             // regroup: the cells grouped again, ascending
 };
 
 }  // namespace coex
