@@ -5,6 +5,9 @@
 #include <limits>
 
 #include "coexplore/frontier/frontier_map.hpp"
+#include "coexplore/map/world_generators.hpp"
+#include "coexplore/sensing/laser_scanner.hpp"
+#include "coexplore/util/rng.hpp"
 
 namespace coex {
 
@@ -168,6 +171,35 @@ TEST(UgvPlanner, AUgvShutInWithoutAFrontierFailsWithoutSolvingAndTheFieldIsSolve
     EXPECT_EQ(open.descent_path, reference.descent_path);
     EXPECT_EQ(open.path, reference.path);
     for (int i = 0; i < g.size(); ++i) ASSERT_EQ(planner.field_log_psi(i), fresh.field_log_psi(i)) << i;
+}
+
+TEST(UgvPlanner, TheConfigurationSpaceToldTheChangedCellsEqualsTheOneThatScansTheMap) {
+    // Random scans of the random world integrated one by one: a planner told each scan's changed
+    // cells has the traversable cells of one that compares the whole known box, after every scan
+    // (cells turning free, occupied, and the inflation's counts going up and down).
+    const World w = generate_world("random", 4);
+    const GridGeometry& g = w.geometry();
+    BeliefMap belief = BeliefMap::for_world(w);
+    UgvPlannerParams p;
+    p.radius_m = 0.45;
+    UgvPlanner told(p), scanning(p);
+    told.update_configuration_space(belief);
+    LaserScanner laser;
+    Rng rng(5);
+    for (int step = 0; step < 40; ++step) {
+        Vec2 q;
+        do q = {rng.uniform(0.5, 19.5), rng.uniform(0.5, 19.5)};
+        while (w.is_obstacle(g.index(g.cell_at(q))));
+        std::vector<int> changed = belief.integrate(laser.scan(w, q), Observer::Ugv);
+        if (step % 7 == 3) {  // a cell set back to unknown and one made occupied, by hand
+            const int a = g.index(g.cell_at(q)), b = a + 3;
+            if (belief.set(a, CellState::Unknown)) changed.push_back(a);
+            if (belief.set(b, CellState::Occupied, 1.0f)) changed.push_back(b);
+        }
+        told.update_configuration_space(belief, changed);
+        scanning.update_configuration_space(belief);
+        for (int i = 0; i < g.size(); ++i) ASSERT_EQ(told.traversable(i), scanning.traversable(i)) << step << " " << i;
+    }
 }
 
 TEST(UgvPlanner, ParsesFieldSolverNames) {

@@ -158,8 +158,12 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
     frontiers_.update(belief, changed);
     for (Aerial& m : aerial_) m.planner.note_changes(belief, changed);
     for (Ground& m : ground_) {
-        m.planner.update_configuration_space(planning_view(m, belief, changed, vehicles, view_changed_));
-        for (ViewGainCache& c : m.view_gains) c.note_changes(view_of(m, belief), ground_.size() < 2 ? changed : view_changed_);
+        // The planner's last view was the last frame's (its plans end on it too): it differs
+        // from this one in the cells of changed (one UGV) or view_changed_ (several) only.
+        const BeliefMap& view = planning_view(m, belief, changed, vehicles, view_changed_);
+        const std::vector<int>& view_changes = ground_.size() < 2 ? changed : view_changed_;
+        m.planner.update_configuration_space(view, view_changes);
+        for (ViewGainCache& c : m.view_gains) c.note_changes(view_of(m, belief), view_changes);
     }
     const bool all_idle = std::none_of(vehicles.begin(), vehicles.end(), [](const VehicleState& v) { return v.moving(); });
     if (!all_idle) stalled_since_ = -1;

@@ -67,17 +67,32 @@ void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
     box_ = box_.united(belief.known_box());
     const auto& states = belief.states();
     for (int y = box_.y0; y < box_.y1; ++y)
-        for (int x = box_.x0, i = g_.index(box_.x0, y); x < box_.x1; ++x, ++i) {
-            const CellState s = states[i] == CellState::Outside ? CellState::Unknown : states[i];
-            if (s == known_[i]) continue;
-            const bool was = known_[i] == CellState::Occupied, is = s == CellState::Occupied;
-            if (was != is)
-                for (const Cell& d : disk_) {
-                    const int nx = x + d.x, ny = y + d.y;
-                    if (g_.contains(nx, ny)) occ_near_[g_.index(nx, ny)] += is ? 1 : -1;
-                }
-            known_[i] = s;
+        for (int x = box_.x0, i = g_.index(box_.x0, y); x < box_.x1; ++x, ++i) note_state(x, y, i, states[i]);
+}
+
+void UgvPlanner::update_configuration_space(const BeliefMap& belief, const std::vector<int>& changed) {
+    if (!(g_ == belief.geometry()) || known_.empty()) {
+        update_configuration_space(belief);
+        return;
+    }
+    box_ = box_.united(belief.known_box());
+    const auto& states = belief.states();
+    for (const int i : changed) {
+        const Cell c = g_.cell_of_index(i);
+        note_state(c.x, c.y, i, states[i]);
+    }
+}
+
+void UgvPlanner::note_state(int x, int y, int i, CellState state) {
+    const CellState s = state == CellState::Outside ? CellState::Unknown : state;
+    if (s == known_[i]) return;
+    const bool was = known_[i] == CellState::Occupied, is = s == CellState::Occupied;
+    if (was != is)
+        for (const Cell& d : disk_) {
+            const int nx = x + d.x, ny = y + d.y;
+            if (g_.contains(nx, ny)) occ_near_[g_.index(nx, ny)] += is ? 1 : -1;
         }
+    known_[i] = s;
 }
 
 void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {

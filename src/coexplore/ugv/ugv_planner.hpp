@@ -108,8 +108,12 @@ public:
     /// Shortcut and corridor along a given chain of cells (the UGV's cell first): used by the
     /// descent and by other target selectors (the nearest-frontier baseline).
     UgvPlan plan_along(const std::vector<int>& cells, Vec2 ugv) const;
-    /// Brings the configuration space up to date with the belief map (incremental).
+    /// Brings the configuration space up to date with the belief map (incremental: the
+    /// inflation follows the cells whose state differs from the last call's).
     void update_configuration_space(const BeliefMap& belief);
+    /// The same, told which cells may differ from the belief of the last call (the others must
+    /// not; BeliefMap::integrate's lists since then): costs those cells, not the known box.
+    void update_configuration_space(const BeliefMap& belief, const std::vector<int>& changed);
 
 private:
     DirectFieldStats solve_direct() const;  // direct_ from kind_, fixed_; used_ = Direct
@@ -119,6 +123,7 @@ private:
     // value or lies in a domain component with one (zero_): the field is 0 around it.
     bool zero_around(int ugv_cell);
     void set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored);  // fills kind_, fixed_
+    void note_state(int x, int y, int i, CellState state);  // cell i = (x, y) of the belief is `state` now
 
     UgvPlannerParams params_;
     GridGeometry g_;
