@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "coexplore/map/world_generators.hpp"
 #include "coexplore/sim/simulator.hpp"
 
 namespace coex {
@@ -35,6 +36,24 @@ TEST(ObservableSet, UgvSeesItsWholeOpenRoom) {
     // the wall, which a ray reaches only through another wall cell.
     EXPECT_EQ(count_set(seen), w.explorable_count() - 4);
     EXPECT_FALSE(seen[0]);
+}
+
+TEST(ObservableSet, UgvCellsAreTheSameOnOneThreadAndOnTwo) {
+    // The maze (hundreds of poses: two threads) and a small room (too few poses: one), each
+    // cast on one thread and on two: the same flags.
+    const World maze = generate_world("maze", 2), room = box_world(30, 20);
+    for (const auto& [w, start] : {std::pair{&maze, maze.start()}, std::pair{&room, Vec2{1.0, 1.0}}}) {
+        UgvReach one;
+        one.threads = 1;
+        UgvReach two = one;
+        two.threads = 2;
+        const std::vector<std::uint8_t> a = ugv_observable(*w, {start}, one), b = ugv_observable(*w, {start}, two);
+        EXPECT_EQ(a, b);
+        EXPECT_GT(count_set(a), 100);
+    }
+    UgvReach bad;
+    bad.threads = 3;
+    EXPECT_THROW(ugv_observable(box_world(30, 20), {{1.0, 1.0}}, bad), std::exception);
 }
 
 TEST(ObservableSet, UgvDoesNotSeeASealedRoom) {

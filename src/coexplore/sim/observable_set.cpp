@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <thread>
 
 #include "coexplore/map/inflation.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
@@ -44,8 +46,14 @@ std::vector<std::uint8_t> component(const GridGeometry& g, const std::vector<std
 
 }  // namespace
 
+namespace {
+// Fewer poses than this per half are cast on one thread (a thread's start costs about a pose).
+constexpr std::size_t kPosesPerThread = 32;
+}  // namespace
+
 std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<Vec2>& starts, const UgvReach& reach) {
-    require(reach.pose_spacing_m >= 0 && reach.laser.range_m > 0 && reach.laser.angular_resolution_deg > 0, "ugv_observable: bad parameters");
+    require(reach.pose_spacing_m >= 0 && reach.laser.range_m > 0 && reach.laser.angular_resolution_deg > 0 && (reach.threads == 1 || reach.threads == 2),
+            "ugv_observable: bad parameters");
     const GridGeometry& g = world.geometry();
     const int n = g.size();
     std::vector<std::uint8_t> blocked(static_cast<std::size_t>(n), 0);
@@ -72,21 +80,34 @@ std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<V
     // at full range.
     const double step_rad = std::min(reach.laser.angular_resolution_deg * std::numbers::pi / 180.0, g.resolution_m / reach.laser.range_m);
     const int rays = static_cast<int>(std::ceil(2.0 * std::numbers::pi / step_rad));
-    std::vector<std::uint8_t> seen(static_cast<std::size_t>(n), 0);
     const std::vector<Vec2> fan = ray_fan(rays);
-    LaserDisk disk;
     // Raw pointers: the marks are bytes, which may alias anything but a local (LaserDisk::View).
     const unsigned char* explorable = world.explorable_flags().data();
     const unsigned char* obstacle = world.obstacle_flags().data();
-    std::uint8_t* mark = seen.data();
-    for (const Vec2& p : poses) {
-        disk.reset(g, p, reach.laser.range_m);
-        for (int k = 0; k < rays; ++k)
-            walk_laser_ray(g, disk, fan[k], [&](int i) {
-                if (!explorable[i]) return false;
-                mark[i] = 1;
-                return !obstacle[i];
-            });
+    auto cast = [&](std::size_t from, std::size_t to, std::vector<std::uint8_t>& seen) {
+        seen.assign(static_cast<std::size_t>(n), 0);
+        std::uint8_t* mark = seen.data();
+        LaserDisk disk;
+        for (std::size_t k = from; k < to; ++k) {
+            disk.reset(g, poses[k], reach.laser.range_m);
+            for (int r = 0; r < rays; ++r)
+                walk_laser_ray(g, disk, fan[r], [&](int i) {
+                    if (!explorable[i]) return false;
+                    mark[i] = 1;
+                    return !obstacle[i];
+                });
+        }
+    };
+    // The poses in two halves, the second on a second thread when there are many: the marks
+    // are a union, the same whichever pose casts first.
+    std::vector<std::uint8_t> seen, other;
+    const std::size_t half = reach.threads > 1 && poses.size() >= 2 * kPosesPerThread ? poses.size() / 2 : poses.size();
+    std::thread second;
+    if (half < poses.size()) second = std::thread(cast, half, poses.size(), std::ref(other));
+    cast(0, half, seen);
+    if (second.joinable()) {
+        second.join();
+        for (int i = 0; i < n; ++i) seen[i] |= other[i];
     }
     return seen;
 }

@@ -20,7 +20,8 @@
 // low is flyable.
 //
 // Cost: the UGV part is one scan per pose (about one pose per 10 reachable cells with the
-// default 0.3 m spacing); the UAV part is linear in the map (a summed-area table of the poses).
+// default 0.3 m spacing), on two threads; the UAV part is linear in the map (a summed-area
+// table of the poses).
 #include <cstdint>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct UgvReach {
     double planning_radius_m = 0.45;  ///< the body disk that must be clear at a pose [m]
     LaserParams laser;
     double pose_spacing_m = 0.3;      ///< every reachable cell is within this of a pose [m]
+    /// Threads that cast the poses' rays, 1 or 2 (the poses in two halves; the cells are the
+    /// same, a union). Two from 64 poses on: 1.5 s of Berlin_1_256's 1.8 s at 0.3 m is the scans.
+    int threads = 2;
 };
 
 struct UavReach {
