@@ -16,7 +16,17 @@ MultifrontalLaplace::MultifrontalLaplace(const GridGeometry& g)
     // Eigen chooses the block sizes of its dense kernels from the processor's cache sizes unless
     // they are set; fixed sizes keep the order of the sums, hence the bits, the same everywhere.
     Eigen::setCpuCacheSizes(32 * 1024, 256 * 1024, 2 * 1024 * 1024);
-    if (g.size() > 0) build(0, g.width, 0, g.height, -1);
+    if (g.size() <= 0) return;
+    nodes_.reserve(static_cast<std::size_t>(count_nodes(g.width, g.height)));  // no moves while it grows (1000 x 1000: 2^17 nodes)
+    build(0, g.width, 0, g.height, -1);
+}
+
+int MultifrontalLaplace::count_nodes(int w, int h) {
+    // The tree build() makes of a w x h rectangle, counted without making it.
+    if (w * h <= kLeafCells || (w < 3 && h < 3)) return 1;
+    const int side = w >= h ? w : h, other = w >= h ? h : w, half = side / 2;
+    auto count = [&](int s) { return w >= h ? count_nodes(s, other) : count_nodes(other, s); };
+    return 1 + count(half) + (half + 1 < side ? count(side - half - 1) : 0);
 }
 
 int MultifrontalLaplace::build(int x0, int x1, int y0, int y1, int parent) {
@@ -26,17 +36,20 @@ int MultifrontalLaplace::build(int x0, int x1, int y0, int y1, int parent) {
     const int w = x1 - x0, h = y1 - y0;
     int children[2] = {-1, -1};
     if (w * h <= kLeafCells || (w < 3 && h < 3)) {
+        node.own.reserve(static_cast<std::size_t>(w * h));
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) node.own.push_back(g_.index(x, y));
     } else if (w >= h) {  // a line across the longer side, the halves beside it
         const int xm = x0 + w / 2;
         children[0] = build(x0, xm, y0, y1, -1);
         children[1] = xm + 1 < x1 ? build(xm + 1, x1, y0, y1, -1) : -1;
+        node.own.reserve(static_cast<std::size_t>(h));
         for (int y = y0; y < y1; ++y) node.own.push_back(g_.index(xm, y));
     } else {
         const int ym = y0 + h / 2;
         children[0] = build(x0, x1, y0, ym, -1);
         children[1] = ym + 1 < y1 ? build(x0, x1, ym + 1, y1, -1) : -1;
+        node.own.reserve(static_cast<std::size_t>(w));
         for (int x = x0; x < x1; ++x) node.own.push_back(g_.index(x, ym));
     }
     const int id = static_cast<int>(nodes_.size());

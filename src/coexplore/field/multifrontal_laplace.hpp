@@ -91,6 +91,7 @@ private:
         bool forward_dirty = true;
     };
     int build(int x0, int x1, int y0, int y1, int parent);
+    static int count_nodes(int w, int h);  // the nodes build() makes of a w x h rectangle
     void factorise_node(Node& node);
     void mark(int cell);  // the node owning this cell and its ancestors become dirty
     void mark_forward(int cell);  // the same for the forward substitution
