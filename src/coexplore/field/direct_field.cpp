@@ -14,6 +14,7 @@ namespace coex {
 DirectField::DirectField(const GridGeometry& g)
     : g_(g),
       kind_(static_cast<std::size_t>(g.size()), FieldCellKind::Outside),
+      fixed_(static_cast<std::size_t>(g.size()), 0.0),  // every cell Outside at 0: the first solve is nested in its window too
       log_psi_(static_cast<std::size_t>(g.size()), -std::numeric_limits<double>::infinity()),
       position_(static_cast<std::size_t>(g.size()), -1),
       multifrontal_(g) {
