@@ -46,11 +46,10 @@ UgvPlanner::UgvPlanner(UgvPlannerParams params) : params_(params) {
 void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
     if (!(g_ == belief.geometry()) || known_.empty()) {
         g_ = belief.geometry();
-        FieldParams fp = params_.field;
-        // Auto: SOR that has not converged after kAutoMaxSweeps goes to the direct solve instead
-        // (a cold start along a 200 m corridor otherwise sweeps 20000 times first).
-        if (params_.solver == FieldSolver::Auto) fp.max_iterations = std::min(fp.max_iterations, kAutoMaxSweeps);
-        field_ = HarmonicField(g_, fp);
+        // The SOR field only where a solver or prepare() uses it (10 bytes a cell: on a
+        // 1000 x 1000 map, 10 MB to map before the first plan).
+        field_ = params_.solver == FieldSolver::Direct ? HarmonicField() : HarmonicField(g_, sor_params());
+        used_ = params_.solver == FieldSolver::Direct ? FieldSolver::Direct : FieldSolver::Sor;
         direct_ = DirectField(g_);
         known_.assign(static_cast<std::size_t>(g_.size()), CellState::Unknown);
         occ_near_.assign(static_cast<std::size_t>(g_.size()), 0);
@@ -95,10 +94,20 @@ void UgvPlanner::note_state(int x, int y, int i, CellState state) {
     known_[i] = s;
 }
 
+FieldParams UgvPlanner::sor_params() const {
+    FieldParams fp = params_.field;
+    // Auto: SOR that has not converged after kAutoMaxSweeps goes to the direct solve instead
+    // (a cold start along a 200 m corridor otherwise sweeps 20000 times first).
+    if (params_.solver == FieldSolver::Auto) fp.max_iterations = std::min(fp.max_iterations, kAutoMaxSweeps);
+    return fp;
+}
+
 void UgvPlanner::prepare(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {
     update_configuration_space(belief);
     set_boundary_values(frontiers, ugv, ignored);
+    if (!(field_.geometry() == g_)) field_ = HarmonicField(g_, sor_params());  // the Direct solver's planner makes it here
     field_.set_boundary(kind_, fixed_);
+    used_ = FieldSolver::Sor;  // the field read now is this one (field-bench solves it, then extract_plan)
 }
 
 void UgvPlanner::set_boundary_values(const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored) {

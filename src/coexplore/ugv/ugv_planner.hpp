@@ -117,6 +117,7 @@ public:
 
 private:
     DirectFieldStats solve_direct() const;  // direct_ from kind_, fixed_; used_ = Direct
+    FieldParams sor_params() const;         // the SOR field's parameters (Auto: sweeps capped)
     // The plan left the field unsolved: solve it now (the readers of the field).
     void settle_field() const;
     // Whether no cell around the UGV's (its own and its 8-neighbours) is a positive boundary
