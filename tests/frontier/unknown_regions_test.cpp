@@ -71,4 +71,36 @@ TEST(UnknownRegions, LabelsWithinAWindowOnly) {
     for (int i = 0; i < g.size(); ++i) ASSERT_EQ(r.region_of(i), whole.region_of(i));
 }
 
+// With values, each region's sum is the same, bit for bit, as a pass over the window after
+// labelling, adding in the order of the index; a label() without values leaves none.
+TEST(UnknownRegions, SumsValuesOverEachRegionInTheOrderOfTheIndex) {
+    BeliefMap m(GridGeometry{16, 11, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    std::vector<double> values(static_cast<std::size_t>(g.size()));
+    std::uint32_t state = 12345;
+    auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return state >> 8;
+    };
+    for (int i = 0; i < g.size(); ++i) {
+        m.set(i, next() % 3 == 0 ? CellState::Free : CellState::Unknown);
+        values[static_cast<std::size_t>(i)] = 1e-3 * (next() % 100000) + 1e5 * (i % 7 == 0);  // sums that depend on the order
+    }
+    const GridBox window{2, 1, 15, 10};
+    UnknownRegions r;
+    r.label(m, nullptr, window, values);
+    ASSERT_GT(r.count(), 3);
+    std::vector<double> expected(static_cast<std::size_t>(r.count()), 0.0);
+    for (int y = window.y0; y < window.y1; ++y)
+        for (int x = window.x0; x < window.x1; ++x)
+            if (const int k = r.region_of(g.index(x, y)); k >= 0) expected[static_cast<std::size_t>(k)] += values[static_cast<std::size_t>(g.index(x, y))];
+    for (int k = 0; k < r.count(); ++k) EXPECT_EQ(r.value_sum(k), expected[static_cast<std::size_t>(k)]) << k;
+    UnknownRegions plain;
+    plain.label(m, nullptr, window);
+    ASSERT_EQ(plain.count(), r.count());
+    for (int i = 0; i < g.size(); ++i) ASSERT_EQ(plain.region_of(i), r.region_of(i));
+    r.label(m, nullptr, window);
+    for (int k = 0; k < r.count(); ++k) EXPECT_EQ(r.value_sum(k), 0.0);
+}
+
 }  // namespace coex

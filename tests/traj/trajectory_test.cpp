@@ -389,9 +389,10 @@ TEST(MinimumJerk, TenWaypointsThroughEveryOneWithinLimitsAndC4) {
 }
 
 TEST(MinimumJerk, TheKeptAnalysisGivesTheSameCoefficientsWhateverWasSolvedBefore) {
-    // minimum_jerk_for_durations keeps the sparse LU's analysis of the last pattern (the piece
-    // count): a system solved first, again after others of the same and of other sizes, and
-    // after one of its own size with other numbers, gives the same coefficients, bit for bit.
+    // minimum_jerk_for_durations keeps the sparse LU's analyses of the last four patterns (the
+    // piece counts): a system solved first, again after others of the same and of other sizes
+    // (its analysis kept, and evicted by four others), and after one of its own size with other
+    // numbers, gives the same coefficients, bit for bit.
     Rng rng(11);
     auto random_system = [&](int pieces, std::vector<Vec2>& wp, std::vector<double>& T) {
         wp = {{0.0, 0.0}};
@@ -411,7 +412,7 @@ TEST(MinimumJerk, TheKeptAnalysisGivesTheSameCoefficientsWhateverWasSolvedBefore
     std::vector<double> T, other_T;
     random_system(5, wp, T);
     const std::vector<double> first = coefficients(minimum_jerk_for_durations(wp, T, {0.3, -0.2}, {0.1, 0.0}));
-    for (const int pieces : {5, 3, 5, 9, 1, 5}) {
+    for (const int pieces : {5, 3, 5, 9, 1, 5, 2, 4, 6, 7, 5, 8, 3, 5}) {
         random_system(pieces, other_wp, other_T);
         const PiecewisePolynomial other = minimum_jerk_for_durations(other_wp, other_T, {0.0, 0.0}, {0.0, 0.0});
         ASSERT_EQ(other.pieces(), pieces);

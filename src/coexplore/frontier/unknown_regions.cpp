@@ -12,6 +12,15 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
 }
 
 void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window) {
+    label(belief, excluded, window, nullptr);
+}
+
+void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const std::vector<double>& values) {
+    require(values.size() == static_cast<std::size_t>(belief.geometry().size()), "UnknownRegions::label: one value per cell expected");
+    label(belief, excluded, window, values.data());
+}
+
+void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const double* values) {
     // Regions are numbered in the order of their first cell by index, whatever the order of the
     // fill (span_fill). Only the last call's window (window_) holds labels: resetting it leaves
     // -1 everywhere, so only that window and this one are passed over.
@@ -24,6 +33,7 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
     fill_box(g, window_, -1, label_);  // -1 everywhere now
     window_ = window;
     cell_count_.clear();
+    value_sum_.clear();
     const std::vector<CellState>& states = belief.states();  // i is a cell of the window: no bounds check per cell
     // An unknown cell not yet labelled nor excluded (the state first: most cells are known).
     auto unlabelled = [&](int i) { return states[static_cast<std::size_t>(i)] == CellState::Unknown && label_[i] < 0 && !(excluded && (*excluded)[i]); };
@@ -31,16 +41,21 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
     for (int y = window.y0; y < window.y1; ++y)
         for (int x = window.x0; x < window.x1; ++x) {
             const int seed = g.index(x, y);
-            if (!unlabelled(seed)) continue;  // open(seed, x, y): the window holds it
-            const int id = static_cast<int>(cell_count_.size());
-            int count = 0;
-            span_fill(g, seed, open,
-                      [&](int i) {
-                          label_[i] = id;
-                          ++count;
-                      },
-                      stack_);
-            cell_count_.push_back(count);
+            if (unlabelled(seed)) {  // open(seed, x, y): the window holds it
+                const int id = static_cast<int>(cell_count_.size());
+                int count = 0;
+                span_fill(g, seed, open,
+                          [&](int i) {
+                              label_[i] = id;
+                              ++count;
+                          },
+                          stack_);
+                cell_count_.push_back(count);
+                value_sum_.push_back(0.0);
+            }
+            // The cell's label is final here (an earlier fill or this one gave it): its value is
+            // added in the order of the index.
+            if (values && label_[seed] >= 0) value_sum_[static_cast<std::size_t>(label_[seed])] += values[seed];
         }
 }
 

@@ -19,6 +19,10 @@ public:
     /// only beyond it are two regions), numbered in the same order; cells outside are -1. The
     /// cost is the window's area. With the whole grid as the window, label(belief, excluded).
     void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window);
+    /// The same, and the sum of values[i] over each region's cells (value_sum), added cell by
+    /// cell in the order of their index as the labels are found: the same sums, bit for bit, as a
+    /// pass over the window after labelling, without that pass. values holds one per grid cell.
+    void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const std::vector<double>& values);
     /// The region of cell i, or -1 when i is not a labelled unknown cell.
     int region_of(int i) const { return label_[static_cast<std::size_t>(i)]; }
     /// The region that cell i borders through a 4-neighbour (the one with the most cells when
@@ -26,11 +30,15 @@ public:
     int region_next_to(const GridGeometry& g, int i) const;
     int count() const { return static_cast<int>(cell_count_.size()); }
     int cell_count(int region) const { return cell_count_[static_cast<std::size_t>(region)]; }
+    /// With values: their sum over the region's cells (0 after a label() without them).
+    double value_sum(int region) const { return value_sum_[static_cast<std::size_t>(region)]; }
 
 private:
+    void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const double* values);
     std::vector<int> label_;
     GridBox window_;  ///< the window of the last call: label_ is -1 outside it
     std::vector<int> cell_count_;
+    std::vector<double> value_sum_;
     std::vector<int> stack_;
 };
 

@@ -73,6 +73,10 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
                                      DepthCamera(CameraParams{u.altitude_m, u.fov_x_deg, u.fov_y_deg})});
         }
     }
+    if (c_.team.parallel_planning && !aerial_.empty()) {
+        worker_ = std::make_unique<WorkerThread>();
+        for (Aerial& m : aerial_) m.planner.use_worker(worker_.get());
+    }
     const auto n = static_cast<std::size_t>(belief.geometry().size());
     camera_misses_.assign(n, 0);
     hopeless_.assign(n, 0);
@@ -111,6 +115,14 @@ const BeliefMap& Coordinator::planning_view(Ground& m, const BeliefMap& belief, 
 
 void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& changed, const std::vector<VehicleState>& vehicles, double now) {
     require(vehicles.size() == team_.size(), "Coordinator::observe: one state per vehicle of the team");
+    // A UAV plans in this frame's decide(): the worker is woken now, so that it is running by
+    // the time the plan hands it work (WorkerThread::wake; a hint only).
+    if (worker_)
+        for (const Aerial& m : aerial_)
+            if (uav_plan_due(m, vehicles[m.index], now)) {
+                worker_->wake();
+                break;
+            }
     const GridGeometry& g = belief.geometry();
     for (const Aerial& m : aerial_) {
         // Unknown cells that stayed unknown under the camera's footprint were occluded, where
@@ -715,14 +727,18 @@ std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& 
     return std::nullopt;
 }
 
+bool Coordinator::uav_plan_due(const Aerial& m, const VehicleState& uav, double now) const {
+    // Periodic replanning also during a flight to a global target: the UGV's laser may resolve
+    // the target first, or gain may show up on the way.
+    const Intent& me = intent_[m.index];
+    if (uav.moving()) return now - me.last_plan_s >= c_.uav.replan_period_s;
+    return now >= me.next_attempt_s;
+}
+
 Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now) {
     const VehicleState& uav = state[m.index];
     Intent& me = intent_[m.index];
-    // Periodic replanning also during a flight to a global target: the UGV's laser may resolve
-    // the target first, or gain may show up on the way.
-    const bool periodic = now - me.last_plan_s >= c_.uav.replan_period_s;
-    if (uav.moving() && !periodic) return {};
-    if (!uav.moving() && now < me.next_attempt_s) return {};
+    if (!uav_plan_due(m, uav, now)) return {};
     const auto t0 = std::chrono::steady_clock::now();
     const bool paper = c_.planner == PlannerKind::Paper;
     const bool partition = paper && c_.team.uav_partition && aerial_.size() >= 2;
@@ -732,7 +748,13 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     UavRoute route;
     if (paper) {
         const GridBox window = m.planner.window(belief, UavState{uav.p, uav.v});
-        in = {cells_left_to_others(belief, m, state, now, partition, window), discounted_by_misses(far_from_ugv_gains(belief, state))};
+        // The cells left to others on the worker (when there is one) while this thread computes
+        // the gain weights, the longer of the two (the worker starts later, woken): disjoint
+        // state (left_to_others_, reached_ and fill_stack_ there; ugv_far_, far_weights_ and
+        // ones_ here), both reading the belief, frontiers and planners only.
+        run_both(
+            worker_.get(), [&] { in.left = cells_left_to_others(belief, m, state, now, partition, window); },
+            [&] { in.weights = discounted_by_misses(far_from_ugv_gains(belief, state)); });
         route = uav_paper_route(belief, m, uav, in, UavTargets::Any);
         if (partition && route.waypoints.size() < 2) {
             // Nothing to explore in its own part of the airspace: the whole map.

@@ -20,6 +20,7 @@
 // paper's team of one UGV and one UAV, decision for decision.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -203,6 +204,8 @@ private:
     void give_up_reached_target(const BeliefMap& belief, const VehicleState& ugv, Intent& me);
 
     Decision decide_uav(const BeliefMap& belief, Aerial& m, const std::vector<VehicleState>& state, double now);
+    /// Whether UAV m plans at `now` (periodically while it flies; at rest, once its retry time after a failure has come).
+    bool uav_plan_due(const Aerial& m, const VehicleState& uav, double now) const;
     /// What the UAV planner takes besides the belief: the cells whose gain is left to others and
     /// the per-cell gain weights (nullptr: none).
     struct UavGainInputs {
@@ -233,6 +236,8 @@ private:
     FrontierMap frontiers_;
     std::vector<Ground> ground_;
     std::vector<Aerial> aerial_;
+    /// team.parallel_planning: the second thread of the UAVs' planning calls (one at a time).
+    std::unique_ptr<WorkerThread> worker_;
     std::vector<Intent> intent_;
     std::vector<int> footprint_;
     std::vector<std::uint16_t> camera_misses_;

@@ -4,6 +4,8 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <vector>
 
@@ -68,23 +70,39 @@ Eigen::MatrixXd solve_axes(const std::vector<Vec2>& w, const std::vector<double>
     a.setFromTriplets(entries.begin(), entries.end());
     a.makeCompressed();
     // The pattern depends on the number of pieces only (durations are positive): its analysis
-    // (the COLAMD ordering) is kept for the last pattern seen on this thread, and only the
-    // numbers are factorised anew, as compute() would factorise them after the same analysis.
+    // (the COLAMD ordering, a function of the pattern alone) is kept for the last kAnalyses
+    // patterns seen on this thread, and only the numbers are factorised anew, as compute() would
+    // factorise them after the same analysis. (The UAV alternates between two or three piece
+    // counts, a primitive's path with and without its braking piece and a global route: with one
+    // kept analysis a fifth of its fits analysed the pattern anew.)
     struct Analysed {
         std::vector<int> outer, inner;
         Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+        std::uint64_t used = 0;  // the fit that last used it (0: never)
     };
-    thread_local Analysed cache;
+    constexpr std::size_t kAnalyses = 4;
+    thread_local std::array<Analysed, kAnalyses> analyses;
+    thread_local std::uint64_t fits = 0;
+    ++fits;
     const int* const outer = a.outerIndexPtr();
     const int* const inner = a.innerIndexPtr();
     const std::size_t nnz = static_cast<std::size_t>(a.nonZeros());
-    const bool same = cache.outer.size() == static_cast<std::size_t>(n) + 1 && cache.inner.size() == nnz &&
-                      std::equal(cache.outer.begin(), cache.outer.end(), outer) && std::equal(cache.inner.begin(), cache.inner.end(), inner);
-    if (!same) {
-        cache.lu.analyzePattern(a);
-        cache.outer.assign(outer, outer + n + 1);
-        cache.inner.assign(inner, inner + nnz);
+    auto same = [&](const Analysed& c) {
+        return c.used > 0 && c.outer.size() == static_cast<std::size_t>(n) + 1 && c.inner.size() == nnz && std::equal(c.outer.begin(), c.outer.end(), outer) &&
+               std::equal(c.inner.begin(), c.inner.end(), inner);
+    };
+    Analysed* hit = nullptr;
+    for (Analysed& c : analyses)
+        if (same(c)) hit = &c;
+    if (!hit) {
+        // The least recently used entry takes the new pattern.
+        hit = &*std::min_element(analyses.begin(), analyses.end(), [](const Analysed& x, const Analysed& y) { return x.used < y.used; });
+        hit->lu.analyzePattern(a);
+        hit->outer.assign(outer, outer + n + 1);
+        hit->inner.assign(inner, inner + nnz);
     }
+    hit->used = fits;
+    Analysed& cache = *hit;
     cache.lu.factorize(a);
     require(cache.lu.info() == Eigen::Success, "minimum_jerk: singular system (a zero duration?)");
     return cache.lu.solve(b);

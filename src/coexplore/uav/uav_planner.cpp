@@ -216,81 +216,85 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     const GridBox w = window(belief, uav);
     if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
     UavPlan out;
-    // Grow the tree level by level; children only from primitives that survive trimming.
-    std::vector<Vec2> accels;
-    for (int ix = 0; ix < params_.accel_levels; ++ix)
-        for (int iy = 0; iy < params_.accel_levels; ++iy) {
-            const double step = 2.0 * params_.max_accel_mps2 / (params_.accel_levels - 1);
-            accels.push_back({-params_.max_accel_mps2 + ix * step, -params_.max_accel_mps2 + iy * step});
-        }
     std::vector<std::vector<int>> children(1);  // children[0]: of the root; children[k + 1]: of primitive k
-    std::vector<int> frontier_level{-1};
-    for (int d = 1; d <= params_.depth; ++d) {
-        std::vector<int> next;
-        for (int parent : frontier_level) {
-            const UavState start = parent < 0 ? uav : out.tree[parent].end;
-            for (const Vec2& a : accels) {
-                Primitive p;
-                p.parent = parent;
-                p.depth = d;
-                p.accel = a;
-                p.start = start;
-                p.end = propagate(start, a, params_.tau_s);
-                // Speed is linear in time: the end state bounds it (the paper's Fig. 3 trimming).
-                if (std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 || std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
-                    p.trimmed = TrimReason::Speed;
-                else if (!g.contains_point(p.end.p)) p.trimmed = TrimReason::LeavesMap;
-                else if (!segment_flyable(belief, start, a, params_.tau_s)) p.trimmed = TrimReason::NoFly;
-                const int id = static_cast<int>(out.tree.size());
-                out.tree.push_back(p);
-                children.emplace_back();
-                children[parent + 1].push_back(id);
-                if (p.trimmed == TrimReason::None) next.push_back(id);
-                else ++out.trimmed;
+    auto grow_tree = [&] {
+        // Grow the tree level by level; children only from primitives that survive trimming.
+        std::vector<Vec2> accels;
+        for (int ix = 0; ix < params_.accel_levels; ++ix)
+            for (int iy = 0; iy < params_.accel_levels; ++iy) {
+                const double step = 2.0 * params_.max_accel_mps2 / (params_.accel_levels - 1);
+                accels.push_back({-params_.max_accel_mps2 + ix * step, -params_.max_accel_mps2 + iy * step});
+            }
+        std::vector<int> frontier_level{-1};
+        for (int d = 1; d <= params_.depth; ++d) {
+            std::vector<int> next;
+            for (int parent : frontier_level) {
+                const UavState start = parent < 0 ? uav : out.tree[parent].end;
+                for (const Vec2& a : accels) {
+                    Primitive p;
+                    p.parent = parent;
+                    p.depth = d;
+                    p.accel = a;
+                    p.start = start;
+                    p.end = propagate(start, a, params_.tau_s);
+                    // Speed is linear in time: the end state bounds it (the paper's Fig. 3 trimming).
+                    if (std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 || std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
+                        p.trimmed = TrimReason::Speed;
+                    else if (!g.contains_point(p.end.p)) p.trimmed = TrimReason::LeavesMap;
+                    else if (!segment_flyable(belief, start, a, params_.tau_s)) p.trimmed = TrimReason::NoFly;
+                    const int id = static_cast<int>(out.tree.size());
+                    out.tree.push_back(p);
+                    children.emplace_back();
+                    children[parent + 1].push_back(id);
+                    if (p.trimmed == TrimReason::None) next.push_back(id);
+                    else ++out.trimmed;
+                }
+            }
+            frontier_level = std::move(next);
+        }
+        out.primitives = static_cast<int>(out.tree.size());
+    };
+    auto fill_gains = [&] {
+        // Gain along each path, counting every cell once (a cell counts on its first sighting on the
+        // way from the root), and the LQMT cost (Eq. cost) of constant-acceleration pieces.
+        // Eq. UAV_info_gain weight of every cell, looked up once per plan.
+        // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
+        // rest are weighted by gain_weights (one pass over the grid).
+        // Only the window is read (window()).
+        gain_.resize(static_cast<std::size_t>(g.size()));
+        for (int y = w.y0; y < w.y1; ++y) {
+            const int row = g.index(0, y);
+            for (int i = row + w.x0; i < row + w.x1; ++i) {
+                const bool none = (hopeless && (*hopeless)[i]) || (left_to_ugv && (*left_to_ugv)[i]);
+                gain_[i] = none ? 0.0 : gain_weights ? cell_gain(belief, frontiers, i) * (*gain_weights)[i] : cell_gain(belief, frontiers, i);
             }
         }
-        frontier_level = std::move(next);
-    }
-    out.primitives = static_cast<int>(out.tree.size());
-    // Gain along each path, counting every cell once (a cell counts on its first sighting on the
-    // way from the root), and the LQMT cost (Eq. cost) of constant-acceleration pieces.
-    // Eq. UAV_info_gain weight of every cell, looked up once per plan.
-    // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
-    // rest are weighted by gain_weights (one pass over the grid).
-    // Only the window is read (window()).
-    gain_.resize(static_cast<std::size_t>(g.size()));
-    for (int y = w.y0; y < w.y1; ++y) {
-        const int row = g.index(0, y);
-        for (int i = row + w.x0; i < row + w.x1; ++i) {
-            const bool none = (hopeless && (*hopeless)[i]) || (left_to_ugv && (*left_to_ugv)[i]);
-            gain_[i] = none ? 0.0 : gain_weights ? cell_gain(belief, frontiers, i) * (*gain_weights)[i] : cell_gain(belief, frontiers, i);
-        }
-    }
-    if (hopeless) {
-        // A frontier cell of either type whose unknown neighbours are all hopeless cannot be
-        // resolved by flying over it (else the UAV shuttles over it for ever).
-        for (int i : frontiers.cells()) {
-            const Cell c = g.cell_of_index(i);
-            bool hope = false;
-            for (int k = 0; k < 4 && !hope; ++k) {
-                const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
-                hope = g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Unknown && !(*hopeless)[g.index(nx, ny)];
+        if (hopeless) {
+            // A frontier cell of either type whose unknown neighbours are all hopeless cannot be
+            // resolved by flying over it (else the UAV shuttles over it for ever).
+            for (int i : frontiers.cells()) {
+                const Cell c = g.cell_of_index(i);
+                bool hope = false;
+                for (int k = 0; k < 4 && !hope; ++k) {
+                    const int nx = c.x + kDx4[k], ny = c.y + kDy4[k];
+                    hope = g.contains(nx, ny) && belief.state(g.index(nx, ny)) == CellState::Unknown && !(*hopeless)[g.index(nx, ny)];
+                }
+                if (!hope) gain_[i] = 0.0;
             }
-            if (!hope) gain_[i] = 0.0;
         }
-    }
-    if (ugv_target) {
-        claim_.resize(static_cast<std::size_t>(g.size()));
-        fill_box(g, w, std::uint8_t{0}, claim_);
-        // The UGV's claim (Sec. 3.2, "left to the UGV"): frontier A, and with claim_unknown the
-        // unknown cells, around its target.
-        mark_claim(
-            g, *ugv_target, params_.ugv_claim_radius_m,
-            [&](int i) { return frontiers.type(i) == FrontierType::A || (params_.claim_unknown && belief.state(i) == CellState::Unknown); }, claim_);
-        for (int y = w.y0; y < w.y1; ++y)
-            for (int x = w.x0; x < w.x1; ++x)
-                if (claim_[g.index(x, y)]) gain_[g.index(x, y)] = 0.0;
-    }
+        if (ugv_target) {
+            claim_.resize(static_cast<std::size_t>(g.size()));
+            fill_box(g, w, std::uint8_t{0}, claim_);
+            // The UGV's claim (Sec. 3.2, "left to the UGV"): frontier A, and with claim_unknown the
+            // unknown cells, around its target.
+            mark_claim(
+                g, *ugv_target, params_.ugv_claim_radius_m,
+                [&](int i) { return frontiers.type(i) == FrontierType::A || (params_.claim_unknown && belief.state(i) == CellState::Unknown); }, claim_);
+            for (int y = w.y0; y < w.y1; ++y)
+                for (int x = w.x0; x < w.x1; ++x)
+                    if (claim_[g.index(x, y)]) gain_[g.index(x, y)] = 0.0;
+        }
+    };
     // Sum over the cell range [x0, x1] x [y0, y1], clipped to the window, of a summed-area table
     // over the window (entry (ly + 1) W + lx + 1 holds the sum over local cells [0, lx] x [0, ly]).
     const int W = w.x1 - w.x0 + 1;
@@ -303,27 +307,41 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     };
     const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {
-        expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), w, surface_m_);
         surface = &surface_m_;
         raised = nullptr;  // the heights include the raised cells' expectation
-    } else if (raised) {
-        // Summed-area counts of the raised cells over the window: most footprints hold none,
-        // and keep every cell without a look at each.
-        // Every entry is written but the first row and column (zeros).
-        raised_count_.resize(std::max(raised_count_.size(), static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1)));
-        std::fill_n(raised_count_.begin(), W, 0);
-        for (int y = w.y0; y < w.y1; ++y) {
-            int* const at = raised_count_.data() + static_cast<std::size_t>(y - w.y0 + 1) * W + 1;  // at[k]: cell w.x0 + k of this row
-            const int* const above = at - W;
-            const std::uint8_t* const flags = raised->data() + g.index(w.x0, y);
-            at[-1] = 0;
-            int row = 0;
-            for (int k = 0; k < W - 1; ++k) {
-                row += flags[k] != 0;
-                at[k] = above[k] + row;
+    }
+    auto prediction_tables = [&] {
+        if (surface) {
+            expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), w, surface_m_);
+        } else if (raised) {
+            // Summed-area counts of the raised cells over the window: most footprints hold none,
+            // and keep every cell without a look at each.
+            // Every entry is written but the first row and column (zeros).
+            raised_count_.resize(std::max(raised_count_.size(), static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1)));
+            std::fill_n(raised_count_.begin(), W, 0);
+            for (int y = w.y0; y < w.y1; ++y) {
+                int* const at = raised_count_.data() + static_cast<std::size_t>(y - w.y0 + 1) * W + 1;  // at[k]: cell w.x0 + k of this row
+                const int* const above = at - W;
+                const std::uint8_t* const flags = raised->data() + g.index(w.x0, y);
+                at[-1] = 0;
+                int row = 0;
+                for (int k = 0; k < W - 1; ++k) {
+                    row += flags[k] != 0;
+                    at[k] = above[k] + row;
+                }
             }
         }
-    }
+    };
+    // The tree and the prediction's tables on the worker (when there is one) while this thread
+    // fills the cell gains: disjoint state (out.tree, children, raised_count_, surface_m_ there;
+    // gain_ and claim_ here).
+    run_both(
+        worker_,
+        [&] {
+            grow_tree();
+            prediction_tables();
+        },
+        fill_gains);
     // What a pose at p is predicted to see: the footprint, less the raised cells beyond their
     // tops' footprint (surface_in_view at raised_top_m), or by the expected heights.
     auto predict = [&](Vec2 p, std::vector<int>& cells) {
@@ -355,153 +373,159 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         for (int child : children[0])
             if (out.tree[child].trimmed == TrimReason::None) visit(visit, child, 0.0, 0.0);
     };
-    if (surface || !params_.rectangle_gains) {
-        // Cell by cell: a count per cell of the sightings on the path so far.
-        std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
-        // The cells under the UAV now are seen already: they count for no primitive.
-        std::vector<int> here;
-        predict(uav.p, here);
-        for (int c : here) ++seen_count_[c];
-        score_tree(
-            [&](Vec2 q, int depth, double& gain) {
-                predict(q, footprint_);
-                for (int c : footprint_) {
-                    if (seen_count_[c]++ == 0) gain += gain_[c];
-                    counted_at[depth].push_back(c);
-                }
-            },
-            [&](int depth) {
-                for (int c : counted_at[depth]) --seen_count_[c];
-                counted_at[depth].clear();
-            });
-        for (int c : here) --seen_count_[c];
-    } else {
-        // The flat footprint is a rectangle of cells, and a raised cell is predicted seen only in
-        // the smaller rectangle of its top's view (surface_in_view at raised_top_m, separable in
-        // x and y): a cell is new to a path when no earlier rectangle on it (for a raised cell:
-        // no earlier top view) holds it. Each footprint's new cells are added in the order of
-        // the count above (rows, then columns), so the sums are the same, bit for bit, without
-        // a count per cell.
-        struct Sight {
-            int x0, x1, y0, y1;      // the footprint's cells
-            int tx0, tx1, ty0, ty1;  // the raised cells' view within it (when `raised`)
-            Vec2 p;
-            bool raised;  // its rectangle holds raised cells
-        };
-        std::vector<Sight> sights;  // the UAV's pose now, then the samples along the path
-        sights.reserve(static_cast<std::size_t>(params_.depth * params_.camera_samples) + 1);
-        const double top = params_.raised_top_m;
-        auto push_sight = [&](Vec2 p) {
-            Sight s{0, -1, 0, -1, 0, -1, 0, -1, p, false};
-            camera_.footprint_range(g, p, s.x0, s.x1, s.y0, s.y1);
-            s.raised = raised && window_sum(raised_count_, s.x0, s.x1, s.y0, s.y1) != 0;
-            if (s.raised) {
-                s.tx0 = s.ty0 = std::numeric_limits<int>::max();
-                s.tx1 = s.ty1 = std::numeric_limits<int>::min();
-                for (int x = s.x0; x <= s.x1; ++x)
-                    if (camera_.surface_in_view(p, Vec2{g.center(Cell{x, 0}).x, p.y}, top)) s.tx0 = std::min(s.tx0, x), s.tx1 = std::max(s.tx1, x);
-                for (int y = s.y0; y <= s.y1; ++y)
-                    if (camera_.surface_in_view(p, Vec2{p.x, g.center(Cell{0, y}).y}, top)) s.ty0 = std::min(s.ty0, y), s.ty1 = std::max(s.ty1, y);
-            }
-            sights.push_back(s);
-        };
-        std::vector<std::pair<int, int>> runs;  // of a band of rows: the columns earlier footprints cover
-        std::vector<std::uint8_t> cover;        // of a row with raised cells wider than 64: 1 in an earlier footprint, 2 in an earlier top view
-        std::vector<std::pair<int, int>> fresh;  // of a band of rows: the columns no earlier footprint covers
-        auto add_new_cells = [&](double& gain) {
-            const std::size_t before = sights.size() - 1;
-            const Sight& s = sights.back();
-            // Bands of rows over which the same earlier footprints cover the row: their uncovered
-            // runs are found once per band.
-            int band_end = s.y0 - 1;
-            for (int y = s.y0; y <= s.y1; ++y) {
-                const int row = g.index(0, y);
-                if (y > band_end) {
-                    band_end = s.y1;
-                    runs.clear();
-                    for (std::size_t j = 0; j < before; ++j) {
-                        const Sight& e = sights[j];
-                        if (e.y0 > y) band_end = std::min(band_end, e.y0 - 1);  // covers from e.y0 on
-                        if (y < e.y0 || y > e.y1) continue;
-                        band_end = std::min(band_end, e.y1);  // covers up to e.y1
-                        if (e.x1 >= s.x0 && e.x0 <= s.x1) runs.emplace_back(e.x0, e.x1);
+    // The primitives' gains and the best of them (Sec. 3.2, Eq. UAV_info_gain over LQMT cost).
+    auto score_primitives = [&] {
+        if (surface || !params_.rectangle_gains) {
+            // Cell by cell: a count per cell of the sightings on the path so far.
+            std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
+            // The cells under the UAV now are seen already: they count for no primitive.
+            std::vector<int> here;
+            predict(uav.p, here);
+            for (int c : here) ++seen_count_[c];
+            score_tree(
+                [&](Vec2 q, int depth, double& gain) {
+                    predict(q, footprint_);
+                    for (int c : footprint_) {
+                        if (seen_count_[c]++ == 0) gain += gain_[c];
+                        counted_at[depth].push_back(c);
                     }
-                    std::sort(runs.begin(), runs.end());
-                    fresh.clear();
-                    int x = s.x0;
-                    for (const auto& [from, to] : runs) {
-                        if (from > x) fresh.emplace_back(x, std::min(from - 1, s.x1));
-                        x = std::max(x, to + 1);
-                    }
-                    if (x <= s.x1) fresh.emplace_back(x, s.x1);
-                }
-                if (!s.raised || window_sum(raised_count_, s.x0, s.x1, y, y) == 0) {
-                    // No raised cell on this row of the footprint: the cells outside the runs of
-                    // the earlier footprints, from the left.
-                    for (const auto& [from, to] : fresh)
-                        for (int x = from; x <= to; ++x) gain += gain_[row + x];
-                    continue;
-                }
-                // The row cell by cell, with the marks of the earlier rectangles on it: kind 0 an
-                // earlier footprint, kind 1 an earlier top view. covered(kind, x) reads them.
-                const bool top_row = y >= s.ty0 && y <= s.ty1;
-                auto mark_earlier = [&](auto&& mark) {  // mark(from, to, kind) for each earlier rectangle on the row
-                    for (std::size_t j = 0; j < before; ++j) {
-                        const Sight& e = sights[j];
-                        if (y >= e.y0 && y <= e.y1) mark(e.x0, e.x1, 0);
-                        if (e.raised && y >= e.ty0 && y <= e.ty1) mark(e.tx0, e.tx1, 1);
-                    }
-                };
-                auto add_row = [&](auto&& covered) {
-                    for (int x = s.x0; x <= s.x1; ++x) {
-                        const int i = row + x;
-                        if ((*raised)[i]) {
-                            if (top_row && x >= s.tx0 && x <= s.tx1 && !covered(1, x)) gain += gain_[i];
-                        } else if (!covered(0, x)) {
-                            gain += gain_[i];
-                        }
-                    }
-                };
-                if (s.x1 - s.x0 < 64) {
-                    // The marks as bits of two words (a footprint's row fits in 64 cells at the
-                    // usual resolutions).
-                    std::uint64_t word[2] = {0, 0};
-                    mark_earlier([&](int from, int to, int kind) {  // columns [from, to] of the row, as bits from s.x0
-                        from = std::max(from, s.x0) - s.x0;
-                        to = std::min(to, s.x1) - s.x0;
-                        if (from <= to) word[kind] |= (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from);
-                    });
-                    add_row([&](int kind, int x) { return (word[kind] >> (x - s.x0) & 1) != 0; });
-                    continue;
-                }
-                cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);
-                mark_earlier([&](int from, int to, int kind) {
-                    for (int x = std::max(from, s.x0); x <= std::min(to, s.x1); ++x) cover[x - s.x0] |= static_cast<std::uint8_t>(1 << kind);
+                },
+                [&](int depth) {
+                    for (int c : counted_at[depth]) --seen_count_[c];
+                    counted_at[depth].clear();
                 });
-                add_row([&](int kind, int x) { return (cover[x - s.x0] >> kind & 1) != 0; });
-            }
-        };
-        push_sight(uav.p);  // seen already: it counts for no primitive
-        score_tree(
-            [&](Vec2 q, int, double& gain) {
-                push_sight(q);
-                add_new_cells(gain);
-            },
-            [&](int) { sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples)); });
-    }
+            for (int c : here) --seen_count_[c];
+        } else {
+            // The flat footprint is a rectangle of cells, and a raised cell is predicted seen only in
+            // the smaller rectangle of its top's view (surface_in_view at raised_top_m, separable in
+            // x and y): a cell is new to a path when no earlier rectangle on it (for a raised cell:
+            // no earlier top view) holds it. Each footprint's new cells are added in the order of
+            // the count above (rows, then columns), so the sums are the same, bit for bit, without
+            // a count per cell.
+            struct Sight {
+                int x0, x1, y0, y1;      // the footprint's cells
+                int tx0, tx1, ty0, ty1;  // the raised cells' view within it (when `raised`)
+                Vec2 p;
+                bool raised;  // its rectangle holds raised cells
+            };
+            std::vector<Sight> sights;  // the UAV's pose now, then the samples along the path
+            sights.reserve(static_cast<std::size_t>(params_.depth * params_.camera_samples) + 1);
+            const double top = params_.raised_top_m;
+            auto push_sight = [&](Vec2 p) {
+                Sight s{0, -1, 0, -1, 0, -1, 0, -1, p, false};
+                camera_.footprint_range(g, p, s.x0, s.x1, s.y0, s.y1);
+                s.raised = raised && window_sum(raised_count_, s.x0, s.x1, s.y0, s.y1) != 0;
+                if (s.raised) {
+                    s.tx0 = s.ty0 = std::numeric_limits<int>::max();
+                    s.tx1 = s.ty1 = std::numeric_limits<int>::min();
+                    for (int x = s.x0; x <= s.x1; ++x)
+                        if (camera_.surface_in_view(p, Vec2{g.center(Cell{x, 0}).x, p.y}, top)) s.tx0 = std::min(s.tx0, x), s.tx1 = std::max(s.tx1, x);
+                    for (int y = s.y0; y <= s.y1; ++y)
+                        if (camera_.surface_in_view(p, Vec2{p.x, g.center(Cell{0, y}).y}, top)) s.ty0 = std::min(s.ty0, y), s.ty1 = std::max(s.ty1, y);
+                }
+                sights.push_back(s);
+            };
+            std::vector<std::pair<int, int>> runs;  // of a band of rows: the columns earlier footprints cover
+            std::vector<std::uint8_t> cover;        // of a row with raised cells wider than 64: 1 in an earlier footprint, 2 in an earlier top view
+            std::vector<std::pair<int, int>> fresh;  // of a band of rows: the columns no earlier footprint covers
+            auto add_new_cells = [&](double& gain) {
+                const std::size_t before = sights.size() - 1;
+                const Sight& s = sights.back();
+                // Bands of rows over which the same earlier footprints cover the row: their uncovered
+                // runs are found once per band.
+                int band_end = s.y0 - 1;
+                for (int y = s.y0; y <= s.y1; ++y) {
+                    const int row = g.index(0, y);
+                    if (y > band_end) {
+                        band_end = s.y1;
+                        runs.clear();
+                        for (std::size_t j = 0; j < before; ++j) {
+                            const Sight& e = sights[j];
+                            if (e.y0 > y) band_end = std::min(band_end, e.y0 - 1);  // covers from e.y0 on
+                            if (y < e.y0 || y > e.y1) continue;
+                            band_end = std::min(band_end, e.y1);  // covers up to e.y1
+                            if (e.x1 >= s.x0 && e.x0 <= s.x1) runs.emplace_back(e.x0, e.x1);
+                        }
+                        std::sort(runs.begin(), runs.end());
+                        fresh.clear();
+                        int x = s.x0;
+                        for (const auto& [from, to] : runs) {
+                            if (from > x) fresh.emplace_back(x, std::min(from - 1, s.x1));
+                            x = std::max(x, to + 1);
+                        }
+                        if (x <= s.x1) fresh.emplace_back(x, s.x1);
+                    }
+                    if (!s.raised || window_sum(raised_count_, s.x0, s.x1, y, y) == 0) {
+                        // No raised cell on this row of the footprint: the cells outside the runs of
+                        // the earlier footprints, from the left.
+                        for (const auto& [from, to] : fresh)
+                            for (int x = from; x <= to; ++x) gain += gain_[row + x];
+                        continue;
+                    }
+                    // The row cell by cell, with the marks of the earlier rectangles on it: kind 0 an
+                    // earlier footprint, kind 1 an earlier top view. covered(kind, x) reads them.
+                    const bool top_row = y >= s.ty0 && y <= s.ty1;
+                    auto mark_earlier = [&](auto&& mark) {  // mark(from, to, kind) for each earlier rectangle on the row
+                        for (std::size_t j = 0; j < before; ++j) {
+                            const Sight& e = sights[j];
+                            if (y >= e.y0 && y <= e.y1) mark(e.x0, e.x1, 0);
+                            if (e.raised && y >= e.ty0 && y <= e.ty1) mark(e.tx0, e.tx1, 1);
+                        }
+                    };
+                    auto add_row = [&](auto&& covered) {
+                        for (int x = s.x0; x <= s.x1; ++x) {
+                            const int i = row + x;
+                            if ((*raised)[i]) {
+                                if (top_row && x >= s.tx0 && x <= s.tx1 && !covered(1, x)) gain += gain_[i];
+                            } else if (!covered(0, x)) {
+                                gain += gain_[i];
+                            }
+                        }
+                    };
+                    if (s.x1 - s.x0 < 64) {
+                        // The marks as bits of two words (a footprint's row fits in 64 cells at the
+                        // usual resolutions).
+                        std::uint64_t word[2] = {0, 0};
+                        mark_earlier([&](int from, int to, int kind) {  // columns [from, to] of the row, as bits from s.x0
+                            from = std::max(from, s.x0) - s.x0;
+                            to = std::min(to, s.x1) - s.x0;
+                            if (from <= to) word[kind] |= (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from);
+                        });
+                        add_row([&](int kind, int x) { return (word[kind] >> (x - s.x0) & 1) != 0; });
+                        continue;
+                    }
+                    cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);
+                    mark_earlier([&](int from, int to, int kind) {
+                        for (int x = std::max(from, s.x0); x <= std::min(to, s.x1); ++x) cover[x - s.x0] |= static_cast<std::uint8_t>(1 << kind);
+                    });
+                    add_row([&](int kind, int x) { return (cover[x - s.x0] >> kind & 1) != 0; });
+                }
+            };
+            push_sight(uav.p);  // seen already: it counts for no primitive
+            score_tree(
+                [&](Vec2 q, int, double& gain) {
+                    push_sight(q);
+                    add_new_cells(gain);
+                },
+                [&](int) { sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples)); });
+        }
 
-    for (int id = 0; id < out.primitives; ++id) {
-        const Primitive& p = out.tree[id];
-        if (p.trimmed == TrimReason::None && p.score > 0 && (out.best < 0 || p.score > out.tree[out.best].score)) out.best = id;
-    }
-    if (targets == UavTargets::GlobalOnly) out.best = -1;
-    // Global target selector: every frontier cell; gain as if hovering above it, cost the
-    // Euclidean distance from the UAV; the best score wins (lowest index on ties).
-    double best_score = 0;
-    int best_cell = -1;
-    double best_gain = 0, best_cost = 0;
-    double leave_score = 0;  // the best footprint gain per metre: whether a global target replaces the primitive
-    if (out.best < 0 || params_.global_rate_factor > 0) {
+        for (int id = 0; id < out.primitives; ++id) {
+            const Primitive& p = out.tree[id];
+            if (p.trimmed == TrimReason::None && p.score > 0 && (out.best < 0 || p.score > out.tree[out.best].score)) out.best = id;
+        }
+    };
+    // The global selector's tables (they read the final gain_ only): the summed-area tables of
+    // the cell gains, and with region_rate_targets each region's gain (its unknown cells and the
+    // frontier cells next to it).
+    struct RegionTarget {
+        double gain = 0, cell_gain = 0, dist = 0, ratio = 0;  // and its best frontier cell by footprint gain per metre
+        int cell = -1;
+    };
+    std::vector<RegionTarget> by_region;
+    std::vector<int> region_next_to_frontier;  // per entry of frontiers.cells()
+    const std::vector<int>& frontier_cells = frontiers.cells();
+    auto build_tables = [&] {
         // Summed-area table of the cell gains over the window: each hover footprint is a box sum
         // in O(1).
         // Every entry is written but the first row and column (zeros); the table keeps its
@@ -549,6 +573,44 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 at_raised[k] = above_raised[k] + row_raised;
             }
         }
+        if (params_.region_rate_targets) {
+            regions_.label(belief, hopeless, w, gain_);  // each region's cell gains summed in index order
+            by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
+            for (int r = 0; r < regions_.count(); ++r) by_region[r].gain = regions_.value_sum(r);
+            region_next_to_frontier.resize(frontier_cells.size());
+            for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
+                const int r = region_next_to_frontier[k] = regions_.region_next_to(g, frontier_cells[k]);
+                if (r >= 0) by_region[r].gain += gain_[frontier_cells[k]];
+            }
+        }
+    };
+    // Only targets the route can reach: an unreachable best target would be chosen again at
+    // every plan, each ending in "no target" (a frontier beyond a no-fly strip).
+    auto flood = [&] { flood_flyable(belief, uav.p, w); };
+    // With global_rate_factor the global selector runs at every plan: its tables and flood are
+    // built on the worker (when there is one) while this thread scores the primitives (disjoint
+    // state: the tables, regions_ and reach_ there, the tree and the sightings here).
+    const bool global_always = params_.global_rate_factor > 0;
+    if (global_always) {
+        run_both(worker_, build_tables, [&] {
+            score_primitives();
+            flood();
+        });
+    } else {
+        score_primitives();
+    }
+    if (targets == UavTargets::GlobalOnly) out.best = -1;
+    // Global target selector: every frontier cell; gain as if hovering above it, cost the
+    // Euclidean distance from the UAV; the best score wins (lowest index on ties).
+    double best_score = 0;
+    int best_cell = -1;
+    double best_gain = 0, best_cost = 0;
+    double leave_score = 0;  // the best footprint gain per metre: whether a global target replaces the primitive
+    if (out.best < 0 || params_.global_rate_factor > 0) {
+        if (!global_always) {
+            build_tables();
+            flood();
+        }
         // The footprint's range is clipped to the map already (DepthCamera::footprint_range),
         // and a frontier cell's lies in the window (window()); window_sum's clip is a guard.
         // The gain of hovering at q: the ground footprint's, and the raised cells' within theirs.
@@ -562,32 +624,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             }
             return gain;
         };
-        // With region_rate_targets: each region's gain (its unknown cells and the frontier cells
-        // next to it) and its best frontier cell by footprint gain per metre.
-        struct RegionTarget {
-            double gain = 0, cell_gain = 0, dist = 0, ratio = 0;
-            int cell = -1;
-        };
-        std::vector<RegionTarget> by_region;
-        std::vector<int> region_next_to_frontier;  // per entry of frontiers.cells()
-        const std::vector<int>& frontier_cells = frontiers.cells();
-        if (params_.region_rate_targets) {
-            regions_.label(belief, hopeless, w);
-            by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
-            for (int y = w.y0; y < w.y1; ++y) {
-                const int row = g.index(0, y);
-                for (int i = row + w.x0; i < row + w.x1; ++i)
-                    if (const int r = regions_.region_of(i); r >= 0) by_region[r].gain += gain_[i];
-            }
-            region_next_to_frontier.resize(frontier_cells.size());
-            for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
-                const int r = region_next_to_frontier[k] = regions_.region_next_to(g, frontier_cells[k]);
-                if (r >= 0) by_region[r].gain += gain_[frontier_cells[k]];
-            }
-        }
-        // Only targets the route can reach: an unreachable best target would be chosen again
-        // at every plan, each ending in "no target" (a frontier beyond a no-fly strip).
-        flood_flyable(belief, uav.p, w);
         for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
             const int c = frontier_cells[k];
             if (!reach_[c]) continue;

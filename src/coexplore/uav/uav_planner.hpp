@@ -12,6 +12,7 @@
 #include "coexplore/map/grid_dijkstra.hpp"
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/uav/double_integrator.hpp"
+#include "coexplore/util/worker_thread.hpp"
 
 namespace coex {
 
@@ -136,6 +137,10 @@ public:
     /// change before the next plan; a plan whose belief changed otherwise (BeliefMap::revision)
     /// fills anew.
     void note_changes(const BeliefMap& belief, const std::vector<int>& changed);
+    /// A second thread for plan()'s independent halves (nullptr: none, the default): the global
+    /// selector's tables are built on it while the primitives are scored. The same plans either
+    /// way; the worker must outlive the planner's use of it and run nothing else meanwhile.
+    void use_worker(WorkerThread* worker) { worker_ = worker; }
     /// Whether the last plan's global selector could reach cell i (its flyable component; false
     /// outside that plan's window or when the plan did not need it).
     bool reached(int i) const { return reach_valid_ && i >= 0 && i < static_cast<int>(reach_.size()) && reach_[i]; }
@@ -154,6 +159,7 @@ private:
 
     UavPlannerParams params_;
     DepthCamera camera_;
+    WorkerThread* worker_ = nullptr;
     std::vector<int> seen_count_;
     std::vector<int> footprint_;
     std::vector<double> gain_;

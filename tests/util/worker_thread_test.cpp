@@ -1,0 +1,121 @@
+#include "coexplore/util/worker_thread.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace coex {
+
+// A posted task runs on the worker's own thread; after wait() its writes are visible.
+TEST(WorkerThread, RunsAPostedTaskOnItsOwnThreadAndWaitSeesItsResult) {
+    WorkerThread w;
+    std::thread::id ran_on;
+    int value = 0;
+    w.post([&] {
+        ran_on = std::this_thread::get_id();
+        value = 42;
+    });
+    w.wait();
+    EXPECT_EQ(value, 42);
+    EXPECT_NE(ran_on, std::this_thread::get_id());
+    w.wait();  // nothing posted: returns at once
+}
+
+// What a task throws comes out of wait(), once; the worker runs the next task as before.
+TEST(WorkerThread, RethrowsWhatATaskThrewAndStaysUsable) {
+    WorkerThread w;
+    w.post([] { throw std::runtime_error("boom"); });
+    EXPECT_THROW(w.wait(), std::runtime_error);
+    EXPECT_NO_THROW(w.wait());
+    int value = 0;
+    w.post([&] { value = 1; });
+    w.wait();
+    EXPECT_EQ(value, 1);
+}
+
+// One task at a time: a second post() before wait() is refused; the first still runs.
+TEST(WorkerThread, PostBeforeTheLastTaskWasWaitedForIsALogicError) {
+    WorkerThread w;
+    std::atomic<bool> release{false};
+    int value = 0;
+    w.post([&] {
+        while (!release.load()) std::this_thread::yield();
+        value = 7;
+    });
+    EXPECT_THROW(w.post([] {}), std::logic_error);
+    release = true;
+    w.wait();
+    EXPECT_EQ(value, 7);
+}
+
+// Without a worker, run_both runs the first, then the second, on this thread; with one, both
+// run, the first on the worker.
+TEST(WorkerThread, RunBothRunsBothHalvesWithOrWithoutAWorker) {
+    std::vector<int> order;
+    run_both(nullptr, [&] { order.push_back(1); }, [&] { order.push_back(2); });
+    EXPECT_EQ(order, (std::vector<int>{1, 2}));
+    WorkerThread w;
+    std::thread::id first_on, second_on;
+    run_both(&w, [&] { first_on = std::this_thread::get_id(); }, [&] { second_on = std::this_thread::get_id(); });
+    EXPECT_NE(first_on, std::this_thread::get_id());
+    EXPECT_EQ(second_on, std::this_thread::get_id());
+}
+
+// When the half on this thread throws, run_both waits for the worker's half before it passes the
+// exception on (the half's captures are still alive while it runs); the worker's exception comes
+// out when it alone throws.
+TEST(WorkerThread, RunBothWaitsForTheWorkersHalfWhenEitherThrows) {
+    WorkerThread w;
+    std::atomic<bool> finished{false};
+    EXPECT_THROW(run_both(
+                     &w,
+                     [&] {
+                         std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                         finished = true;
+                     },
+                     [] { throw std::runtime_error("second"); }),
+                 std::runtime_error);
+    EXPECT_TRUE(finished.load());
+    EXPECT_THROW(run_both(&w, [] { throw std::invalid_argument("first"); }, [] {}), std::invalid_argument);
+    int value = 0;
+    run_both(&w, [&] { value = 3; }, [] {});
+    EXPECT_EQ(value, 3);
+}
+
+// wake() is a hint: before a post, twice, without any post at all (the worker goes back to
+// sleep), and before the destructor.
+TEST(WorkerThread, WakeChangesNothingButTheTiming) {
+    WorkerThread w;
+    int value = 0;
+    w.wake();
+    w.wake();
+    w.post([&] { value = 5; });
+    w.wake();  // while the task may run
+    w.wait();
+    EXPECT_EQ(value, 5);
+    w.wake();
+    std::this_thread::sleep_for(WorkerThread::kSpinAfterWake + std::chrono::milliseconds(5));
+    run_both(&w, [&] { value = 6; }, [] {});
+    EXPECT_EQ(value, 6);
+    WorkerThread idle;
+    idle.wake();  // destroyed while it spins
+}
+
+// Many hand-overs in a row, some after a sleep longer than the worker's spin (it blocks), each
+// half adding to its own counter: every task runs exactly once.
+TEST(WorkerThread, EveryTaskOfManyHandOversRunsOnce) {
+    WorkerThread w;
+    long first = 0, second = 0;
+    for (int k = 0; k < 2000; ++k) {
+        if (k % 500 == 0) std::this_thread::sleep_for(WorkerThread::kSpinAfterTask + std::chrono::milliseconds(2));
+        run_both(&w, [&] { first += k; }, [&] { second += 2 * k; });
+    }
+    EXPECT_EQ(first, 1999L * 2000 / 2);
+    EXPECT_EQ(second, 1999L * 2000);
+}
+
+}  // namespace coex
