@@ -516,8 +516,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         }
     };
     // The global selector's tables (they read the final gain_ only): the summed-area tables of
-    // the cell gains, and with region_rate_targets each region's gain (its unknown cells and the
-    // frontier cells next to it).
+    // the cell gains (build_tables), and with region_rate_targets each region's gain, its
+    // unknown cells and the frontier cells next to it (label_regions).
     struct RegionTarget {
         double gain = 0, cell_gain = 0, dist = 0, ratio = 0;  // and its best frontier cell by footprint gain per metre
         int cell = -1;
@@ -573,27 +573,31 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 at_raised[k] = above_raised[k] + row_raised;
             }
         }
-        if (params_.region_rate_targets) {
-            regions_.label(belief, hopeless, w, gain_);  // each region's cell gains summed in index order
-            by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
-            for (int r = 0; r < regions_.count(); ++r) by_region[r].gain = regions_.value_sum(r);
-            region_next_to_frontier.resize(frontier_cells.size());
-            for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
-                const int r = region_next_to_frontier[k] = regions_.region_next_to(g, frontier_cells[k]);
-                if (r >= 0) by_region[r].gain += gain_[frontier_cells[k]];
-            }
+    };
+    auto label_regions = [&] {
+        if (!params_.region_rate_targets) return;
+        regions_.label(belief, hopeless, w, gain_);  // each region's cell gains summed in index order
+        by_region.assign(static_cast<std::size_t>(regions_.count()), RegionTarget{});
+        for (int r = 0; r < regions_.count(); ++r) by_region[r].gain = regions_.value_sum(r);
+        region_next_to_frontier.resize(frontier_cells.size());
+        for (std::size_t k = 0; k < frontier_cells.size(); ++k) {
+            const int r = region_next_to_frontier[k] = regions_.region_next_to(g, frontier_cells[k]);
+            if (r >= 0) by_region[r].gain += gain_[frontier_cells[k]];
         }
     };
     // Only targets the route can reach: an unreachable best target would be chosen again at
     // every plan, each ending in "no target" (a frontier beyond a no-fly strip).
     auto flood = [&] { flood_flyable(belief, uav.p, w); };
-    // With global_rate_factor the global selector runs at every plan: its tables and flood are
-    // built on the worker (when there is one) while this thread scores the primitives (disjoint
-    // state: the tables, regions_ and reach_ there, the tree and the sightings here).
+    // With global_rate_factor the global selector runs at every plan: its unknown regions are
+    // labelled on the worker (when there is one; the largest part, 60-70 % of the tables on the
+    // 20 m and 100 m mazes) while this thread scores the primitives and builds the summed-area
+    // tables and the flyable component (disjoint state: regions_ and by_region there; the tree,
+    // the sightings, the tables and reach_ here).
     const bool global_always = params_.global_rate_factor > 0;
     if (global_always) {
-        run_both(worker_, build_tables, [&] {
+        run_both(worker_, label_regions, [&] {
             score_primitives();
+            build_tables();
             flood();
         });
     } else {
@@ -609,6 +613,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     if (out.best < 0 || params_.global_rate_factor > 0) {
         if (!global_always) {
             build_tables();
+            label_regions();
             flood();
         }
         // The footprint's range is clipped to the map already (DepthCamera::footprint_range),
