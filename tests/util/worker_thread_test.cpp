@@ -52,17 +52,26 @@ TEST(WorkerThread, PostBeforeTheLastTaskWasWaitedForIsALogicError) {
     EXPECT_EQ(value, 7);
 }
 
-// Without a worker, run_both runs the first, then the second, on this thread; with one, both
-// run, the first on the worker.
+// Without a worker, run_both runs the first, then the second, on this thread; with one, the
+// second here and the first on the worker when it has begun it by the time the second is done
+// (a second half of 20 ms leaves it time), else here too.
 TEST(WorkerThread, RunBothRunsBothHalvesWithOrWithoutAWorker) {
     std::vector<int> order;
     run_both(nullptr, [&] { order.push_back(1); }, [&] { order.push_back(2); });
     EXPECT_EQ(order, (std::vector<int>{1, 2}));
     WorkerThread w;
     std::thread::id first_on, second_on;
-    run_both(&w, [&] { first_on = std::this_thread::get_id(); }, [&] { second_on = std::this_thread::get_id(); });
+    run_both(
+        &w, [&] { first_on = std::this_thread::get_id(); },
+        [&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            second_on = std::this_thread::get_id();
+        });
     EXPECT_NE(first_on, std::this_thread::get_id());
     EXPECT_EQ(second_on, std::this_thread::get_id());
+    int runs = 0;
+    run_both(&w, [&] { ++runs; }, [] {});  // the first may run on either thread, once
+    EXPECT_EQ(runs, 1);
 }
 
 // When the half on this thread throws, run_both waits for the worker's half before it passes the
@@ -116,6 +125,33 @@ TEST(WorkerThread, EveryTaskOfManyHandOversRunsOnce) {
     }
     EXPECT_EQ(first, 1999L * 2000 / 2);
     EXPECT_EQ(second, 1999L * 2000);
+}
+
+// wait_or_run() right after post(): the task runs exactly once, on the worker or, when it had
+// not begun, on this thread; what it throws comes out either way; the worker runs the next
+// task as before.
+TEST(WorkerThread, WaitOrRunRunsAPostedTaskOnceOnEitherThread) {
+    WorkerThread w;
+    int runs = 0, here = 0;
+    for (int k = 0; k < 1000; ++k) {
+        std::thread::id ran_on;
+        w.post([&] {
+            ++runs;
+            ran_on = std::this_thread::get_id();
+        });
+        w.wait_or_run();
+        here += ran_on == std::this_thread::get_id();
+    }
+    EXPECT_EQ(runs, 1000);
+    EXPECT_LE(here, 1000);
+    for (int k = 0; k < 100; ++k) {
+        w.post([] { throw std::runtime_error("boom"); });
+        EXPECT_THROW(w.wait_or_run(), std::runtime_error);
+    }
+    int value = 0;
+    w.post([&] { value = 9; });
+    w.wait();
+    EXPECT_EQ(value, 9);
 }
 
 }  // namespace coex

@@ -50,6 +50,19 @@ void WorkerThread::wait() {
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
+void WorkerThread::wait_or_run() {
+    int expected = kPosted;
+    // kPosted -> kIdle takes the task back, as the worker would take it (one of the two wins).
+    if (state_.compare_exchange_strong(expected, kIdle, std::memory_order_acq_rel)) {
+        std::function<void()> task = std::move(task_);
+        task_ = nullptr;
+        busy_.store(false, std::memory_order_release);
+        task();  // on this thread: what it throws comes out here
+        return;
+    }
+    wait();
+}
+
 void WorkerThread::wake() {
     int expected = kIdle;
     if (state_.compare_exchange_strong(expected, kWake, std::memory_order_acq_rel)) state_.notify_one();

@@ -36,6 +36,10 @@ public:
     void post(std::function<void()> task);
     /// Until the posted task has run (at once when none is); rethrows what it threw.
     void wait();
+    /// The same, but a task the worker has not yet begun is taken back and run on this thread
+    /// (a worker that is still waking, or whose core another program holds, delays nothing: the
+    /// call then costs what the two halves cost one after the other).
+    void wait_or_run();
     /// A post() is expected soon: the worker wakes now and spins for it (kSpinAfterWake), so
     /// that the task starts without the wake-up's delay. Only a hint: nothing else changes.
     void wake();
@@ -52,8 +56,10 @@ private:
 };
 
 /// first() on the worker and second() on this thread at once, then waits for both; with no
-/// worker, first() then second(). The two must not share mutable state. When both throw, the
-/// second's exception is the one rethrown (after the first has finished).
+/// worker, first() then second(). When the worker has not begun first() by the time second()
+/// returns, this thread runs it (WorkerThread::wait_or_run). The two must not share mutable
+/// state (nor depend on which thread runs them). When both throw, the second's exception is the
+/// one rethrown (after the first has finished).
 template <typename First, typename Second>
 void run_both(WorkerThread* worker, First&& first, Second&& second) {
     if (!worker) {
@@ -71,7 +77,7 @@ void run_both(WorkerThread* worker, First&& first, Second&& second) {
         }
         throw;
     }
-    worker->wait();
+    worker->wait_or_run();
 }
 
 }  // namespace coex
