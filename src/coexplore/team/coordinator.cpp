@@ -73,7 +73,8 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
                                      DepthCamera(CameraParams{u.altitude_m, u.fov_x_deg, u.fov_y_deg})});
         }
     }
-    if (c_.team.parallel_planning && !aerial_.empty()) {
+    // Only the paper's UAV planner splits its call (the nearest-frontier baseline's is one search).
+    if (c_.team.parallel_planning && !aerial_.empty() && c_.planner == PlannerKind::Paper) {
         worker_ = std::make_unique<WorkerThread>();
         for (Aerial& m : aerial_) m.planner.use_worker(worker_.get());
     }

@@ -610,7 +610,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     int best_cell = -1;
     double best_gain = 0, best_cost = 0;
     double leave_score = 0;  // the best footprint gain per metre: whether a global target replaces the primitive
-    if (out.best < 0 || params_.global_rate_factor > 0) {
+    if (global_always || out.best < 0) {
         if (!global_always) {
             build_tables();
             label_regions();
