@@ -92,6 +92,27 @@ TEST(Laser, RangesGiveBackTheScanCellForCell) {
     EXPECT_THROW(mapper.observe_ranges(g, {6, 6}, LaserRanges{{1.0f}, {0}}), InputError);
 }
 
+TEST(Laser, TwoThreadsGiveTheCellsOfOneInTheSameOrder) {
+    // Half the rays on a worker, half here, merged: the same cells, states and order as one
+    // thread casting them all, also when a scan follows another of the same scanner (the
+    // marks of the two halves are per scan), with walls, an edge and the map's border in view.
+    World w = open_world(120);
+    const GridGeometry& g = w.geometry();
+    for (int y = 20; y < 100; ++y) w.set_obstacle(g.index(70, y), 1.0);
+    for (int x = 10; x < 40; ++x) w.set_outside(g.index(x, 90));
+    for (int k = 0; k < 30; ++k) w.set_obstacle(g.index(20 + 3 * k % 50, 15 + 7 * k % 60), 0.5);
+    WorkerThread worker;
+    LaserScanner one, two;
+    std::size_t cells = 0;
+    for (int round = 0; round < 2; ++round)
+        for (const Vec2 p : {Vec2{6.013, 6.021}, Vec2{5.05, 3.05}, Vec2{6.85, 6.1}, Vec2{0.35, 11.65}, Vec2{1.0, 1.0}}) {
+            const Observation a = one.scan(w, p), b = two.scan(w, p, &worker);
+            EXPECT_TRUE(same_observation(a, b)) << "at " << p.x << ", " << p.y;
+            cells += a.size();
+        }
+    EXPECT_GT(cells, 10u * 2000u);  // the scans are not trivial
+}
+
 TEST(LaserPreview, RaysStopAtKnownObstaclesAndAfterTheirShareOfUnknownSpace) {
     // Known free for x < 12 m, a wall at x = 12.0..12.1 m for y < 8 m, unknown beyond x = 12 m.
     BeliefMap m(GridGeometry{200, 200, 0.1, 0, 0});

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "../test_support.hpp"
 #include "coexplore/map/world_generators.hpp"
@@ -70,37 +71,46 @@ TEST(Simulator, LaserPreviewAndFarFromUgvWeightsChangeTheTeamOnly) {
     EXPECT_EQ(summary(TeamMode::UavOnly, 3.0, 1.0), summary(TeamMode::UavOnly, 0.0, 0.0));
 }
 
-TEST(Simulator, TheUavsSecondThreadChangesNoDecision) {
-    // team.parallel_planning runs the independent halves of a UAV's planning call on a second
-    // thread: every plan (but its wall-clock ms) and every progress sample are the same, bit for
-    // bit, as on one thread, for a team of one UGV and one UAV and one of one UGV and two UAVs
-    // (which share the worker).
-    auto run_with = [](bool parallel, int uavs) {
+TEST(Simulator, TheSecondThreadChangesNoDecision) {
+    // team.parallel_planning runs the independent halves of a UAV's planning call, and half of
+    // each laser scan's rays, on a second thread: every plan (but its wall-clock ms) and every
+    // progress sample are the same, bit for bit, as on one thread, for teams of one UGV and one
+    // UAV, one UGV and two UAVs (which share the worker), two UGVs and one UAV (whose scans
+    // share it too) and a UGV alone (the run's own worker, for its scans).
+    struct Team {
+        TeamMode mode;
+        int ugvs, uavs;
+    };
+    auto run_with = [](bool parallel, const Team& t) {
         RunOptions o;
-        o.mode = TeamMode::Collab;
-        o.uavs = uavs;
+        o.mode = t.mode;
+        o.ugvs = t.ugvs;
+        o.uavs = t.uavs;
         o.config = SimConfig{}.for_world("maze");
         o.config.sim.time_limit_s = 40;
         o.config.team.parallel_planning = parallel;
         return run_exploration(generate_world("maze", 1), o);
     };
-    for (const int uavs : {1, 2}) {
-        const RunResult one = run_with(false, uavs), two = run_with(true, uavs);
-        ASSERT_EQ(one.plans.size(), two.plans.size()) << uavs;
-        int aerial = 0;
+    for (const Team& t : {Team{TeamMode::Collab, 1, 1}, Team{TeamMode::Collab, 1, 2}, Team{TeamMode::Collab, 2, 1}, Team{TeamMode::UgvOnly, 1, 0}}) {
+        const RunResult one = run_with(false, t), two = run_with(true, t);
+        const std::string team = std::to_string(t.ugvs) + " + " + std::to_string(t.uavs);
+        ASSERT_EQ(one.plans.size(), two.plans.size()) << team;
+        int aerial = 0, ground = 0;
         for (std::size_t k = 0; k < one.plans.size(); ++k) {
             const PlanEvent &a = one.plans[k], &b = two.plans[k];
             aerial += a.vehicle == VehicleKind::Aerial;
+            ground += a.vehicle == VehicleKind::Ground;
             ASSERT_TRUE(a.t_s == b.t_s && a.vehicle == b.vehicle && a.vehicle_index == b.vehicle_index && a.position.x == b.position.x &&
                         a.position.y == b.position.y && a.selector == b.selector && a.outcome == b.outcome && a.target.x == b.target.x &&
                         a.target.y == b.target.y && a.duration_s == b.duration_s && a.failure == b.failure)
-                << "plan " << k << " of the team with " << uavs << " UAVs";
+                << "plan " << k << " of the team " << team;
         }
-        EXPECT_GT(aerial, 10 * uavs);
-        ASSERT_EQ(one.progress.size(), two.progress.size());
+        EXPECT_GE(aerial, 10 * t.uavs) << team;
+        EXPECT_GE(ground, 10 * t.ugvs) << team;
+        ASSERT_EQ(one.progress.size(), two.progress.size()) << team;
         for (std::size_t k = 0; k < one.progress.size(); ++k) {
             const ProgressSample &a = one.progress[k], &b = two.progress[k];
-            ASSERT_TRUE(a.t_s == b.t_s && a.total == b.total && a.ugv == b.ugv && a.uav == b.uav && a.coverage == b.coverage) << k;
+            ASSERT_TRUE(a.t_s == b.t_s && a.total == b.total && a.ugv == b.ugv && a.uav == b.uav && a.coverage == b.coverage) << k << " " << team;
         }
     }
 }

@@ -8,6 +8,7 @@
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/map/world.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
+#include "coexplore/util/worker_thread.hpp"
 
 namespace coex {
 
@@ -32,8 +33,11 @@ class LaserScanner {
 public:
     explicit LaserScanner(LaserParams params = {});
     const LaserParams& params() const { return params_; }
-    /// One scan from position p [m]; each cell appears once in the result.
-    Observation scan(const World& world, Vec2 p);
+    /// One scan from position p [m]; each cell appears once in the result, in the order in
+    /// which the rays 0, 1, ... first enter it. With a worker, the first half of the rays is
+    /// cast there while this thread casts the second half, and the halves are merged into the
+    /// same cells in the same order (WorkerThread: the worker runs nothing else meanwhile).
+    Observation scan(const World& world, Vec2 p, WorkerThread* worker = nullptr);
     /// Rays per turn: 360 / angular resolution, rounded.
     int rays() const;
     /// The same scan as ranges (LaserRanges).
@@ -44,8 +48,13 @@ public:
     Observation observe_ranges(const GridGeometry& g, Vec2 p, const LaserRanges& r);
 
 private:
+    /// The cells rays [k0, k1) enter, each once, in order; marks them in `stamp` with `generation`.
+    void cast(const World& world, int k0, int k1, std::vector<std::uint32_t>& stamp, std::uint32_t generation, Observation& out) const;
+
     LaserParams params_;
     std::vector<std::uint32_t> stamp_;
+    std::vector<std::uint32_t> stamp_second_;  ///< the second half's marks, when cast on two threads
+    std::uint32_t generation_second_ = 0;
     std::vector<Vec2> fan_;  ///< ray_fan(rays()): the directions of the rays
     LaserDisk disk_;         ///< the cells within range of the last scan's position
     std::uint32_t generation_ = 0;

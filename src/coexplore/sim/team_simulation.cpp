@@ -165,7 +165,7 @@ void TeamSimulation::integrate(int k, Observation obs, Observer who) {
 const std::vector<int>& TeamSimulation::sense(double now) {
     changed_.clear();
     for (std::size_t k = 0; k < team_.size(); ++k)
-        if (team_[k].kind == VehicleKind::Ground) integrate(static_cast<int>(k), laser_.scan(world_, team_[k].vehicle.p), Observer::Ugv);
+        if (team_[k].kind == VehicleKind::Ground) integrate(static_cast<int>(k), laser_.scan(world_, team_[k].vehicle.p, worker_), Observer::Ugv);
     for (std::size_t k = 0; k < team_.size(); ++k)
         if (team_[k].kind == VehicleKind::Aerial) integrate(static_cast<int>(k), team_[k].camera->capture(world_, team_[k].vehicle.p), Observer::Uav);
     const ObservableCounts& n = result_.observable;

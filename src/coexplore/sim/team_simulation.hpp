@@ -40,6 +40,9 @@ public:
     /// A sensor frame at time now: every vehicle observes, the observations are integrated into
     /// the belief; returns the cells that changed (BeliefMap::integrate, all vehicles').
     const std::vector<int>& sense(double now);
+    /// A second thread for sense(): each laser scan casts half its rays there (the same
+    /// observations, LaserScanner::scan). Null: one thread. The worker must outlive its use.
+    void use_worker(WorkerThread* worker) { worker_ = worker; }
     /// What vehicle k observed at the last sense().
     const Observation& observation(int k) const { return observations_[k]; }
     const BeliefMap& belief() const { return belief_; }
@@ -93,6 +96,7 @@ private:
     SimConfig c_;
     BeliefMap belief_;
     LaserScanner laser_{LaserParams{c_.ugv.laser_range_m, c_.ugv.laser_resolution_deg}};
+    WorkerThread* worker_ = nullptr;
     std::vector<Member> team_;  // the coordinator's order: the UGVs, then the UAVs
     std::vector<VehicleKind> kinds_;
     std::vector<Observation> observations_;

@@ -126,6 +126,10 @@ public:
     bool exhausted(double now) const;
 
     const FrontierMap& frontiers() const { return frontiers_; }
+    /// The second thread of the UAVs' planning calls (team.parallel_planning), or null when
+    /// there is none. Idle between observe() and decide() calls: a caller may run its own
+    /// independent halves on it there (the simulator's laser scans).
+    WorkerThread* worker() const { return worker_.get(); }
     /// The planner of the k-th UGV of the team (its field of the last plan: field_log_psi).
     const UgvPlanner& ugv_planner(int k) const { return ground_.at(static_cast<std::size_t>(k)).planner; }
     /// Frontier-A cells the UGV has given up on: it stood at them and they stayed frontiers.

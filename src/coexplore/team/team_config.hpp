@@ -102,7 +102,8 @@ struct TeamConfig {
     double uav_altitude_step_m = 0.5;
     /// The independent halves of a UAV's planning call run on two threads (the far-from-UGV
     /// weights beside the cells left to others; the global selector's tables beside the
-    /// primitives' scores). The same decisions, bit for bit, either way; false: one thread.
+    /// primitives' scores), and in the simulator half of each laser scan's rays. The same
+    /// decisions, bit for bit, either way; false: one thread.
     bool parallel_planning = true;
 };
 
