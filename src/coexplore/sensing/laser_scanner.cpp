@@ -1,6 +1,7 @@
 #include "coexplore/sensing/laser_scanner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -19,17 +20,6 @@ LaserScanner::LaserScanner(LaserParams params) : params_(params) {
 
 namespace {
 
-// A new generation of marks: every cell's stamp differs from it (the stamps are cleared when
-// the counter wraps, and sized to the grid).
-std::uint32_t next_generation(std::vector<std::uint32_t>& stamp, std::uint32_t& generation, std::size_t cells) {
-    if (stamp.size() != cells) stamp.assign(cells, 0);
-    if (++generation == 0) {
-        std::fill(stamp.begin(), stamp.end(), 0);
-        generation = 1;
-    }
-    return generation;
-}
-
 // A float strictly between lo and hi (lo < hi), near their middle; NaN when none exists.
 float float_between(double lo, double hi) {
     const double mid = std::isinf(hi) ? lo + 0.5 : lo + 0.5 * (hi - lo);
@@ -41,8 +31,21 @@ float float_between(double lo, double hi) {
 
 }  // namespace
 
-void LaserScanner::cast(const World& world, int k0, int k1, std::vector<std::uint32_t>& stamp_cells, std::uint32_t generation,
-                        Observation& out) const {
+std::uint32_t LaserScanner::reserve_marks(std::uint32_t n, std::size_t cells) {
+    for (std::vector<std::uint32_t>& stamp : stamp_)
+        if (!stamp.empty() && stamp.size() != cells) stamp.assign(cells, 0);
+    if (stamp_[0].empty()) stamp_[0].assign(cells, 0);
+    if (last_mark_ > std::numeric_limits<std::uint32_t>::max() - n) {  // wraps: every mark is cleared
+        for (std::vector<std::uint32_t>& stamp : stamp_) std::fill(stamp.begin(), stamp.end(), 0);
+        last_mark_ = 0;
+    }
+    const std::uint32_t first = last_mark_ + 1;
+    last_mark_ += n;
+    return first;
+}
+
+void LaserScanner::cast(const World& world, int k0, int k1, std::vector<std::uint32_t>& stamp_cells, std::uint32_t first_mark,
+                        std::uint32_t mark, Observation& out) const {
     const GridGeometry& g = world.geometry();
     // Locals, not members, in the loop: the stores into stamp and out could alias the members.
     const unsigned char* explorable = world.explorable_flags().data();
@@ -52,8 +55,8 @@ void LaserScanner::cast(const World& world, int k0, int k1, std::vector<std::uin
         walk_laser_ray(g, disk_, fan_[k], [&](int i) {
             if (!explorable[i]) return false;
             const bool obstacle = obstacles[i] != 0;
-            if (stamp[i] != generation) {
-                stamp[i] = generation;
+            if (stamp[i] < first_mark) {  // not yet entered in this scan (by this thread)
+                stamp[i] = mark;
                 out.push_back({i, obstacle ? CellState::Occupied : CellState::Free, -1.0f});
             }
             return !obstacle;
@@ -63,30 +66,42 @@ void LaserScanner::cast(const World& world, int k0, int k1, std::vector<std::uin
 Observation LaserScanner::scan(const World& world, Vec2 p, WorkerThread* worker) {
     const GridGeometry& g = world.geometry();
     const auto cells = static_cast<std::size_t>(g.size());
-    const std::uint32_t generation = next_generation(stamp_, generation_, cells);
     disk_.reset(g, p, params_.range_m);
     const int rays = this->rays();
     Observation out;
     out.reserve(last_size_ + last_size_ / 4);  // consecutive scans see about as many cells
     if (!worker) {
-        cast(world, 0, rays, stamp_, generation, out);
-    } else {
-        // Rays [0, half) on the worker, [half, rays) here, each half with its own marks. The
-        // sequential scan lists the first half's cells, then those of the second half's that
-        // the first half did not enter, in the second half's order: the merge below. A cell's
-        // state does not depend on the ray that entered it.
-        const std::uint32_t second_generation = next_generation(stamp_second_, generation_second_, cells);
-        const int half = rays / 2;
-        Observation second;
-        second.reserve(last_size_ / 2 + last_size_ / 8);
-        run_both(
-            worker, [&] { cast(world, 0, half, stamp_, generation, out); },
-            [&] { cast(world, half, rays, stamp_second_, second_generation, second); });
-        for (const CellObservation& o : second)
-            if (stamp_[o.index] != generation) {
-                stamp_[o.index] = generation;
-                out.push_back(o);
-            }
+        const std::uint32_t mark = reserve_marks(1, cells);
+        cast(world, 0, rays, stamp_[0], mark, mark, out);
+        last_size_ = out.size();
+        return out;
+    }
+    // Two threads take chunks of consecutive rays in turn (an atomic counter: the calling
+    // thread starts at once and the worker joins when it is awake), each marking a cell with
+    // the first of its chunks that entered it in its own stamps (marks first + chunk). One
+    // thread lists chunk c's cells in the order of its rays, less those its earlier chunks
+    // entered; the merge then keeps, chunk by chunk, those the other thread did not enter in an
+    // earlier chunk: each cell once, at the ray that entered it first, the order of one thread.
+    // A cell's state does not depend on the ray that entered it.
+    if (stamp_[1].size() != cells) stamp_[1].assign(cells, 0);
+    const int chunks = std::min(kChunks, rays);
+    const std::uint32_t first = reserve_marks(static_cast<std::uint32_t>(chunks), cells);
+    chunk_out_.resize(static_cast<std::size_t>(chunks));
+    chunk_thread_.assign(static_cast<std::size_t>(chunks), 0);
+    for (Observation& c : chunk_out_) c.clear();
+    std::atomic<int> next{0};
+    const auto take_chunks = [&](int thread) {
+        for (int c; (c = next.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+            chunk_thread_[c] = static_cast<std::uint8_t>(thread);
+            cast(world, rays * c / chunks, rays * (c + 1) / chunks, stamp_[thread], first, first + static_cast<std::uint32_t>(c), chunk_out_[c]);
+        }
+    };
+    run_both(worker, [&] { take_chunks(1); }, [&] { take_chunks(0); });
+    for (int c = 0; c < chunks; ++c) {
+        const std::uint32_t* other = stamp_[1 - chunk_thread_[c]].data();
+        const std::uint32_t earlier = first + static_cast<std::uint32_t>(c);  // marks of the chunks before c
+        for (const CellObservation& o : chunk_out_[c])
+            if (!(other[o.index] >= first && other[o.index] < earlier)) out.push_back(o);
     }
     last_size_ = out.size();
     return out;
@@ -137,7 +152,7 @@ Observation LaserScanner::observe_ranges(const GridGeometry& g, Vec2 p, const La
     if (static_cast<int>(r.range_m.size()) != rays || r.obstacle.size() != r.range_m.size())
         throw InputError("laser scan", 0, "expected " + std::to_string(rays) + " ranges (one per " + std::to_string(params_.angular_resolution_deg) +
                                              " degrees), got " + std::to_string(r.range_m.size()));
-    next_generation(stamp_, generation_, static_cast<std::size_t>(g.size()));
+    const std::uint32_t mark = reserve_marks(1, static_cast<std::size_t>(g.size()));
     Observation out;
     std::vector<int> cells;
     disk_.reset(g, p, params_.range_m);
@@ -152,8 +167,8 @@ Observation LaserScanner::observe_ranges(const GridGeometry& g, Vec2 p, const La
         });
         for (std::size_t j = 0; j < cells.size(); ++j) {
             const int i = cells[j];
-            if (stamp_[i] == generation_) continue;
-            stamp_[i] = generation_;
+            if (stamp_[0][i] == mark) continue;
+            stamp_[0][i] = mark;
             const bool obstacle = r.obstacle[k] && j + 1 == cells.size() && !std::isinf(range);
             out.push_back({i, obstacle ? CellState::Occupied : CellState::Free, -1.0f});
         }

@@ -34,9 +34,9 @@ public:
     explicit LaserScanner(LaserParams params = {});
     const LaserParams& params() const { return params_; }
     /// One scan from position p [m]; each cell appears once in the result, in the order in
-    /// which the rays 0, 1, ... first enter it. With a worker, the first half of the rays is
-    /// cast there while this thread casts the second half, and the halves are merged into the
-    /// same cells in the same order (WorkerThread: the worker runs nothing else meanwhile).
+    /// which the rays 0, 1, ... first enter it. With a worker, the rays are cast in chunks on
+    /// both threads and merged into the same cells in the same order (WorkerThread: the worker
+    /// runs nothing else meanwhile).
     Observation scan(const World& world, Vec2 p, WorkerThread* worker = nullptr);
     /// Rays per turn: 360 / angular resolution, rounded.
     int rays() const;
@@ -48,16 +48,23 @@ public:
     Observation observe_ranges(const GridGeometry& g, Vec2 p, const LaserRanges& r);
 
 private:
-    /// The cells rays [k0, k1) enter, each once, in order; marks them in `stamp` with `generation`.
-    void cast(const World& world, int k0, int k1, std::vector<std::uint32_t>& stamp, std::uint32_t generation, Observation& out) const;
+    /// Chunks of rays a scan on two threads is cast in: a thread that starts late (a worker
+    /// waking, 40-150 us here) leaves the other more chunks instead of being waited for.
+    static constexpr int kChunks = 16;
+    /// Marks first .. first + n - 1, above every mark in the stamps (cleared when they would wrap).
+    std::uint32_t reserve_marks(std::uint32_t n, std::size_t cells);
+    /// The cells rays [k0, k1) enter that `stamp` does not hold a mark >= first_mark for, each
+    /// once, in order; marks them with `mark`.
+    void cast(const World& world, int k0, int k1, std::vector<std::uint32_t>& stamp, std::uint32_t first_mark, std::uint32_t mark,
+              Observation& out) const;
 
     LaserParams params_;
-    std::vector<std::uint32_t> stamp_;
-    std::vector<std::uint32_t> stamp_second_;  ///< the second half's marks, when cast on two threads
-    std::uint32_t generation_second_ = 0;
+    std::vector<std::uint32_t> stamp_[2];  ///< per thread: the mark of the first chunk that entered each cell
+    std::uint32_t last_mark_ = 0;          ///< the last mark handed out (marks only grow)
+    std::vector<Observation> chunk_out_;   ///< a scan on two threads: each chunk's new cells
+    std::vector<std::uint8_t> chunk_thread_;  ///< the thread that cast each chunk
     std::vector<Vec2> fan_;  ///< ray_fan(rays()): the directions of the rays
     LaserDisk disk_;         ///< the cells within range of the last scan's position
-    std::uint32_t generation_ = 0;
     std::size_t last_size_ = 0;  ///< cells of the last scan: the next one reserves that many
 };
 
