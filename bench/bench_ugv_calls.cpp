@@ -2,8 +2,10 @@
 // run replayed in order on one planner, so warm starts are as in the run. Prints mean, p95 and
 // max per stage and per file; --plans FILE writes what each call decided (target, path length,
 // trajectory duration, QP attempts, failed ones, stretch level) to compare two builds' decisions.
+// --threads 2 (the default, as `run` with team.parallel_planning) solves the trajectory's two
+// axes at once on a second thread; 1: on this one.
 //
-//   bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] CALLS.bin...
+//   bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] [--threads 1|2] CALLS.bin...
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,17 +47,18 @@ double mean(const std::vector<double>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int repeat = 1;
+    int repeat = 1, threads = 2;
     std::string plans_path, solver = "direct";
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--plans") && i + 1 < argc) plans_path = argv[++i];
         else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) solver = argv[++i];
+        else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
         else files.push_back(argv[i]);
     }
-    if (files.empty()) {
-        std::fprintf(stderr, "usage: bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] CALLS.bin...\n");
+    if (files.empty() || (threads != 1 && threads != 2)) {
+        std::fprintf(stderr, "usage: bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] [--threads 1|2] CALLS.bin...\n");
         return 2;
     }
     FieldSolver field_solver = FieldSolver::Direct;
@@ -64,6 +68,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_ugv_calls: --solver: %s\n", e.what());
         return 3;
     }
+#ifdef COEX_HAS_TRAJECTORY_WORKER
+    std::unique_ptr<WorkerThread> worker;
+    if (threads == 2) worker = std::make_unique<WorkerThread>();
+#endif
     std::ofstream plans_out;
     if (!plans_path.empty()) plans_out.open(plans_path);
     std::printf("%-28s %6s | %-22s | %-22s | %-22s | %-22s | %-22s | %5s %5s %6s %6s\n", "calls (mean / p95 / max ms)", "n", "setup", "field",
@@ -106,7 +114,12 @@ int main(int argc, char** argv) {
                     bool ok = false;
                     if (plan.reached_frontier && !plan.corridor.empty()) {
 #ifdef COEX_HAS_BERNSTEIN_WARM_START
+#ifdef COEX_HAS_TRAJECTORY_WORKER
+                        const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, call.p, call.v, call.a, plan.path.back(), bp, &ladder,
+                                                                            worker.get());
+#else
                         const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, call.p, call.v, call.a, plan.path.back(), bp, &ladder);
+#endif
 #else
                         const BernsteinResult r = plan_bernstein_trajectory(plan.corridor, call.p, call.v, call.a, plan.path.back(), bp);
 #endif

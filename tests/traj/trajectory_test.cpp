@@ -308,6 +308,50 @@ TEST(Bernstein, RefutingAllocationsByTheRelaxationGivesTheSameTrajectories) {
     EXPECT_LT(iterations_with, iterations_without);
 }
 
+// The two axes' QPs solved at once on a worker give what one thread gives, bit for bit: the
+// same attempts, failures, statuses, iteration counts, levels and control points, over random
+// corridors, start velocities and allocations up to three times too fast, with the relaxation
+// off (so that failing QPs are solved, some on the worker alongside a failing first axis).
+TEST(Bernstein, AWorkerForTheSecondAxisChangesNothing) {
+    Rng rng(4321);
+    WorkerThread worker;
+    int solved = 0, failed_qps = 0;
+    for (int trial = 0; trial < 80; ++trial) {
+        Vec2 goal;
+        const std::vector<Box> boxes = random_corridor(rng, 2 + trial % 5, goal);
+        const Box& first = boxes.front();
+        const Vec2 start{rng.uniform(first.xmin + 0.1, first.xmax - 0.1), rng.uniform(first.ymin + 0.1, first.ymax - 0.1)};
+        const Vec2 v{rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+        BernsteinParams p;
+        p.allocation_fraction = rng.uniform(0.9, 3.0);
+        p.refute_by_relaxation = trial % 2 == 0;
+        BernsteinWarmStart warm_one{trial % 3 == 0, static_cast<double>(trial % 4)}, warm_two = warm_one;
+        const BernsteinResult one = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_one);
+        const BernsteinResult two = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_two, &worker);
+        ASSERT_EQ(one.ok, two.ok) << "trial " << trial;
+        EXPECT_EQ(one.status, two.status) << "trial " << trial;
+        EXPECT_EQ(one.qp_status, two.qp_status) << "trial " << trial;
+        EXPECT_EQ(one.attempts, two.attempts) << "trial " << trial;
+        EXPECT_EQ(one.retries, two.retries) << "trial " << trial;
+        EXPECT_EQ(one.skipped, two.skipped) << "trial " << trial;
+        EXPECT_EQ(one.qp_iterations, two.qp_iterations) << "trial " << trial;
+        EXPECT_EQ(warm_one.valid, warm_two.valid) << "trial " << trial;
+        EXPECT_EQ(warm_one.stretch_level, warm_two.stretch_level) << "trial " << trial;
+        failed_qps += one.retries - one.skipped;
+        if (!one.ok) continue;
+        ++solved;
+        EXPECT_EQ(one.stretch_level, two.stretch_level) << "trial " << trial;
+        ASSERT_EQ(one.control_points.size(), two.control_points.size()) << "trial " << trial;
+        for (std::size_t k = 0; k < one.control_points.size(); ++k)
+            for (std::size_t i = 0; i < one.control_points[k].size(); ++i) {
+                EXPECT_EQ(one.control_points[k][i].x, two.control_points[k][i].x) << "trial " << trial;
+                EXPECT_EQ(one.control_points[k][i].y, two.control_points[k][i].y) << "trial " << trial;
+            }
+    }
+    EXPECT_GT(solved, 30);
+    EXPECT_GT(failed_qps, 50);
+}
+
 // A UAV flying at full speed away from a 6 m straight route: only the pieces near the start
 // need more time. Scaling every piece by the worst factor (as before) slowed the whole flight;
 // the far pieces keep their allocation, and the flight stays within the limits.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <memory>
 
 #include "coexplore/sim/team_simulation.hpp"
 #include "coexplore/team/coordinator.hpp"
@@ -49,14 +48,10 @@ RunResult run_exploration(const World& world, const RunOptions& o) {
     TeamSimulation sim(world, o);
     const SimConfig& c = sim.config();
     Coordinator team(sim.belief(), sim.kinds(), CoordinatorParams{c.ugv, c.uav, c.team, o.planner, world.airspace_free(), o.record_ugv_calls});
-    // One second thread for the run (team.parallel_planning): the coordinator's, shared by the
-    // laser scans of sense(), or the run's own when the coordinator has none (no UAV of the
-    // paper's planner). Two threads spinning for work on two cores would slow the run.
-    std::unique_ptr<WorkerThread> own_worker;
-    WorkerThread* worker = team.worker();
-    if (!worker && c.team.parallel_planning && std::find(sim.kinds().begin(), sim.kinds().end(), VehicleKind::Ground) != sim.kinds().end())
-        worker = (own_worker = std::make_unique<WorkerThread>()).get();
-    sim.use_worker(worker);
+    // One second thread for the run (team.parallel_planning): the coordinator's, which the laser
+    // scans of sense() share (it has one whenever there is a UGV). Two threads spinning for work
+    // on two cores would slow the run.
+    sim.use_worker(team.worker());
     RunResult& result = sim.result();
     const double dt = sim.time_step_s();
     const int sensor_every = sim.steps_per_frame();

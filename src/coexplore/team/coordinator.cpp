@@ -73,10 +73,12 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
                                      DepthCamera(CameraParams{u.altitude_m, u.fov_x_deg, u.fov_y_deg})});
         }
     }
-    // Only the paper's UAV planner splits its call (the nearest-frontier baseline's is one search).
-    if (c_.team.parallel_planning && !aerial_.empty() && c_.planner == PlannerKind::Paper) {
+    // A UGV's trajectory solves its two axes at once; only the paper's UAV planner splits its
+    // call (the nearest-frontier baseline's is one search).
+    if (c_.team.parallel_planning && (!ground_.empty() || (!aerial_.empty() && c_.planner == PlannerKind::Paper))) {
         worker_ = std::make_unique<WorkerThread>();
-        for (Aerial& m : aerial_) m.planner.use_worker(worker_.get());
+        if (c_.planner == PlannerKind::Paper)
+            for (Aerial& m : aerial_) m.planner.use_worker(worker_.get());
     }
     const auto n = static_cast<std::size_t>(belief.geometry().size());
     camera_misses_.assign(n, 0);
@@ -118,7 +120,7 @@ void Coordinator::observe(const BeliefMap& belief, const std::vector<int>& chang
     require(vehicles.size() == team_.size(), "Coordinator::observe: one state per vehicle of the team");
     // A UAV plans in this frame's decide(): the worker is woken now, so that it is running by
     // the time the plan hands it work (WorkerThread::wake; a hint only).
-    if (worker_)
+    if (worker_ && c_.planner == PlannerKind::Paper)
         for (const Aerial& m : aerial_)
             if (uav_plan_due(m, vehicles[m.index], now)) {
                 worker_->wake();
@@ -381,7 +383,8 @@ Decision Coordinator::decide_ugv(const BeliefMap& belief, Ground& m, const std::
     bool ok = false;
     if (plan.reached_frontier && plan.corridor.empty()) failure = PlanFailure::NoCorridor;
     if (plan.reached_frontier && !plan.corridor.empty()) {
-        BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv.p, ugv.v, ugv.a, plan.path.back(), ugv_trajectory_params(c_.ugv), &m.ladder);
+        BernsteinResult r = plan_bernstein_trajectory(plan.corridor, ugv.p, ugv.v, ugv.a, plan.path.back(), ugv_trajectory_params(c_.ugv), &m.ladder,
+                                                     worker_.get());
         ok = r.ok;
         if (ok) d.trajectory = std::move(r.trajectory);
         else failure = plan_failure(r.status, r.qp_status);

@@ -126,9 +126,10 @@ public:
     bool exhausted(double now) const;
 
     const FrontierMap& frontiers() const { return frontiers_; }
-    /// The second thread of the UAVs' planning calls (team.parallel_planning), or null when
-    /// there is none. Idle between observe() and decide() calls: a caller may run its own
-    /// independent halves on it there (the simulator's laser scans).
+    /// The second thread of the planning calls (team.parallel_planning; there is one whenever
+    /// the team has a UGV or a UAV of the paper's planner), or null. Idle between observe() and
+    /// decide() calls: a caller may run its own independent halves on it there (the
+    /// simulator's laser scans).
     WorkerThread* worker() const { return worker_.get(); }
     /// The planner of the k-th UGV of the team (its field of the last plan: field_log_psi).
     const UgvPlanner& ugv_planner(int k) const { return ground_.at(static_cast<std::size_t>(k)).planner; }
@@ -240,7 +241,8 @@ private:
     FrontierMap frontiers_;
     std::vector<Ground> ground_;
     std::vector<Aerial> aerial_;
-    /// team.parallel_planning: the second thread of the UAVs' planning calls (one at a time).
+    /// team.parallel_planning: the second thread of the planning calls (one at a time): the
+    /// UAVs' halves, the UGVs' second trajectory axis.
     std::unique_ptr<WorkerThread> worker_;
     std::vector<Intent> intent_;
     std::vector<int> footprint_;

@@ -289,7 +289,7 @@ std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec
 }
 
 BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc, Vec2 goal,
-                                          const BernsteinParams& prm, BernsteinWarmStart* warm_start) {
+                                          const BernsteinParams& prm, BernsteinWarmStart* warm_start, WorkerThread* worker) {
     const auto t0 = std::chrono::steady_clock::now();
     BernsteinResult out;
     require(prm.degree >= 5, "plan_bernstein_trajectory: degree must be at least 5 (position, velocity, acceleration at both ends)");
@@ -319,7 +319,9 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
     const double start_speed = speed_along_first_segment(points, start_vel);
     const Eigen::MatrixXd q_unit = bernstein_jerk_hessian(prm.degree);
     QpStatus last = QpStatus::NumericalError;
-    QpWorkspace workspace;  // every QP of this corridor has the same pattern
+    // Every QP of this corridor has the same pattern: one workspace on one thread, one per axis
+    // on two (the solutions do not depend on it).
+    QpWorkspace workspaces[2];
     std::vector<double> start_speeds{start_speed};
     if (start_speed > 0) start_speeds.push_back(0.0);
     for (const double v_start : start_speeds) {
@@ -363,14 +365,23 @@ BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 st
             // last in this call goes first, so that a failure costs one QP where it can (the
             // binding axis mostly stays the same along the ladder; the solutions do not depend
             // on the order).
+            // With a worker both are solved at once (the second one there), and the outcome is
+            // then read in the same order.
             Eigen::VectorXd c[2];
+            QpStatus status[2] = {QpStatus::NumericalError, QpStatus::NumericalError};
+            int iterations[2] = {0, 0};
+            const auto solve = [&](int axis) {
+                QpWorkspace& workspace = workspaces[worker ? axis : 0];
+                c[axis] = axis == 0 ? solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit,
+                                                 status[0], iterations[0], workspace)
+                                    : solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit,
+                                                 status[1], iterations[1], workspace);
+            };
+            if (worker) run_both(worker, [&] { solve(1 - first_axis); }, [&] { solve(first_axis); });
             for (const int axis : {first_axis, 1 - first_axis}) {
-                QpStatus status = QpStatus::NumericalError;
-                c[axis] = axis == 0 ? solve_axis(schedule.boxes, T, schedule.share_x, 0, start.x, start_vel.x, start_acc.x, goal.x, prm, q_unit, status,
-                                                 out.qp_iterations, workspace)
-                                    : solve_axis(schedule.boxes, T, schedule.share_y, 1, start.y, start_vel.y, start_acc.y, goal.y, prm, q_unit, status,
-                                                 out.qp_iterations, workspace);
-                last = status;
+                if (!worker) solve(axis);
+                out.qp_iterations += iterations[axis];
+                last = status[axis];
                 if (!c[axis].size()) {
                     first_axis = axis;
                     ++out.retries;

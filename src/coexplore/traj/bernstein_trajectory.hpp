@@ -20,6 +20,7 @@
 #include "coexplore/traj/piecewise_polynomial.hpp"
 #include "coexplore/traj/qp_solver.hpp"
 #include "coexplore/ugv/corridor.hpp"
+#include "coexplore/util/worker_thread.hpp"
 
 namespace coex {
 
@@ -88,7 +89,10 @@ struct BernsteinResult {
     /// outside the first box, or an axis's relaxation has no solution (axis_reach.hpp).
     int skipped = 0;
     double stretch_level = 0.0;  ///< of the trajectory returned, in steps of time_stretch
-    int qp_iterations = 0;  ///< interior-point iterations over all QPs solved (both axes, every attempt)
+    /// Interior-point iterations over the QPs the attempts needed (both axes, every attempt; the
+    /// second axis's QP after a failed first one is not counted, also when a worker solved it
+    /// alongside: the same count on one thread and two).
+    int qp_iterations = 0;
     double solve_ms = 0.0;
 };
 
@@ -100,8 +104,12 @@ std::vector<Vec2> bernstein_allocation_points(const std::vector<Box>& boxes, Vec
 /// first box, goal in the last.
 /// warm_start: when given, the ladder starts from its level and the level of the result is
 /// written back (a vehicle keeps one across its plans).
+/// worker: when given, the two axes' QPs of each attempt are solved at once, one there (the
+/// same result, bit for bit; WorkerThread: the worker runs nothing else meanwhile).
+#define COEX_HAS_TRAJECTORY_WORKER 1
 BernsteinResult plan_bernstein_trajectory(const std::vector<Box>& boxes, Vec2 start, Vec2 start_vel, Vec2 start_acc,
-                                          Vec2 goal, const BernsteinParams& params = {}, BernsteinWarmStart* warm_start = nullptr);
+                                          Vec2 goal, const BernsteinParams& params = {}, BernsteinWarmStart* warm_start = nullptr,
+                                          WorkerThread* worker = nullptr);
 
 /// Jerk-cost Hessian of one Bernstein piece of degree n on [0, 1] (scale by 1 / T^5).
 Eigen::MatrixXd bernstein_jerk_hessian(int degree);
