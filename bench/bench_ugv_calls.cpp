@@ -2,8 +2,8 @@
 // run replayed in order on one planner, so warm starts are as in the run. Prints mean, p95 and
 // max per stage and per file; --plans FILE writes what each call decided (target, path length,
 // trajectory duration, QP attempts, failed ones, stretch level) to compare two builds' decisions.
-// --threads 2 (the default, as `run` with team.parallel_planning) solves the trajectory's two
-// axes at once on a second thread; 1: on this one.
+// --threads 2 (the default, as `run` with team.parallel_planning) factorises the field's two
+// halves and solves the trajectory's two axes at once on a second thread; 1: on this one.
 //
 //   bench_ugv_calls [--repeat K] [--plans FILE] [--solver auto|direct|multigrid|sor] [--threads 1|2] CALLS.bin...
 #include <algorithm>
@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
                 pp.radius_m = reader.params().planning_radius_m;
                 pp.solver = field_solver;
                 UgvPlanner planner(pp);
+#ifdef COEX_HAS_UGV_PLANNER_WORKER
+                planner.use_worker(worker.get());
+#endif
                 BernsteinParams bp;
                 bp.max_speed_mps = reader.params().max_speed_mps;
                 bp.max_accel_mps2 = reader.params().max_accel_mps2;

@@ -66,7 +66,7 @@ team:
                            # known free cells; a UGV plans to its own cells first (README)
   uav_partition: true      # several UAVs: a cell nearer (straight line) to another UAV gives a UAV no
                            # gain, unless that leaves it without a target (README)
-  parallel_planning: true  # a UAV's planning call (and in the simulator each laser scan) runs its
+  parallel_planning: true  # the planning calls (and in the simulator each laser scan) run their
                            # independent halves on a second thread (the same decisions either way;
                            # false: one thread)
 outdoor:                   # the outdoor site of Sec. 6.1

@@ -96,6 +96,40 @@ TEST(MultifrontalLaplace, RefactorisesOnlyTheFrontsAroundAChangeAndGivesTheBitsO
     EXPECT_LT(max_relative_difference(x_kept, dense_solve(g, d, b), d), 1e-10);
 }
 
+TEST(MultifrontalLaplace, AWorkerForTheSecondSubtreeGivesTheBitsOfOneThread) {
+    // The root's second subtree factorised on a worker: the same solutions, bit for bit, and
+    // the same counts, on a fresh factorisation, after changes in one half, in both halves and
+    // in a window, and on grids whose root has fronts on one side only.
+    WorkerThread worker;
+    Rng rng(17);
+    for (const GridGeometry g : {GridGeometry{44, 36, 0.1, 0, 0}, GridGeometry{9, 60, 0.1, 0, 0}, GridGeometry{4, 4, 0.1, 0, 0}}) {
+        std::vector<std::uint8_t> d = random_domain(g, rng, 0.15);
+        MultifrontalLaplace one(g), two(g);
+        two.use_worker(&worker);
+        for (int step = 0; step < 6; ++step) {
+            const MultifrontalStats a = one.factorise(d), b = two.factorise(d);
+            EXPECT_EQ(a.fronts, b.fronts);
+            EXPECT_EQ(a.factorised, b.factorised);
+            EXPECT_EQ(a.factor_entries, b.factor_entries);
+            EXPECT_EQ(a.factorised_entries, b.factorised_entries);
+            const std::vector<double> rhs = random_rhs(g, rng);
+            std::vector<double> xa, xb;
+            one.solve(rhs, xa);
+            two.solve(rhs, xb);
+            ASSERT_EQ(xa, xb) << g.width << " x " << g.height << ", step " << step;
+            if (g.width * g.height > 16) {
+                EXPECT_LT(max_relative_difference(xb, dense_solve(g, d, rhs), d), 1e-10);
+            }
+            // Changes: near one corner (one subtree), then at random anywhere (both).
+            for (int k = 0; k < 1 + 4 * (step % 2); ++k) {
+                const int x = step % 2 ? 1 + static_cast<int>(rng.uniform() * (g.width - 2)) : 1 + k % 2;
+                const int y = step % 2 ? 1 + static_cast<int>(rng.uniform() * (g.height - 2)) : 1;
+                if (x < g.width - 1 && y < g.height - 1) d[g.index(x, y)] ^= 1;
+            }
+        }
+    }
+}
+
 TEST(MultifrontalLaplace, NewBoundaryValuesOnTheSameDomainNeedNoFactorisation) {
     const GridGeometry g{30, 30, 0.1, 0, 0};
     Rng rng(5);

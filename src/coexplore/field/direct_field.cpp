@@ -146,6 +146,7 @@ void DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, con
             }
         rhs_[c] = b;
     }
+    multifrontal_.use_worker(worker_);
     const MultifrontalStats ms = multifrontal_.factorise(mask_, window_);
     stats.factor_nonzeros = ms.factor_entries;
     stats.fronts = ms.fronts;

@@ -56,6 +56,10 @@ class DirectField {
 public:
     DirectField() = default;
     explicit DirectField(const GridGeometry& g);
+    /// A second thread for the factorisation (MultifrontalLaplace::use_worker: the same field,
+    /// bit for bit). Null: one thread. The worker must outlive its use and run nothing else
+    /// meanwhile.
+    void use_worker(WorkerThread* worker) { worker_ = worker; }
 
     /// Solves the Dirichlet problem for these cell kinds and fixed values (as
     /// HarmonicField::set_boundary takes them: a solved cell never on the grid border, fixed
@@ -124,6 +128,7 @@ private:
     std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
     std::vector<int> window_order_;  // the cells of the rectangles meeting the window, in that order
     mutable MultifrontalLaplace multifrontal_;
+    WorkerThread* worker_ = nullptr;
     std::vector<std::uint8_t> mask_;
     std::vector<double> rhs_;
 };

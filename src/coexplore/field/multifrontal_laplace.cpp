@@ -127,22 +127,48 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
         const long long e = static_cast<long long>(n.e.size()), b = static_cast<long long>(n.b.size());
         return e * (e > 0 ? e - 1 : 0) / 2 + e * b;
     };
-    MultifrontalStats stats;
-    for (const int id : active_) {
-        Node& n = nodes_[id];
-        if (n.dirty) {
-            factorise_node(n);
+    // The dirty fronts, children before parents. Those of the root's two subtrees depend on
+    // nothing of the other's (a front reads its children's only), so with a worker the second
+    // subtree's are factorised there while this thread does the first's (each with its own
+    // scratch), then the root: the same operations on the same data, the same bits.
+    dirty_.clear();
+    for (const int id : active_)
+        if (nodes_[id].dirty) dirty_.push_back(id);
+    const auto factorise_range = [&](std::size_t from, std::size_t to, std::vector<int>& local) {
+        for (std::size_t k = from; k < to; ++k) {
+            Node& n = nodes_[dirty_[k]];
+            factorise_node(n, local);
             n.forward_dirty = true;
-            ++stats.factorised;
-            stats.factorised_entries += entries(n);
         }
+    };
+    const int root = static_cast<int>(nodes_.size()) - 1;
+    std::size_t split = dirty_.size();  // dirty_[0, split): this thread; [split, size - 1): the worker
+    if (worker_ && dirty_.size() > 2 && dirty_.back() == root && nodes_[root].child[0] >= 0) {
+        // Nodes are stored in post-order: the first child's subtree holds the ids up to its own.
+        const int first_subtree_end = nodes_[root].child[0];
+        split = static_cast<std::size_t>(std::partition_point(dirty_.begin(), dirty_.end() - 1, [&](int id) { return id <= first_subtree_end; }) -
+                                         dirty_.begin());
+    }
+    if (split + 1 < dirty_.size()) {
+        if (local_worker_.size() != local_.size()) local_worker_.assign(local_.size(), -1);
+        run_both(
+            worker_, [&] { factorise_range(split, dirty_.size() - 1, local_worker_); }, [&] { factorise_range(0, split, local_); });
+        factorise_range(dirty_.size() - 1, dirty_.size(), local_);
+    } else {
+        factorise_range(0, dirty_.size(), local_);
+    }
+    MultifrontalStats stats;
+    stats.factorised = static_cast<int>(dirty_.size());
+    for (const int id : dirty_) stats.factorised_entries += entries(nodes_[id]);
+    for (const int id : active_) {
+        const Node& n = nodes_[id];
         if (!n.e.empty() || !n.b.empty()) ++stats.fronts;
         stats.factor_entries += entries(n);
     }
     return stats;
 }
 
-void MultifrontalLaplace::factorise_node(Node& node) {
+void MultifrontalLaplace::factorise_node(Node& node, std::vector<int>& local) {
     const int w = g_.width;
     node.e.clear();
     for (const int c : node.own)
@@ -168,8 +194,8 @@ void MultifrontalLaplace::factorise_node(Node& node) {
     node.front.setZero(nf, nf);
     node.dirty = false;
     if (nf == 0) return;
-    for (int k = 0; k < ne; ++k) local_[node.e[k]] = k;
-    for (int k = 0; k < nb; ++k) local_[node.b[k]] = ne + k;
+    for (int k = 0; k < ne; ++k) local[node.e[k]] = k;
+    for (int k = 0; k < nb; ++k) local[node.b[k]] = ne + k;
     // This node's columns of A (the lower triangle): 4 on the diagonal, -1 to each domain
     // neighbour that comes later in the order (own cells after this one, cells of B).
     Eigen::MatrixXd& f = node.front;
@@ -177,7 +203,7 @@ void MultifrontalLaplace::factorise_node(Node& node) {
         const int c = node.e[k];
         f(k, k) += 4.0;
         for (const int j : {c - w, c - 1, c + 1, c + w}) {
-            const int lj = domain_[j] ? local_[j] : -1;
+            const int lj = domain_[j] ? local[j] : -1;
             if (lj > k) f(lj, k) -= 1.0;
         }
     }
@@ -187,15 +213,15 @@ void MultifrontalLaplace::factorise_node(Node& node) {
         const Node& child = nodes_[ch];
         const int cne = static_cast<int>(child.e.size()), cnb = static_cast<int>(child.b.size());
         for (int q = 0; q < cnb; ++q) {
-            const int lq = local_[child.b[q]];
+            const int lq = local[child.b[q]];
             for (int p = q; p < cnb; ++p) {
-                const int lp = local_[child.b[p]];
+                const int lp = local[child.b[p]];
                 f(std::max(lp, lq), std::min(lp, lq)) += child.front(cne + p, cne + q);
             }
         }
     }
-    for (const int c : node.e) local_[c] = -1;
-    for (const int c : node.b) local_[c] = -1;
+    for (const int c : node.e) local[c] = -1;
+    for (const int c : node.b) local[c] = -1;
     if (ne == 0) return;  // no own cells: the children's updates pass through
     Eigen::Ref<Eigen::MatrixXd> ee = f.topLeftCorner(ne, ne);
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(ee);

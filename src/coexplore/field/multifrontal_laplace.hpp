@@ -25,6 +25,7 @@
 #include <Eigen/Dense>
 
 #include "coexplore/map/grid.hpp"
+#include "coexplore/util/worker_thread.hpp"
 
 namespace coex {
 
@@ -47,6 +48,10 @@ public:
     /// when the window holds the last call's, only its cells are compared, copied and
     /// substituted (work that follows the explored part of a large map, not the map).
     MultifrontalStats factorise(const std::vector<std::uint8_t>& domain, const GridBox& window);
+    /// A second thread for factorise(): the root's second subtree is factorised there (the same
+    /// factor, bit for bit). Null: one thread. The worker must outlive its use and run nothing
+    /// else meanwhile.
+    void use_worker(WorkerThread* worker) { worker_ = worker; }
     /// Solves A x = b for the last factorised domain: b and x are per grid cell (x is 0 outside
     /// the domain). forward(b), then every front's back substitution.
     void solve(const std::vector<double>& b, std::vector<double>& x);
@@ -92,7 +97,7 @@ private:
     };
     int build(int x0, int x1, int y0, int y1, int parent);
     static int count_nodes(int w, int h);  // the nodes build() makes of a w x h rectangle
-    void factorise_node(Node& node);
+    void factorise_node(Node& node, std::vector<int>& local);  // local: scratch, -1 per cell, left so
     void mark(int cell);  // the node owning this cell and its ancestors become dirty
     void mark_forward(int cell);  // the same for the forward substitution
     void back_substitute(int id);  // this node's x_E, and its ancestors' first where not yet
@@ -113,6 +118,9 @@ private:
     std::vector<int> owner_;         // node owning each cell
     std::vector<std::uint8_t> domain_;
     std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
+    std::vector<int> local_worker_;  // the same for the worker's fronts
+    std::vector<int> dirty_;         // scratch of factorise: the fronts to factorise, children before parents
+    WorkerThread* worker_ = nullptr;
     std::vector<int> active_;        // nodes meeting region_, children before parents
     GridBox window_;                 // the last factorisation's window
     GridBox region_;                 // where it compared, copied and where forward() works

@@ -106,7 +106,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"uav_altitude_step_m", number(&c.team.uav_altitude_step_m, 0, true, 100, "several UAVs: the k-th (from 0) flies k times this above uav.altitude_m")},
           {"ugv_partition", flag(&c.team.ugv_partition, "several UGVs: each frontier-A cell is the UGV's nearest by driving over known free cells, and a UGV plans to its own cells first")},
           {"uav_partition", flag(&c.team.uav_partition, "several UAVs: a cell nearer (straight line) to another UAV gives a UAV no gain, unless that leaves it without a target")},
-          {"parallel_planning", flag(&c.team.parallel_planning, "a UAV's planning call (and in the simulator each laser scan) runs its independent halves on a second thread (the same decisions either way; false: one thread)")}}},
+          {"parallel_planning", flag(&c.team.parallel_planning, "the planning calls (and in the simulator each laser scan) run their independent halves on a second thread (the same decisions either way; false: one thread)")}}},
         {"outdoor",
          {{"ugv_max_speed_mps", number(&c.outdoor.ugv_max_speed_mps, 0, true, 100, "the UGV's speed limit on the outdoor site (Sec. 6.1)")},
           {"camera_footprint_m", number(&c.outdoor.camera_footprint_m, 0, true, 1000, "the camera footprint's side on the outdoor site (sets the field of view there)")}}},

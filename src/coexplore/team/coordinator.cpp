@@ -77,6 +77,7 @@ Coordinator::Coordinator(const BeliefMap& belief, std::vector<VehicleKind> team,
     // call (the nearest-frontier baseline's is one search).
     if (c_.team.parallel_planning && (!ground_.empty() || (!aerial_.empty() && c_.planner == PlannerKind::Paper))) {
         worker_ = std::make_unique<WorkerThread>();
+        for (Ground& m : ground_) m.planner.use_worker(worker_.get());
         if (c_.planner == PlannerKind::Paper)
             for (Aerial& m : aerial_) m.planner.use_worker(worker_.get());
     }

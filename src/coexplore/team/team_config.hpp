@@ -100,10 +100,11 @@ struct TeamConfig {
     /// Teams with several UAVs: the k-th (from 0) flies this much above uav.altitude_m, so that
     /// no two share an altitude.
     double uav_altitude_step_m = 0.5;
-    /// The independent halves of a UAV's planning call run on two threads (the far-from-UGV
-    /// weights beside the cells left to others; the global selector's tables beside the
-    /// primitives' scores), and in the simulator half of each laser scan's rays. The same
-    /// decisions, bit for bit, either way; false: one thread.
+    /// The independent halves of the planning calls run on two threads: a UAV's (the
+    /// far-from-UGV weights beside the cells left to others; the global selector's tables
+    /// beside the primitives' scores), a UGV's (the field's two subtrees, the trajectory's two
+    /// axes), and in the simulator the laser's rays. The same decisions, bit for bit, either
+    /// way; false: one thread.
     bool parallel_planning = true;
 };
 

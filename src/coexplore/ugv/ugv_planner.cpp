@@ -180,6 +180,7 @@ FieldCellKind UgvPlanner::field_kind(int i) const {
 }
 
 DirectFieldStats UgvPlanner::solve_direct() const {
+    direct_.use_worker(worker_);
     const DirectFieldStats ds = direct_.solve(kind_, fixed_, box_);
     used_ = FieldSolver::Direct;
     return ds;

@@ -77,6 +77,11 @@ public:
     /// ignored: optional per-cell flags of frontier-A cells the UGV has given up on (it reached
     /// them and they stayed frontiers): they are ordinary domain cells, not boundary values.
     UgvPlan plan(const BeliefMap& belief, const FrontierMap& frontiers, Vec2 ugv, const std::vector<std::uint8_t>* ignored = nullptr);
+    /// A second thread for the direct field's factorisation (DirectField::use_worker: the same
+    /// plans, bit for bit). Null: one thread. The worker must outlive the planner's use of it
+    /// and run nothing else meanwhile.
+    void use_worker(WorkerThread* worker) { worker_ = worker; }
+#define COEX_HAS_UGV_PLANNER_WORKER 1
 
     /// Updates configuration space and the SOR field's boundary conditions without solving
     /// (field-bench uses it to solve the same update with both orders).
@@ -130,6 +135,7 @@ private:
     GridGeometry g_;
     HarmonicField field_;
     mutable DirectField direct_;
+    WorkerThread* worker_ = nullptr;
     mutable FieldSolver used_ = FieldSolver::Sor;  // the solver of the current field
     mutable bool field_pending_ = false;  // kind_ and fixed_ are the last plan's, not yet solved
     ZeroComponents zero_;                 // of kind_ and fixed_ (set_boundary_values resets it)
