@@ -14,6 +14,15 @@ namespace coex {
 
 namespace {
 World open_world(int n = 200) { return World(GridGeometry{n, n, 0.1, 0, 0}); }
+// 12 m x 12 m with a wall, an edge of the explorable area, scattered pillars and the map's border.
+World walled_world() {
+    World w = open_world(120);
+    const GridGeometry& g = w.geometry();
+    for (int y = 20; y < 100; ++y) w.set_obstacle(g.index(70, y), 1.0);
+    for (int x = 10; x < 40; ++x) w.set_outside(g.index(x, 90));
+    for (int k = 0; k < 30; ++k) w.set_obstacle(g.index(20 + 3 * k % 50, 15 + 7 * k % 60), 0.5);
+    return w;
+}
 }  // namespace
 
 TEST(GridRay, SegmentThroughACornerTouchesTheCellsBesideIt) {
@@ -69,11 +78,8 @@ TEST(Laser, RangesGiveBackTheScanCellForCell) {
     // The scan as a LaserScan carries it (float ranges, a return flag) observes exactly the
     // cells of the scan, in its order: walls, an edge of the explorable area, the map's border,
     // and poses on cell corners and edges, where the rays graze cells.
-    World w = open_world(120);
+    const World w = walled_world();
     const GridGeometry& g = w.geometry();
-    for (int y = 20; y < 100; ++y) w.set_obstacle(g.index(70, y), 1.0);
-    for (int x = 10; x < 40; ++x) w.set_outside(g.index(x, 90));
-    for (int k = 0; k < 30; ++k) w.set_obstacle(g.index(20 + 3 * k % 50, 15 + 7 * k % 60), 0.5);
     LaserScanner laser, mapper;
     int poses = 0, returns = 0, free_rays = 0;
     for (const Vec2 p : {Vec2{6.013, 6.021}, Vec2{5.05, 3.05}, Vec2{6.85, 6.1}, Vec2{0.35, 11.65}, Vec2{3.3, 8.7}, Vec2{1.0, 1.0}}) {
@@ -93,14 +99,10 @@ TEST(Laser, RangesGiveBackTheScanCellForCell) {
 }
 
 TEST(Laser, TwoThreadsGiveTheCellsOfOneInTheSameOrder) {
-    // Half the rays on a worker, half here, merged: the same cells, states and order as one
+    // The rays in chunks on a worker and here, merged: the same cells, states and order as one
     // thread casting them all, also when a scan follows another of the same scanner (the
-    // marks of the two halves are per scan), with walls, an edge and the map's border in view.
-    World w = open_world(120);
-    const GridGeometry& g = w.geometry();
-    for (int y = 20; y < 100; ++y) w.set_obstacle(g.index(70, y), 1.0);
-    for (int x = 10; x < 40; ++x) w.set_outside(g.index(x, 90));
-    for (int k = 0; k < 30; ++k) w.set_obstacle(g.index(20 + 3 * k % 50, 15 + 7 * k % 60), 0.5);
+    // marks of the chunks are per scan), with walls, an edge and the map's border in view.
+    const World w = walled_world();
     WorkerThread worker;
     LaserScanner one, two;
     std::size_t cells = 0;

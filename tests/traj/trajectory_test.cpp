@@ -34,6 +34,34 @@ std::vector<Box> random_corridor(Rng& rng, int count, Vec2& goal) {
     return boxes;
 }
 
+// A random corridor of 2 + trial % 5 boxes, a start inside its first box with a velocity of up
+// to 1 m/s either way on each axis, and an allocation from feasible to three times too fast.
+struct StartCase {
+    std::vector<Box> boxes;
+    Vec2 start, v, goal;
+    double allocation_fraction;
+};
+StartCase random_start_case(Rng& rng, int trial) {
+    StartCase c;
+    c.boxes = random_corridor(rng, 2 + trial % 5, c.goal);
+    const Box& first = c.boxes.front();
+    c.start = {rng.uniform(first.xmin + 0.1, first.xmax - 0.1), rng.uniform(first.ymin + 0.1, first.ymax - 0.1)};
+    c.v = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+    c.allocation_fraction = rng.uniform(0.9, 3.0);
+    return c;
+}
+
+// Two results with the same control points, bit for bit (and the same level and piece count).
+void expect_same_control_points(const BernsteinResult& a, const BernsteinResult& b, int trial) {
+    EXPECT_EQ(a.stretch_level, b.stretch_level) << "trial " << trial;
+    ASSERT_EQ(a.control_points.size(), b.control_points.size()) << "trial " << trial;
+    for (std::size_t k = 0; k < a.control_points.size(); ++k)
+        for (std::size_t i = 0; i < a.control_points[k].size(); ++i) {
+            EXPECT_EQ(a.control_points[k][i].x, b.control_points[k][i].x) << "trial " << trial;
+            EXPECT_EQ(a.control_points[k][i].y, b.control_points[k][i].y) << "trial " << trial;
+        }
+}
+
 }  // namespace
 
 TEST(Bernstein, SingleRestToRestPieceIsTheAnalyticMinimumJerkProfile) {
@@ -275,13 +303,11 @@ TEST(Bernstein, RefutingAllocationsByTheRelaxationGivesTheSameTrajectories) {
     Rng rng(1234);
     int refused = 0, iterations_with = 0, iterations_without = 0, solved = 0;
     for (int trial = 0; trial < 120; ++trial) {
-        Vec2 goal;
-        const std::vector<Box> boxes = random_corridor(rng, 2 + trial % 5, goal);
-        const Box& first = boxes.front();
-        const Vec2 start{rng.uniform(first.xmin + 0.1, first.xmax - 0.1), rng.uniform(first.ymin + 0.1, first.ymax - 0.1)};
-        const Vec2 v{rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+        const StartCase c = random_start_case(rng, trial);
+        const std::vector<Box>& boxes = c.boxes;
+        const Vec2 start = c.start, v = c.v, goal = c.goal;
         BernsteinParams p;
-        p.allocation_fraction = rng.uniform(0.9, 3.0);
+        p.allocation_fraction = c.allocation_fraction;
         BernsteinWarmStart warm_with{trial % 3 == 0, static_cast<double>(trial % 4)}, warm_without = warm_with;
         const BernsteinResult with = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_with);
         p.refute_by_relaxation = false;
@@ -295,13 +321,7 @@ TEST(Bernstein, RefutingAllocationsByTheRelaxationGivesTheSameTrajectories) {
         iterations_without += without.qp_iterations;
         if (!with.ok) continue;
         ++solved;
-        EXPECT_EQ(with.stretch_level, without.stretch_level) << "trial " << trial;
-        ASSERT_EQ(with.control_points.size(), without.control_points.size()) << "trial " << trial;
-        for (std::size_t k = 0; k < with.control_points.size(); ++k)
-            for (std::size_t i = 0; i < with.control_points[k].size(); ++i) {
-                EXPECT_EQ(with.control_points[k][i].x, without.control_points[k][i].x) << "trial " << trial;
-                EXPECT_EQ(with.control_points[k][i].y, without.control_points[k][i].y) << "trial " << trial;
-            }
+        expect_same_control_points(with, without, trial);
     }
     EXPECT_GT(solved, 40);
     EXPECT_GT(refused, 100);
@@ -317,13 +337,11 @@ TEST(Bernstein, AWorkerForTheSecondAxisChangesNothing) {
     WorkerThread worker;
     int solved = 0, failed_qps = 0;
     for (int trial = 0; trial < 80; ++trial) {
-        Vec2 goal;
-        const std::vector<Box> boxes = random_corridor(rng, 2 + trial % 5, goal);
-        const Box& first = boxes.front();
-        const Vec2 start{rng.uniform(first.xmin + 0.1, first.xmax - 0.1), rng.uniform(first.ymin + 0.1, first.ymax - 0.1)};
-        const Vec2 v{rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+        const StartCase c = random_start_case(rng, trial);
+        const std::vector<Box>& boxes = c.boxes;
+        const Vec2 start = c.start, v = c.v, goal = c.goal;
         BernsteinParams p;
-        p.allocation_fraction = rng.uniform(0.9, 3.0);
+        p.allocation_fraction = c.allocation_fraction;
         p.refute_by_relaxation = trial % 2 == 0;
         BernsteinWarmStart warm_one{trial % 3 == 0, static_cast<double>(trial % 4)}, warm_two = warm_one;
         const BernsteinResult one = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_one);
@@ -340,13 +358,7 @@ TEST(Bernstein, AWorkerForTheSecondAxisChangesNothing) {
         failed_qps += one.retries - one.skipped;
         if (!one.ok) continue;
         ++solved;
-        EXPECT_EQ(one.stretch_level, two.stretch_level) << "trial " << trial;
-        ASSERT_EQ(one.control_points.size(), two.control_points.size()) << "trial " << trial;
-        for (std::size_t k = 0; k < one.control_points.size(); ++k)
-            for (std::size_t i = 0; i < one.control_points[k].size(); ++i) {
-                EXPECT_EQ(one.control_points[k][i].x, two.control_points[k][i].x) << "trial " << trial;
-                EXPECT_EQ(one.control_points[k][i].y, two.control_points[k][i].y) << "trial " << trial;
-            }
+        expect_same_control_points(one, two, trial);
     }
     EXPECT_GT(solved, 30);
     EXPECT_GT(failed_qps, 50);
