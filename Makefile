@@ -5,8 +5,12 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
 SANITIZE_DIR ?= build-sanitize
+TSAN_DIR ?= build-tsan
+# The tests of the code that runs on two threads (the worker, the laser, the field's two
+# subtrees, the trajectory's two axes, the coordinator and whole runs on one thread and two).
+TSAN_TESTS ?= WorkerThread.*:Laser.*:MultifrontalLaplace.*:DirectField.*:Bernstein.*:Coordinator.*:Simulator.TheSecondThreadChangesNoDecision
 
-.PHONY: all setup build test test-sanitize fuzz soak demo bench clean
+.PHONY: all setup build test test-sanitize test-tsan fuzz soak demo bench clean
 
 all: build
 
@@ -28,6 +32,15 @@ test-sanitize: setup
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+
+# The two-thread tests (TSAN_TESTS) under ThreadSanitizer, stopping at the first report, in a
+# build directory of its own; the tests are listed when they run (PRE_TEST), not at build time.
+test-tsan: setup
+	@cmake -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOEXPLORE_BUILD_BENCHMARKS=OFF -DCOEXPLORE_BUILD_ROS=OFF \
+	  -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
+	  -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST > $(TSAN_DIR).cmake.log 2>&1 || (cat $(TSAN_DIR).cmake.log; exit 1)
+	@cmake --build $(TSAN_DIR) -j $(JOBS) --target coexplore_tests
+	TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(TSAN_DIR)/coexplore_tests --gtest_brief=1 --gtest_filter='$(TSAN_TESTS)'
 
 # The libFuzzer targets of the file loaders, FUZZ_SECONDS (default 60) each, in build-fuzz/.
 fuzz: setup

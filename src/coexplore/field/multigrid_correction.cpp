@@ -9,8 +9,9 @@
 // The kernels below are flat loops over a level's cells, written so that the compiler vectorises
 // them; on x86-64 GCC also builds AVX2 and AVX-512 versions, chosen when the program starts. The
 // arithmetic is the same in every version (no FMA contraction in ISO C++ mode, a fixed summation
-// order), so results are bit-identical across processors.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// order), so results are bit-identical across processors. Not under ThreadSanitizer: the
+// clones' resolver runs before its runtime starts, and its instrumentation crashes there.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
 #define COEX_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define COEX_VECTOR_CLONES
