@@ -35,11 +35,12 @@ std::vector<Box> random_corridor(Rng& rng, int count, Vec2& goal) {
 }
 
 // A random corridor of 2 + trial % 5 boxes, a start inside its first box with a velocity of up
-// to 1 m/s either way on each axis, and an allocation from feasible to three times too fast.
+// to 1 m/s either way on each axis, and parameters whose allocation is from feasible to three
+// times too fast.
 struct StartCase {
     std::vector<Box> boxes;
     Vec2 start, v, goal;
-    double allocation_fraction;
+    BernsteinParams params;
 };
 StartCase random_start_case(Rng& rng, int trial) {
     StartCase c;
@@ -47,7 +48,7 @@ StartCase random_start_case(Rng& rng, int trial) {
     const Box& first = c.boxes.front();
     c.start = {rng.uniform(first.xmin + 0.1, first.xmax - 0.1), rng.uniform(first.ymin + 0.1, first.ymax - 0.1)};
     c.v = {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
-    c.allocation_fraction = rng.uniform(0.9, 3.0);
+    c.params.allocation_fraction = rng.uniform(0.9, 3.0);
     return c;
 }
 
@@ -306,8 +307,7 @@ TEST(Bernstein, RefutingAllocationsByTheRelaxationGivesTheSameTrajectories) {
         const StartCase c = random_start_case(rng, trial);
         const std::vector<Box>& boxes = c.boxes;
         const Vec2 start = c.start, v = c.v, goal = c.goal;
-        BernsteinParams p;
-        p.allocation_fraction = c.allocation_fraction;
+        BernsteinParams p = c.params;
         BernsteinWarmStart warm_with{trial % 3 == 0, static_cast<double>(trial % 4)}, warm_without = warm_with;
         const BernsteinResult with = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_with);
         p.refute_by_relaxation = false;
@@ -340,8 +340,7 @@ TEST(Bernstein, AWorkerForTheSecondAxisChangesNothing) {
         const StartCase c = random_start_case(rng, trial);
         const std::vector<Box>& boxes = c.boxes;
         const Vec2 start = c.start, v = c.v, goal = c.goal;
-        BernsteinParams p;
-        p.allocation_fraction = c.allocation_fraction;
+        BernsteinParams p = c.params;
         p.refute_by_relaxation = trial % 2 == 0;
         BernsteinWarmStart warm_one{trial % 3 == 0, static_cast<double>(trial % 4)}, warm_two = warm_one;
         const BernsteinResult one = plan_bernstein_trajectory(boxes, start, v, {0, 0}, goal, p, &warm_one);

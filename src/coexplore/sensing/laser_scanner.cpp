@@ -109,7 +109,6 @@ Observation LaserScanner::scan(const World& world, Vec2 p, WorkerThread* worker)
 
 int LaserScanner::rays() const { return static_cast<int>(std::lround(360.0 / params_.angular_resolution_deg)); }
 
-
 LaserRanges LaserScanner::ranges(const World& world, Vec2 p) const {
     const GridGeometry& g = world.geometry();
     const int rays = this->rays();

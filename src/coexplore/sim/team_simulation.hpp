@@ -40,7 +40,7 @@ public:
     /// A sensor frame at time now: every vehicle observes, the observations are integrated into
     /// the belief; returns the cells that changed (BeliefMap::integrate, all vehicles').
     const std::vector<int>& sense(double now);
-    /// A second thread for sense(): each laser scan casts half its rays there (the same
+    /// A second thread for sense(): each laser scan casts its rays on both threads (the same
     /// observations, LaserScanner::scan). Null: one thread. The worker must outlive its use.
     void use_worker(WorkerThread* worker) { worker_ = worker; }
     /// What vehicle k observed at the last sense().

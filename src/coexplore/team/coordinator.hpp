@@ -242,7 +242,7 @@ private:
     std::vector<Ground> ground_;
     std::vector<Aerial> aerial_;
     /// team.parallel_planning: the second thread of the planning calls (one at a time): the
-    /// UAVs' halves, the UGVs' second trajectory axis.
+    /// UAVs' halves, the UGVs' second field subtree and second trajectory axis.
     std::unique_ptr<WorkerThread> worker_;
     std::vector<Intent> intent_;
     std::vector<int> footprint_;
