@@ -97,7 +97,7 @@ std::vector<Vec2> shortcut_path(const std::vector<Vec2>& raw, Visible&& visible)
 /// so that a ray's walk tests each cell with two integer comparisons instead of the distance.
 /// The intervals are exact: along a row the computed x offset of the centre only grows with the
 /// column, so its square falls to a minimum (the valley) and rises again, and the cells within
-/// range are one run around the valley, whose ends a binary search finds on each side.
+/// range are one run around the valley; the rows farther from p hold shorter runs of it (reset).
 class LaserDisk {
 public:
     LaserDisk() = default;
@@ -126,32 +126,38 @@ public:
             dxx_[k] = dx * dx;
             if (dxx_[k] < dxx_[valley]) valley = k;
         }
+        // Each row's cells within range are one run around the valley column, and a row whose
+        // squared y offset is larger holds a sub-run of it (dxx + dyy grows with dyy in doubles
+        // too). So the rows are taken from the nearest (the valley row) outwards, up and then
+        // down, and each run's ends are walked inwards from the last row's: O(nx + ny) tests
+        // for the same intervals (rather than two binary searches per row).
         lo_.resize(static_cast<std::size_t>(ny));
         hi_.resize(static_cast<std::size_t>(ny));
+        dyy_.resize(static_cast<std::size_t>(ny));
+        int valley_row = 0;
         for (int r = 0; r < ny; ++r) {
-            const double dy = g.center(Cell{0, y0_ + r}).y - p.y, dyy = dy * dy;
-            const auto in = [&](int k) { return !(dxx_[k] + dyy > range2); };
-            if (!in(valley)) {
-                lo_[r] = 1;
-                hi_[r] = 0;
-                continue;
-            }
-            int a = valley, b = nx - 1;  // the last column within range: in(a), and in(b) or past it
-            if (in(b)) a = b;
-            while (b - a > 1) {
-                const int m = a + (b - a) / 2;
-                (in(m) ? a : b) = m;
-            }
-            hi_[r] = x0_ + a;
-            a = 0;
-            b = valley;  // the first: in(b), and in(a) or before it
-            if (in(a)) b = a;
-            while (b - a > 1) {
-                const int m = a + (b - a) / 2;
-                (in(m) ? b : a) = m;
-            }
-            lo_[r] = x0_ + b;
+            const double dy = g.center(Cell{0, y0_ + r}).y - p.y;
+            dyy_[r] = dy * dy;
+            if (dyy_[r] < dyy_[valley_row]) valley_row = r;
         }
+        int first = 0, last = nx - 1;  // the valley row's run, where both directions start
+        auto runs = [&](int from, int to, int step, int lo, int hi) {
+            for (int r = from; r != to; r += step) {
+                const double dyy = dyy_[r];
+                const auto in = [&](int k) { return !(dxx_[k] + dyy > range2); };
+                if (!in(valley)) {  // and every row beyond it
+                    for (; r != to; r += step) lo_[r] = 1, hi_[r] = 0;
+                    return;
+                }
+                while (!in(hi)) --hi;  // stops at the valley at the latest
+                while (!in(lo)) ++lo;
+                lo_[r] = x0_ + lo;
+                hi_[r] = x0_ + hi;
+                if (r == valley_row) first = lo, last = hi;
+            }
+        };
+        runs(valley_row, ny, 1, 0, nx - 1);
+        runs(valley_row - 1, -1, -1, first, last);
         rows_ = static_cast<unsigned>(ny);
     }
     /// Whether cell (x, y) lies in the grid and within range of p.
@@ -184,6 +190,7 @@ private:
     int x0_ = 0, y0_ = 0;
     unsigned rows_ = 0;
     std::vector<double> dxx_;    // squared x offset of each candidate column's centre
+    std::vector<double> dyy_;    // squared y offset of each candidate row's centre
     std::vector<int> lo_, hi_;   // per row from y0_: the columns within range (lo > hi: none)
 };
 

@@ -1,6 +1,7 @@
 #include "coexplore/sim/observable_set.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -47,8 +48,9 @@ std::vector<std::uint8_t> component(const GridGeometry& g, const std::vector<std
 }  // namespace
 
 namespace {
-// Fewer poses than this per half are cast on one thread (a thread's start costs about a pose).
+// Fewer poses than this per thread are cast on one thread (a thread's start costs about a pose).
 constexpr std::size_t kPosesPerThread = 32;
+constexpr std::size_t kPosesPerChunk = 8;
 }  // namespace
 
 std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<Vec2>& starts, const UgvReach& reach) {
@@ -84,27 +86,33 @@ std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<V
     // Raw pointers: the marks are bytes, which may alias anything but a local (LaserDisk::View).
     const unsigned char* explorable = world.explorable_flags().data();
     const unsigned char* obstacle = world.obstacle_flags().data();
-    auto cast = [&](std::size_t from, std::size_t to, std::vector<std::uint8_t>& seen) {
+    // The poses in chunks that the threads take from a counter (the poses' costs differ with
+    // the open space around them, so fixed halves left one thread idle for a third of the time).
+    // The marks are a union, the same whichever thread casts a pose, and in whichever order.
+    std::atomic<std::size_t> next_chunk{0};
+    auto cast = [&](std::vector<std::uint8_t>& seen) {
         seen.assign(static_cast<std::size_t>(n), 0);
         std::uint8_t* mark = seen.data();
         LaserDisk disk;
-        for (std::size_t k = from; k < to; ++k) {
-            disk.reset(g, poses[k], reach.laser.range_m);
-            for (int r = 0; r < rays; ++r)
-                walk_laser_ray(g, disk, fan[r], [&](int i) {
-                    if (!explorable[i]) return false;
-                    mark[i] = 1;
-                    return !obstacle[i];
-                });
+        for (;;) {
+            const std::size_t from = next_chunk.fetch_add(kPosesPerChunk, std::memory_order_relaxed);
+            if (from >= poses.size()) return;
+            for (std::size_t k = from; k < std::min(from + kPosesPerChunk, poses.size()); ++k) {
+                disk.reset(g, poses[k], reach.laser.range_m);
+                for (int r = 0; r < rays; ++r)
+                    walk_laser_ray(g, disk, fan[r], [&](int i) {
+                        if (!explorable[i]) return false;
+                        mark[i] = 1;
+                        return !obstacle[i];
+                    });
+            }
         }
     };
-    // The poses in two halves, the second on a second thread when there are many: the marks
-    // are a union, the same whichever pose casts first.
+    // A second thread when there are many poses.
     std::vector<std::uint8_t> seen, other;
-    const std::size_t half = reach.threads > 1 && poses.size() >= 2 * kPosesPerThread ? poses.size() / 2 : poses.size();
     std::thread second;
-    if (half < poses.size()) second = std::thread(cast, half, poses.size(), std::ref(other));
-    cast(0, half, seen);
+    if (reach.threads > 1 && poses.size() >= 2 * kPosesPerThread) second = std::thread(cast, std::ref(other));
+    cast(seen);
     if (second.joinable()) {
         second.join();
         for (int i = 0; i < n; ++i) seen[i] |= other[i];
