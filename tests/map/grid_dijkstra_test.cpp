@@ -45,7 +45,7 @@ TEST(GridDijkstra, BucketDistancesWithinARangeEqualDijkstrasBitForBit) {
             if (g.contains(sc.x + kDx8[k], sc.y + kDy8[k])) free[g.index(sc.x + kDx8[k], sc.y + kDy8[k])] = 1;
         const double max_cells = trial < 6 ? 6.5 + 3 * trial : 40.0 + trial;
         auto passable = [&](int i) { return free[i] != 0; };
-        const GridDijkstra heap = grid_dijkstra_inline(g, start, passable, [&](int, double d) { return d <= max_cells; });
+        const GridDijkstra heap = grid_astar_inline(g, start, passable, [&](int, double d) { return d <= max_cells; }, [](int) { return 0.0; }, 0.0);
         if (trial % 2)
             grid_distances_within(g, start, passable, max_cells, buckets);
         else
@@ -63,6 +63,38 @@ TEST(GridDijkstra, BucketDistancesWithinARangeEqualDijkstrasBitForBit) {
             within += heap.distance_cells[i] <= max_cells;
         }
         EXPECT_GT(within, 20);
+    }
+}
+
+// grid_dijkstra_inline (a bucket queue) settles the cells of a binary heap's Dijkstra (A* with a
+// zero heuristic) in the same order, with the same distances, parents, reached cells and stop,
+// bit for bit: on open grids (many ties), cluttered ones and with a stop after some cells.
+TEST(GridDijkstra, TheBucketQueueSettlesInTheOrderOfTheHeap) {
+    Rng rng(11);
+    for (int trial = 0; trial < 12; ++trial) {
+        const GridGeometry g{30 + 3 * trial, 25 + trial, 0.1, 0, 0};
+        std::vector<std::uint8_t> free(static_cast<std::size_t>(g.size()), 1);
+        const double clutter = trial % 3 == 0 ? 0.0 : 0.1 * (trial % 3) + 0.05;
+        for (auto& f : free) f = rng.uniform() >= clutter;
+        const int start = g.index(g.width / 3, g.height / 2);
+        free[start] = 1;
+        auto passable = [&](int i) { return free[i] != 0; };
+        const int stop_after = trial % 4 == 3 ? g.size() / 5 : g.size() + 1;
+        std::vector<std::pair<int, double>> heap_order, bucket_order;
+        auto settle_into = [&](std::vector<std::pair<int, double>>& order) {
+            return [&order, stop_after](int i, double d) {
+                order.push_back({i, d});
+                return static_cast<int>(order.size()) < stop_after;
+            };
+        };
+        const GridDijkstra heap = grid_astar_inline(g, start, passable, settle_into(heap_order), [](int) { return 0.0; }, 0.0);
+        const GridDijkstra buckets = grid_dijkstra_inline(g, start, passable, settle_into(bucket_order));
+        ASSERT_GT(heap_order.size(), 50u) << "trial " << trial;
+        EXPECT_EQ(bucket_order, heap_order) << "trial " << trial;
+        EXPECT_EQ(buckets.distance_cells, heap.distance_cells) << "trial " << trial;
+        EXPECT_EQ(buckets.parent, heap.parent) << "trial " << trial;
+        EXPECT_EQ(buckets.reached, heap.reached) << "trial " << trial;
+        EXPECT_EQ(buckets.stopped_at, heap.stopped_at) << "trial " << trial;
     }
 }
 

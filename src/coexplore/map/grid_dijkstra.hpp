@@ -95,9 +95,51 @@ GridDijkstra grid_astar_inline(const GridGeometry& g, int start, Passable&& pass
 
 /// Settles cells in order of distance from start; settle(i, d) may return false to stop there.
 /// The template, for callers on a hot path (no call through std::function per neighbour).
+/// The result, the order of the settle calls and the cell it stopped at are those of
+/// grid_astar_inline with a zero heuristic and tolerance (Dijkstra's algorithm on a binary heap
+/// of (distance, cell) pairs), bit for bit, from Dial's bucket queue (Dial 1969): bucket k holds
+/// the entries whose distance d has floor(d) = k. A step is at least one cell long and
+/// fl(d + 1) >= k + 1 for d >= k, so once bucket k is reached nothing enters it any more; its
+/// entries sorted as pairs are the heap's next pops, in its order (no two entries are equal: a
+/// cell is entered again only with a smaller distance), and stale ones are skipped as there.
 template <typename Passable, typename Settle>
 GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& passable, Settle&& settle) {
-    return grid_astar_inline(g, start, passable, settle, [](int) { return 0.0; }, 0.0);
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    GridDijkstra out;
+    out.distance_cells.assign(static_cast<std::size_t>(g.size()), kInf);
+    out.parent.assign(static_cast<std::size_t>(g.size()), -1);
+    out.distance_cells[start] = 0;
+    out.reached.push_back(start);
+    using Item = std::pair<double, int>;
+    std::vector<std::vector<Item>> buckets(1);
+    std::vector<Item> current;
+    buckets[0].push_back({0.0, start});
+    for (std::size_t k = 0; k < buckets.size(); ++k) {
+        current.swap(buckets[k]);  // buckets may grow below; bucket k is complete
+        std::sort(current.begin(), current.end());
+        for (const Item& item : current) {
+            const int i = item.second;
+            const double d = out.distance_cells[i];
+            if (item.first > d) continue;  // stale
+            if (!settle(i, d)) {
+                out.stopped_at = i;
+                return out;
+            }
+            for_each_grid_step(g, i, passable, [&](int j, double step) {
+                const double nd = d + step;
+                if (nd < out.distance_cells[j]) {
+                    if (out.distance_cells[j] == kInf) out.reached.push_back(j);
+                    out.distance_cells[j] = nd;
+                    out.parent[j] = i;
+                    const auto b = static_cast<std::size_t>(nd);
+                    if (b >= buckets.size()) buckets.resize(b + 1);
+                    buckets[b].push_back({nd, j});
+                }
+            });
+        }
+        current.clear();
+    }
+    return out;
 }
 
 /// grid_distances_within's result and working memory, reused across calls.
