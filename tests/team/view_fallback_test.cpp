@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "coexplore/util/rng.hpp"
+#include "coexplore/util/worker_thread.hpp"
 
 namespace coex {
 namespace {
@@ -247,63 +248,111 @@ TEST(ViewFallback, CellsLeftOutArePromisedByNoView) {
     expect_same(best_view(r.b, r.at(6, 6), r.passable, r.missed, ViewParams{}, &cache, &left_out), v);
 }
 
+// A random room, 6 m x 6 m at 0.1 m: free space with obstacle blocks, a few unknown specks and
+// slivers inside, unknown beyond the right wall's gaps, some cells missed before; the UGV may
+// stand where a 7 x 7 square around it is free, and starts at the first such cell.
+struct RandomRoom {
+    BeliefMap b{GridGeometry{60, 60, 0.1, 0.0, 0.0}};
+    std::vector<std::uint8_t> passable;
+    std::vector<float> missed;
+    int start = -1;
+};
+
+RandomRoom random_room(std::uint64_t seed) {
+    RandomRoom room;
+    BeliefMap& b = room.b;
+    Rng rng(seed);
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            const bool wall = x == 0 || y == 0 || y == g.height - 1 || x == 45;
+            if (x > 45) continue;  // unknown
+            b.set(g.index(x, y), wall ? CellState::Occupied : CellState::Free, wall ? 1.0f : -1.0f);
+        }
+    for (int k = 0; k < 3; ++k) {  // gaps in the right wall
+        const int y0 = rng.uniform_int(2, 55);
+        for (int y = y0; y < y0 + rng.uniform_int(1, 3); ++y) b.set(g.index(45, y), CellState::Free);
+    }
+    for (int k = 0; k < 6; ++k) {  // obstacle blocks with an unknown inside
+        const int x0 = rng.uniform_int(3, 38), y0 = rng.uniform_int(3, 52), w = rng.uniform_int(2, 5), h = rng.uniform_int(2, 5);
+        for (int y = y0; y < y0 + h; ++y)
+            for (int x = x0; x < x0 + w; ++x) {
+                const bool inside = x > x0 && x < x0 + w - 1 && y > y0 && y < y0 + h - 1;
+                b.set(g.index(x, y), inside ? CellState::Unknown : CellState::Occupied, inside ? -1.0f : 1.0f);
+            }
+    }
+    for (int k = 0; k < 8; ++k) {  // specks and slivers
+        const int x0 = rng.uniform_int(2, 42), y0 = rng.uniform_int(2, 56), len = rng.uniform_int(1, 4);
+        const bool across = rng.uniform() < 0.5;
+        for (int j = 0; j < len; ++j) b.set(across ? g.index(x0 + j, y0) : g.index(x0, y0 + j), CellState::Unknown);
+    }
+    std::vector<std::uint8_t>& passable = room.passable;
+    std::vector<float>& missed = room.missed;
+    passable.assign(static_cast<std::size_t>(g.size()), 0);
+    missed.assign(passable.size(), kNever);
+    for (int y = 4; y < 56; ++y)
+        for (int x = 4; x < 42; ++x) {
+            bool clear = true;
+            for (int dy = -3; dy <= 3; ++dy)
+                for (int dx = -3; dx <= 3; ++dx) clear = clear && b.state(g.index(x + dx, y + dy)) == CellState::Free;
+            passable[g.index(x, y)] = clear ? 1 : 0;
+        }
+    for (int i = 0; i < g.size(); ++i)
+        if (b.state(i) == CellState::Unknown && rng.uniform() < 0.1) missed[i] = static_cast<float>(rng.uniform(0.5, 4.0));
+    int& start = room.start;
+    for (int i = 0; i < g.size() && start < 0; ++i)
+        if (passable[i]) start = i;
+    return room;
+}
+
 TEST(ViewFallback, CastingOnlyTheRaysTowardsUnknownEntriesGivesTheGainsOfEveryRay) {
-    // Random rooms, 6 m x 6 m at 0.1 m: free space with obstacle blocks, a few unknown specks
-    // and slivers inside, unknown beyond the right wall's gaps, some cells missed before. The
-    // rays cast only towards the unknown cells with a free 4-neighbour give the views of all
+    // The rays cast only towards the unknown cells with a free 4-neighbour give the views of all
     // rays, with the coarse and with the laser's fan.
     for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-        Rng rng(seed);
-        BeliefMap b(GridGeometry{60, 60, 0.1, 0.0, 0.0});
-        const GridGeometry& g = b.geometry();
-        for (int y = 0; y < g.height; ++y)
-            for (int x = 0; x < g.width; ++x) {
-                const bool wall = x == 0 || y == 0 || y == g.height - 1 || x == 45;
-                if (x > 45) continue;  // unknown
-                b.set(g.index(x, y), wall ? CellState::Occupied : CellState::Free, wall ? 1.0f : -1.0f);
-            }
-        for (int k = 0; k < 3; ++k) {  // gaps in the right wall
-            const int y0 = rng.uniform_int(2, 55);
-            for (int y = y0; y < y0 + rng.uniform_int(1, 3); ++y) b.set(g.index(45, y), CellState::Free);
-        }
-        for (int k = 0; k < 6; ++k) {  // obstacle blocks with an unknown inside
-            const int x0 = rng.uniform_int(3, 38), y0 = rng.uniform_int(3, 52), w = rng.uniform_int(2, 5), h = rng.uniform_int(2, 5);
-            for (int y = y0; y < y0 + h; ++y)
-                for (int x = x0; x < x0 + w; ++x) {
-                    const bool inside = x > x0 && x < x0 + w - 1 && y > y0 && y < y0 + h - 1;
-                    b.set(g.index(x, y), inside ? CellState::Unknown : CellState::Occupied, inside ? -1.0f : 1.0f);
-                }
-        }
-        for (int k = 0; k < 8; ++k) {  // specks and slivers
-            const int x0 = rng.uniform_int(2, 42), y0 = rng.uniform_int(2, 56), len = rng.uniform_int(1, 4);
-            const bool across = rng.uniform() < 0.5;
-            for (int j = 0; j < len; ++j) b.set(across ? g.index(x0 + j, y0) : g.index(x0, y0 + j), CellState::Unknown);
-        }
-        std::vector<std::uint8_t> passable(static_cast<std::size_t>(g.size()), 0);
-        std::vector<float> missed(passable.size(), kNever);
-        for (int y = 4; y < 56; ++y)
-            for (int x = 4; x < 42; ++x) {
-                bool clear = true;
-                for (int dy = -3; dy <= 3; ++dy)
-                    for (int dx = -3; dx <= 3; ++dx) clear = clear && b.state(g.index(x + dx, y + dy)) == CellState::Free;
-                passable[g.index(x, y)] = clear ? 1 : 0;
-            }
-        for (int i = 0; i < g.size(); ++i)
-            if (b.state(i) == CellState::Unknown && rng.uniform() < 0.1) missed[i] = static_cast<float>(rng.uniform(0.5, 4.0));
-        int start = -1;
-        for (int i = 0; i < g.size() && start < 0; ++i)
-            if (passable[i]) start = i;
-        ASSERT_GE(start, 0) << seed;
+        const RandomRoom r = random_room(seed);
+        ASSERT_GE(r.start, 0) << seed;
         for (const int rays : {120, 720}) {
             ViewParams some, all;
             some.rays = all.rays = rays;
             some.min_gain = all.min_gain = 1;  // every candidate's gain decides
             all.only_rays_into_unknown = false;
             SCOPED_TRACE("seed " + std::to_string(seed) + ", rays " + std::to_string(rays));
-            const ViewChoice with = best_view(b, start, passable, missed, some), without = best_view(b, start, passable, missed, all);
+            const ViewChoice with = best_view(r.b, r.start, r.passable, r.missed, some), without = best_view(r.b, r.start, r.passable, r.missed, all);
             expect_same(with, without);
         }
     }
+}
+
+TEST(ViewFallback, AWorkerCastsTheGainsOfOneThread) {
+    // The candidates' gains cast on two threads give the view of one, with and without caches
+    // (filled on two threads, then read after a change), on the lattice and on every cell.
+    WorkerThread worker;
+    int with_view = 0;
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+        RandomRoom r = random_room(seed);
+        ASSERT_GE(r.start, 0) << seed;
+        for (const int lattice : {1, 3}) {
+            ViewParams params;
+            params.lattice_cells = lattice;
+            params.min_gain = 1;
+            SCOPED_TRACE("seed " + std::to_string(seed) + ", lattice " + std::to_string(lattice));
+            ViewGainCache one_cache, two_cache;
+            const ViewChoice one = best_view(r.b, r.start, r.passable, r.missed, params, &one_cache);
+            expect_same(best_view(r.b, r.start, r.passable, r.missed, params, &two_cache, nullptr, &worker), one);
+            expect_same(best_view(r.b, r.start, r.passable, r.missed, params, nullptr, nullptr, &worker), one);
+            if (one.cells.empty()) continue;
+            ++with_view;
+            // The view is seen: its promised cells become free, noted in both caches.
+            RandomRoom seen = r;
+            for (const int i : one.promised) seen.b.set(i, CellState::Free);
+            one_cache.note_changes(seen.b, one.promised);
+            two_cache.note_changes(seen.b, one.promised);
+            const ViewChoice next = best_view(seen.b, seen.start, seen.passable, seen.missed, params, &one_cache);
+            expect_same(best_view(seen.b, seen.start, seen.passable, seen.missed, params, &two_cache, nullptr, &worker), next);
+            expect_same(best_view(seen.b, seen.start, seen.passable, seen.missed, params), next);
+        }
+    }
+    EXPECT_GE(with_view, 18);
 }
 
 }  // namespace

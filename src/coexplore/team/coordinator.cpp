@@ -481,7 +481,7 @@ UgvPlan Coordinator::ugv_view_plan(const BeliefMap& belief, Ground& m, const std
     const int laser_rays = static_cast<int>(std::lround(360.0 / c_.ugv.laser_resolution_deg));  // LaserScanner::rays()
     ViewChoice v = best_view_coarse_then_dense(belief, g.index(c), passable_, ugv_view_missed_from_, params, laser_rays,
                                                c_.keep_view_gains ? &m.view_gains[0] : nullptr, c_.keep_view_gains ? &m.view_gains[1] : nullptr,
-                                               &view_left_out_);
+                                               &view_left_out_, worker_.get());
     for (int i : claim) view_left_out_[i] = 0;
     m.view_claim = std::move(claim);
     if (v.cells.empty()) return {};

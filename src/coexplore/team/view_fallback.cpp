@@ -1,6 +1,7 @@
 #include "coexplore/team/view_fallback.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -35,13 +36,43 @@ bool borders_free(const BeliefMap& belief, int x, int y) {
     return false;
 }
 
+// A thread's working memory for promised_cells, kept between calls: the marks of the cells a
+// view has counted (stamp[i] == the view's generation), the rays to cast, the cells.
+struct CastScratch {
+    std::vector<int> stamp;
+    int generation = 0;
+    std::vector<std::uint8_t> cast;
+    std::vector<int> cells;
+    int next_generation() {
+        if (generation == std::numeric_limits<int>::max()) {  // wraps: every mark is cleared
+            std::fill(stamp.begin(), stamp.end(), 0);
+            generation = 0;
+        }
+        return ++generation;
+    }
+};
+
+CastScratch& cast_scratch(int cells) {
+    thread_local CastScratch scratch;
+    if (scratch.stamp.size() != static_cast<std::size_t>(cells)) {
+        scratch.stamp.assign(static_cast<std::size_t>(cells), 0);
+        scratch.generation = 0;
+    }
+    return scratch;
+}
+
+// Candidates whose gains a thread casts at a time (the two threads take chunks from a counter).
+constexpr std::size_t kCandidatesPerChunk = 16;
+
 // The unknown cells a laser at p would reach on the belief, each once, leaving out those a view
 // as near or nearer than retry_distance_factor x missed_from_m missed before.
 // fan: ray_fan(params.rays); cast: when given, only the rays k with cast[k] (the others reach
 // no unknown cell: RaysIntoUnknown).
 void promised_cells(const BeliefMap& belief, Vec2 p, const std::vector<float>& missed_from_m, const std::vector<std::uint8_t>* left_out,
-                    const ViewParams& params, const std::vector<Vec2>& fan, std::vector<int>& stamp, int generation, std::vector<int>& out,
+                    const ViewParams& params, const std::vector<Vec2>& fan, CastScratch& marks, std::vector<int>& out,
                     const std::vector<std::uint8_t>* cast = nullptr) {
+    const int generation = marks.next_generation();
+    std::vector<int>& stamp = marks.stamp;
     const GridGeometry& g = belief.geometry();
     out.clear();
     thread_local LaserDisk disk;
@@ -88,8 +119,9 @@ public:
                 entries_.push_back(g.center(Cell{x, y}));
             }
     }
-    /// The rays of fan(rays) from p to cast (null: all of them); valid until the next call.
-    const std::vector<std::uint8_t>* from(Vec2 p, int rays) {
+    /// The rays of fan(rays) from p to cast, in `cast` (null: all of them); valid until the
+    /// next call with the same buffer (one per thread).
+    const std::vector<std::uint8_t>* from(Vec2 p, int rays, std::vector<std::uint8_t>& cast_) const {
         if (too_many_) return nullptr;
         constexpr double kTwoPi = 6.283185307179586476925286766559;
         cast_.assign(static_cast<std::size_t>(rays), 0);
@@ -115,7 +147,6 @@ private:
     double range_m_ = 0, res_ = 0;
     bool too_many_ = false;
     std::vector<Vec2> entries_;
-    std::vector<std::uint8_t> cast_;
 };
 
 // The octile distance [cells] of each cell to the nearest source: an unknown cell that
@@ -213,7 +244,7 @@ void ViewGainCache::note_changes(const BeliefMap& belief, const std::vector<int>
 }
 
 ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
-                     const ViewParams& params, ViewGainCache* cache, const std::vector<std::uint8_t>* left_out) {
+                     const ViewParams& params, ViewGainCache* cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
     const GridGeometry& g = belief.geometry();
     require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
     require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
@@ -234,25 +265,44 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
                 candidates.push_back(i);
             return static_cast<int>(candidates.size()) < params.max_candidates;
         });
-    std::vector<int> stamp(static_cast<std::size_t>(g.size()), 0), cells;
     const std::vector<Vec2> fan = ray_fan(params.rays);
-    double best_score = 0;
-    int generation = 0, chosen = -1;
     if (cache && !cache->matches(belief, params)) cache->reset(belief, params);
     RaysIntoUnknown rays_into_unknown(belief, params);
-    for (int i : candidates) {
-        int gain = 0;
-        if (cache && cache->computed_[i] == cache->epoch_[cache->block_of(i)]) {
-            gain = cache->gain_[i];
-        } else {
-            promised_cells(belief, g.center(i), missed_from_m, left_out, params, fan, stamp, ++generation, cells,
-                           rays_into_unknown.from(g.center(i), params.rays));
-            gain = static_cast<int>(cells.size());
-            if (cache) {
-                cache->gain_[i] = gain;
-                cache->computed_[i] = cache->epoch_[cache->block_of(i)];
+    // The gains: from the cache where it holds them, else cast; the casts of many candidates on
+    // two threads (chunks taken from a counter, each thread with its own marks; a gain is a
+    // count of distinct cells, the same on either thread). Then the choice in candidate order.
+    std::vector<int> gains(candidates.size(), 0), missing;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+        const int i = candidates[k];
+        if (cache && cache->computed_[i] == cache->epoch_[cache->block_of(i)]) gains[k] = cache->gain_[i];
+        else missing.push_back(static_cast<int>(k));
+    }
+    std::atomic<std::size_t> next_chunk{0};
+    auto cast_chunks = [&] {
+        CastScratch& scratch = cast_scratch(g.size());
+        for (;;) {
+            const std::size_t from = next_chunk.fetch_add(kCandidatesPerChunk, std::memory_order_relaxed);
+            if (from >= missing.size()) return;
+            for (std::size_t m = from; m < std::min(from + kCandidatesPerChunk, missing.size()); ++m) {
+                const int k = missing[m];
+                const Vec2 p = g.center(candidates[k]);
+                promised_cells(belief, p, missed_from_m, left_out, params, fan, scratch, scratch.cells, rays_into_unknown.from(p, params.rays, scratch.cast));
+                gains[k] = static_cast<int>(scratch.cells.size());
             }
         }
+    };
+    if (worker && missing.size() >= 2 * kCandidatesPerChunk) run_both(worker, cast_chunks, cast_chunks);
+    else cast_chunks();
+    if (cache)
+        for (const int k : missing) {
+            const int i = candidates[k];
+            cache->gain_[i] = gains[k];
+            cache->computed_[i] = cache->epoch_[cache->block_of(i)];
+        }
+    double best_score = 0;
+    int chosen = -1;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+        const int i = candidates[k], gain = gains[k];
         if (gain < params.min_gain) continue;
         const double d_m = paths.distance_cells[i] * g.resolution_m;
         const double score = static_cast<double>(gain) / (1.0 + d_m);
@@ -264,7 +314,7 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
         }
     }
     if (chosen < 0) return best;
-    promised_cells(belief, g.center(chosen), missed_from_m, left_out, params, fan, stamp, ++generation, best.promised);
+    promised_cells(belief, g.center(chosen), missed_from_m, left_out, params, fan, cast_scratch(g.size()), best.promised);
     for (int i = chosen; i >= 0; i = paths.parent[i]) best.cells.push_back(i);
     std::reverse(best.cells.begin(), best.cells.end());
     return best;
@@ -272,19 +322,19 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
 
 ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
                                        const std::vector<float>& missed_from_m, ViewParams params, int dense_rays, ViewGainCache* coarse_cache,
-                                       ViewGainCache* dense_cache, const std::vector<std::uint8_t>* left_out) {
-    ViewChoice v = best_view(belief, start, passable, missed_from_m, params, coarse_cache, left_out);
+                                       ViewGainCache* dense_cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
+    ViewChoice v = best_view(belief, start, passable, missed_from_m, params, coarse_cache, left_out, worker);
     if (!v.cells.empty()) return v;
     if (dense_rays > params.rays) {
         params.rays = dense_rays;
-        v = best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out);
+        v = best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out, worker);
         if (!v.cells.empty()) return v;
     } else {
         dense_cache = coarse_cache;
     }
     if (!params.every_cell_last || params.lattice_cells <= 1) return v;
     params.lattice_cells = 1;
-    return best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out);
+    return best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out, worker);
 }
 
 }  // namespace coex

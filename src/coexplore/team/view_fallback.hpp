@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "coexplore/map/belief_map.hpp"
+#include "coexplore/util/worker_thread.hpp"
 
 namespace coex {
 
@@ -64,7 +65,7 @@ public:
 
 private:
     friend ViewChoice best_view(const BeliefMap&, int, const std::vector<std::uint8_t>&, const std::vector<float>&, const ViewParams&,
-                                ViewGainCache*, const std::vector<std::uint8_t>*);
+                                ViewGainCache*, const std::vector<std::uint8_t>*, WorkerThread*);
     bool matches(const BeliefMap& belief, const ViewParams& params) const;
     void reset(const BeliefMap& belief, const ViewParams& params);
     int block_of(int i) const;
@@ -85,8 +86,11 @@ private:
 /// were computed are taken from it (the result is the same).
 /// left_out: when given, the unknown cells flagged there are promised by no view (left to
 /// another vehicle, a UAV that flies to them).
+/// worker: when given, the gains of many candidates are cast on it too (the same result). It
+/// must run nothing else meanwhile.
 ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
-                     const ViewParams& params, ViewGainCache* cache = nullptr, const std::vector<std::uint8_t>* left_out = nullptr);
+                     const ViewParams& params, ViewGainCache* cache = nullptr, const std::vector<std::uint8_t>* left_out = nullptr,
+                     WorkerThread* worker = nullptr);
 
 /// best_view with params.rays, and when that finds no view, with dense_rays (the laser's own
 /// fan, when denser): the unknown cells left after the views so far are often slivers between
@@ -98,6 +102,6 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
 ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
                                        const std::vector<float>& missed_from_m, ViewParams params, int dense_rays,
                                        ViewGainCache* coarse_cache = nullptr, ViewGainCache* dense_cache = nullptr,
-                                       const std::vector<std::uint8_t>* left_out = nullptr);
+                                       const std::vector<std::uint8_t>* left_out = nullptr, WorkerThread* worker = nullptr);
 
 }  // namespace coex
