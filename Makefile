@@ -8,7 +8,7 @@ SANITIZE_DIR ?= build-sanitize
 TSAN_DIR ?= build-tsan
 # The tests of the code that runs on two threads (the worker, the laser, the field's two
 # subtrees, the trajectory's two axes, the coordinator and whole runs on one thread and two).
-TSAN_TESTS ?= WorkerThread.*:Laser.*:MultifrontalLaplace.*:DirectField.*:Bernstein.*:Coordinator.*:Simulator.TheSecondThreadChangesNoDecision
+TSAN_TESTS ?= WorkerThread.*:Laser.*:ObservableSet.*:ViewFallback.AWorker*:MultifrontalLaplace.*:DirectField.*:Bernstein.*:Coordinator.*:Simulator.TheSecondThreadChangesNoDecision
 
 .PHONY: all setup build test test-sanitize test-tsan fuzz soak demo bench clean
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
@@ -113,6 +114,25 @@ TEST(Laser, TwoThreadsGiveTheCellsOfOneInTheSameOrder) {
             cells += a.size();
         }
     EXPECT_GT(cells, 10u * 2000u);  // the scans are not trivial
+}
+
+TEST(Laser, WorkBeforeTheRaysRunsOnceOnTheCallingThread) {
+    // The caller's work given to a scan (the simulator's camera captures) runs once, on the
+    // calling thread, with a worker and without, and the scan is the same.
+    const World w = walled_world();
+    WorkerThread worker;
+    LaserScanner one, two;
+    for (WorkerThread* on : {static_cast<WorkerThread*>(nullptr), &worker}) {
+        int runs = 0;
+        std::thread::id ran_on;
+        const Observation b = two.scan(w, {6.013, 6.021}, on, [&] {
+            ++runs;
+            ran_on = std::this_thread::get_id();
+        });
+        EXPECT_EQ(runs, 1);
+        EXPECT_EQ(ran_on, std::this_thread::get_id());
+        EXPECT_TRUE(same_observation(one.scan(w, {6.013, 6.021}), b));
+    }
 }
 
 TEST(LaserPreview, RaysStopAtKnownObstaclesAndAfterTheirShareOfUnknownSpace) {

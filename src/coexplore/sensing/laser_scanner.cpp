@@ -63,7 +63,7 @@ void LaserScanner::cast(const World& world, int k0, int k1, std::vector<std::uin
         });
 }
 
-Observation LaserScanner::scan(const World& world, Vec2 p, WorkerThread* worker) {
+Observation LaserScanner::scan(const World& world, Vec2 p, WorkerThread* worker, const std::function<void()>& before) {
     const GridGeometry& g = world.geometry();
     const auto cells = static_cast<std::size_t>(g.size());
     disk_.reset(g, p, params_.range_m);
@@ -71,6 +71,7 @@ Observation LaserScanner::scan(const World& world, Vec2 p, WorkerThread* worker)
     Observation out;
     out.reserve(last_size_ + last_size_ / 4);  // consecutive scans see about as many cells
     if (!worker) {
+        if (before) before();
         const std::uint32_t mark = reserve_marks(1, cells);
         cast(world, 0, rays, stamp_[0], mark, mark, out);
         last_size_ = out.size();
@@ -96,7 +97,10 @@ Observation LaserScanner::scan(const World& world, Vec2 p, WorkerThread* worker)
             cast(world, rays * c / chunks, rays * (c + 1) / chunks, stamp_[thread], first, first + static_cast<std::uint32_t>(c), chunk_out_[c]);
         }
     };
-    run_both(worker, [&] { take_chunks(1); }, [&] { take_chunks(0); });
+    run_both(worker, [&] { take_chunks(1); }, [&] {
+        if (before) before();
+        take_chunks(0);
+    });
     for (int c = 0; c < chunks; ++c) {
         const std::uint32_t* other = stamp_[1 - chunk_thread_[c]].data();
         const std::uint32_t earlier = first + static_cast<std::uint32_t>(c);  // marks of the chunks before c

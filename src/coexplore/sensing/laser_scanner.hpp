@@ -3,6 +3,7 @@
 // (Amanatides & Woo 1987) up to the range; cells along it are observed free, the first obstacle
 // cell is observed occupied and stops the ray. Obstacle interiors are never seen.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "coexplore/map/belief_map.hpp"
@@ -36,8 +37,10 @@ public:
     /// One scan from position p [m]; each cell appears once in the result, in the order in
     /// which the rays 0, 1, ... first enter it. With a worker, the rays are cast in chunks on
     /// both threads and merged into the same cells in the same order (WorkerThread: the worker
-    /// runs nothing else meanwhile).
-    Observation scan(const World& world, Vec2 p, WorkerThread* worker = nullptr);
+    /// runs nothing else meanwhile). `before`, when given, is other work of the caller's that this
+    /// thread does before it takes rays, while the worker begins on them (the simulator's camera
+    /// captures: the frame's sensing on both threads); it must not touch the scanner.
+    Observation scan(const World& world, Vec2 p, WorkerThread* worker = nullptr, const std::function<void()>& before = {});
     /// Rays per turn: 360 / angular resolution, rounded.
     int rays() const;
     /// The same scan as ranges (LaserRanges).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "coexplore/map/start_pose.hpp"
@@ -164,10 +165,23 @@ void TeamSimulation::integrate(int k, Observation obs, Observer who) {
 
 const std::vector<int>& TeamSimulation::sense(double now) {
     changed_.clear();
+    // The cameras capture on this thread while the worker begins on the first laser scan (both
+    // read the ground truth only); the observations are integrated in the team's order, lasers
+    // first, as one thread would.
+    std::vector<Observation> captures(team_.size());
+    const std::function<void()> capture = [&] {
+        for (std::size_t k = 0; k < team_.size(); ++k)
+            if (team_[k].kind == VehicleKind::Aerial) captures[k] = team_[k].camera->capture(world_, team_[k].vehicle.p);
+    };
+    bool captured = false;
     for (std::size_t k = 0; k < team_.size(); ++k)
-        if (team_[k].kind == VehicleKind::Ground) integrate(static_cast<int>(k), laser_.scan(world_, team_[k].vehicle.p, worker_), Observer::Ugv);
+        if (team_[k].kind == VehicleKind::Ground) {
+            integrate(static_cast<int>(k), laser_.scan(world_, team_[k].vehicle.p, worker_, captured ? std::function<void()>{} : capture), Observer::Ugv);
+            captured = true;
+        }
+    if (!captured) capture();
     for (std::size_t k = 0; k < team_.size(); ++k)
-        if (team_[k].kind == VehicleKind::Aerial) integrate(static_cast<int>(k), team_[k].camera->capture(world_, team_[k].vehicle.p), Observer::Uav);
+        if (team_[k].kind == VehicleKind::Aerial) integrate(static_cast<int>(k), std::move(captures[k]), Observer::Uav);
     const ObservableCounts& n = result_.observable;
     result_.progress.push_back({now, known_ / explorable_, known_ugv_ / explorable_, known_uav_ / explorable_, coverage(),
                                 n.ugv > 0 ? covered_ugv_ / n.ugv : 0.0, n.uav > 0 ? covered_uav_ / n.uav : 0.0});
