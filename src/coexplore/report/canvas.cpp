@@ -1,8 +1,10 @@
 #include "coexplore/report/canvas.hpp"
 
 #include <cairo.h>
+#include <png.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "coexplore/util/atomic_file.hpp"
 #include "coexplore/util/error.hpp"
@@ -88,19 +90,43 @@ void Canvas::text(double x_px, double y_px, const std::string& s, double size_px
     cairo_show_text(cr_, s.c_str());
 }
 
-namespace {
-cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
-    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-    return CAIRO_STATUS_SUCCESS;
+std::string encode_png(cairo_surface_t* surface, const std::string& path) {
+    require(cairo_image_surface_get_format(surface) == CAIRO_FORMAT_RGB24, "encode_png: an RGB24 surface");
+    cairo_surface_flush(surface);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
+    const int w = cairo_image_surface_get_width(surface), h = cairo_image_surface_get_height(surface);
+    // RGB24: each pixel a 32-bit word 0x00RRGGBB in the machine's byte order.
+    std::vector<unsigned char> rgb(static_cast<std::size_t>(3) * static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    for (int y = 0; y < h; ++y) {
+        const unsigned char* row = data + static_cast<std::size_t>(y) * static_cast<std::size_t>(stride);
+        unsigned char* out = rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 3;
+        for (int x = 0; x < w; ++x, out += 3) {
+            std::uint32_t p;
+            std::memcpy(&p, row + 4 * static_cast<std::size_t>(x), 4);
+            out[0] = static_cast<unsigned char>(p >> 16);
+            out[1] = static_cast<unsigned char>(p >> 8);
+            out[2] = static_cast<unsigned char>(p);
+        }
+    }
+    // libpng's simplified API (errors in the struct, no longjmp), its fast setting: cairo's own
+    // writer took 25-37 ms per picture of a 200 x 200 run, 3-5 % of the run; this one 7-12 ms,
+    // for files of about the same size (trajectories) or up to 4 times larger (flat maps).
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = static_cast<png_uint_32>(w);
+    png.height = static_cast<png_uint_32>(h);
+    png.format = PNG_FORMAT_RGB;
+    png.flags = PNG_IMAGE_FLAG_FAST;
+    png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);
+    std::string bytes(size, '\0');
+    const bool ok = png_image_write_to_memory(&png, bytes.data(), &size, 0, rgb.data(), 0, nullptr) != 0;
+    png_image_free(&png);
+    if (!ok) throw InputError(path, 0, "cannot encode PNG");
+    bytes.resize(size);
+    return bytes;
 }
-}  // namespace
 
-void Canvas::write_png(const std::string& path) {
-    std::string bytes;
-    cairo_surface_flush(surface_);
-    if (cairo_surface_write_to_png_stream(surface_, append_to_string, &bytes) != CAIRO_STATUS_SUCCESS)
-        throw InputError(path, 0, "cannot encode PNG");
-    write_file_atomically(path, bytes);
-}
+void Canvas::write_png(const std::string& path) { write_file_atomically(path, encode_png(surface_, path)); }
 
 }  // namespace coex

@@ -51,4 +51,8 @@ private:
     cairo_t* cr_;
 };
 
+/// The picture on a cairo RGB24 image surface as PNG bytes (8-bit RGB); `path` names the file in
+/// the error when encoding fails.
+std::string encode_png(cairo_surface_t* surface, const std::string& path);
+
 }  // namespace coex

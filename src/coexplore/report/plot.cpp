@@ -6,16 +6,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coexplore/report/canvas.hpp"
 #include "coexplore/util/atomic_file.hpp"
 #include "coexplore/util/error.hpp"
 
 namespace coex {
 
 namespace {
-cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
-    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-    return CAIRO_STATUS_SUCCESS;
-}
 double nice_step(double range) {
     const double raw = range / 6.0, mag = std::pow(10.0, std::floor(std::log10(raw)));
     for (double m : {1.0, 2.0, 5.0, 10.0})
@@ -91,12 +88,15 @@ void write_line_plot(const std::string& png, const std::string& title, const std
         cairo_move_to(cr, w - right - 160, ly + 4);
         cairo_show_text(cr, s.label.c_str());
     }
-    std::string bytes;
-    cairo_surface_flush(surface);
-    const cairo_status_t st = cairo_surface_write_to_png_stream(surface, append, &bytes);
     cairo_destroy(cr);
+    std::string bytes;
+    try {
+        bytes = encode_png(surface, png);
+    } catch (...) {
+        cairo_surface_destroy(surface);
+        throw;
+    }
     cairo_surface_destroy(surface);
-    if (st != CAIRO_STATUS_SUCCESS) throw InputError(png, 0, "cannot encode PNG");
     write_file_atomically(png, bytes);
 }
 
