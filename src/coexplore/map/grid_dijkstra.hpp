@@ -36,6 +36,22 @@ void for_each_grid_step(const GridGeometry& g, int i, Passable&& passable, Step&
     }
 }
 
+/// The relaxation of the searches below: each step from the settled cell i (at distance d) that
+/// shortens a cell's distance sets it and the cell's parent, and push(j, new distance) enters
+/// the cell into the search's queue.
+template <typename Passable, typename Push>
+void relax_grid_steps(const GridGeometry& g, int i, double d, Passable&& passable, GridDijkstra& out, Push&& push) {
+    for_each_grid_step(g, i, passable, [&](int j, double step) {
+        const double nd = d + step;
+        if (nd < out.distance_cells[j]) {
+            if (out.distance_cells[j] == std::numeric_limits<double>::infinity()) out.reached.push_back(j);
+            out.distance_cells[j] = nd;
+            out.parent[j] = i;
+            push(j, nd);
+        }
+    });
+}
+
 /// A* (Hart, Nilsson & Raphael 1968) over the same graph: settles cells in order of distance
 /// plus heuristic(i), an admissible and consistent estimate of the distance left [cells];
 /// settle(i, d) may return false to stop there (at the goal). An entry is stale when its key
@@ -74,15 +90,7 @@ void grid_astar_into(const GridGeometry& g, int start, Passable&& passable, Sett
             out.stopped_at = i;
             return;
         }
-        for_each_grid_step(g, i, passable, [&](int j, double step) {
-            const double nd = d + step;
-            if (nd < out.distance_cells[j]) {
-                if (out.distance_cells[j] == kInf) out.reached.push_back(j);
-                out.distance_cells[j] = nd;
-                out.parent[j] = i;
-                open.push({nd + heuristic(j), j});
-            }
-        });
+        relax_grid_steps(g, i, d, passable, out, [&](int j, double nd) { open.push({nd + heuristic(j), j}); });
     }
 }
 
@@ -125,16 +133,10 @@ GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& p
                 out.stopped_at = i;
                 return out;
             }
-            for_each_grid_step(g, i, passable, [&](int j, double step) {
-                const double nd = d + step;
-                if (nd < out.distance_cells[j]) {
-                    if (out.distance_cells[j] == kInf) out.reached.push_back(j);
-                    out.distance_cells[j] = nd;
-                    out.parent[j] = i;
-                    const auto b = static_cast<std::size_t>(nd);
-                    if (b >= buckets.size()) buckets.resize(b + 1);
-                    buckets[b].push_back({nd, j});
-                }
+            relax_grid_steps(g, i, d, passable, out, [&](int j, double nd) {
+                const auto b = static_cast<std::size_t>(nd);
+                if (b >= buckets.size()) buckets.resize(b + 1);
+                buckets[b].push_back({nd, j});
             });
         }
         current.clear();
