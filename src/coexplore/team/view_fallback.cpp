@@ -119,12 +119,12 @@ public:
                 entries_.push_back(g.center(Cell{x, y}));
             }
     }
-    /// The rays of fan(rays) from p to cast, in `cast` (null: all of them); valid until the
+    /// The rays of fan(rays) from p to cast, in `out` (null: all of them); valid until the
     /// next call with the same buffer (one per thread).
-    const std::vector<std::uint8_t>* from(Vec2 p, int rays, std::vector<std::uint8_t>& cast_) const {
+    const std::vector<std::uint8_t>* from(Vec2 p, int rays, std::vector<std::uint8_t>& out) const {
         if (too_many_) return nullptr;
         constexpr double kTwoPi = 6.283185307179586476925286766559;
-        cast_.assign(static_cast<std::size_t>(rays), 0);
+        out.assign(static_cast<std::size_t>(rays), 0);
         const double r = 0.5 * std::sqrt(2.0) * res_ * 1.01;  // the bounding circle of a cell, with a margin
         const double reach = range_m_ + r;
         for (const Vec2 e : entries_) {
@@ -133,14 +133,14 @@ public:
             const double d = std::hypot(dx, dy);
             if (d > reach) continue;
             if (d <= r * 1.5) {
-                std::fill(cast_.begin(), cast_.end(), 1);
+                std::fill(out.begin(), out.end(), 1);
                 break;
             }
             const double a = std::atan2(dy, dx), half = std::asin(r / d) + 1e-9;
             const int k0 = static_cast<int>(std::floor((a - half) * rays / kTwoPi)), k1 = static_cast<int>(std::ceil((a + half) * rays / kTwoPi));
-            for (int k = k0; k <= k1; ++k) cast_[static_cast<std::size_t>(((k % rays) + rays) % rays)] = 1;
+            for (int k = k0; k <= k1; ++k) out[static_cast<std::size_t>(((k % rays) + rays) % rays)] = 1;
         }
-        return &cast_;
+        return &out;
     }
 
 private:
