@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -125,9 +126,14 @@ TEST(Laser, WorkBeforeTheRaysRunsOnceOnTheCallingThread) {
     for (WorkerThread* on : {static_cast<WorkerThread*>(nullptr), &worker}) {
         int runs = 0;
         std::thread::id ran_on;
+        if (on) {  // spinning (for 10 ms after a wake), so that it would take at once what it is handed
+            on->wake();
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
         const Observation b = two.scan(w, {6.013, 6.021}, on, [&] {
             ++runs;
             ran_on = std::this_thread::get_id();
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the worker's rays meanwhile
         });
         EXPECT_EQ(runs, 1);
         EXPECT_EQ(ran_on, std::this_thread::get_id());
