@@ -123,7 +123,8 @@ TEST(Laser, WorkBeforeTheRaysRunsOnceOnTheCallingThread) {
     const World w = walled_world();
     WorkerThread worker;
     LaserScanner one, two;
-    for (WorkerThread* on : {static_cast<WorkerThread*>(nullptr), &worker}) {
+    // Five scans with the worker: a scan that handed the work to it would show in most of them.
+    for (WorkerThread* on : {static_cast<WorkerThread*>(nullptr), &worker, &worker, &worker, &worker, &worker}) {
         int runs = 0;
         std::thread::id ran_on;
         if (on) {  // spinning (for 10 ms after a wake), so that it would take at once what it is handed
