@@ -6,6 +6,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace coex {
@@ -152,6 +153,28 @@ TEST(WorkerThread, WaitOrRunRunsAPostedTaskOnceOnEitherThread) {
     w.post([&] { value = 9; });
     w.wait();
     EXPECT_EQ(value, 9);
+}
+
+TEST(WorkerThread, TakeChunksRunsEveryItemOnceOnTwoThreads) {
+    // The two threads share the counter: every item of [0, n) in exactly one chunk, chunks of
+    // the given size (the last one shorter), none beyond n; also for n = 0 and a chunk larger
+    // than n.
+    WorkerThread w;
+    for (const std::pair<std::size_t, std::size_t>& c : {std::pair<std::size_t, std::size_t>{1000, 7}, {0, 4}, {5, 16}, {64, 1}}) {
+        const std::size_t n = c.first, chunk = c.second;
+        std::vector<int> runs(n, 0);
+        std::atomic<std::size_t> next{0};
+        std::atomic<int> bad_chunks{0};
+        auto take = [&] {
+            take_chunks(next, n, chunk, [&](std::size_t from, std::size_t to) {
+                if (!(from < to && to <= n && (to - from == chunk || to == n))) ++bad_chunks;
+                for (std::size_t k = from; k < to; ++k) ++runs[k];  // each chunk by one thread
+            });
+        };
+        run_both(&w, take, take);
+        EXPECT_EQ(bad_chunks.load(), 0) << n;
+        for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(runs[k], 1) << "item " << k << " of " << n;
+    }
 }
 
 }  // namespace coex

@@ -90,16 +90,17 @@ Observation LaserScanner::scan(const World& world, Vec2 p, WorkerThread* worker,
     chunk_out_.resize(static_cast<std::size_t>(chunks));
     chunk_thread_.assign(static_cast<std::size_t>(chunks), 0);
     for (Observation& c : chunk_out_) c.clear();
-    std::atomic<int> next{0};
-    const auto take_chunks = [&](int thread) {
-        for (int c; (c = next.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+    std::atomic<std::size_t> next{0};
+    const auto cast_chunks = [&](int thread) {
+        take_chunks(next, static_cast<std::size_t>(chunks), 1, [&](std::size_t from, std::size_t) {
+            const int c = static_cast<int>(from);
             chunk_thread_[c] = static_cast<std::uint8_t>(thread);
             cast(world, rays * c / chunks, rays * (c + 1) / chunks, stamp_[thread], first, first + static_cast<std::uint32_t>(c), chunk_out_[c]);
-        }
+        });
     };
-    run_both(worker, [&] { take_chunks(1); }, [&] {
+    run_both(worker, [&] { cast_chunks(1); }, [&] {
         if (before) before();
-        take_chunks(0);
+        cast_chunks(0);
     });
     for (int c = 0; c < chunks; ++c) {
         const std::uint32_t* other = stamp_[1 - chunk_thread_[c]].data();

@@ -10,6 +10,7 @@
 #include "coexplore/map/inflation.hpp"
 #include "coexplore/sensing/grid_ray.hpp"
 #include "coexplore/util/error.hpp"
+#include "coexplore/util/worker_thread.hpp"
 
 namespace coex {
 
@@ -94,10 +95,8 @@ std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<V
         seen.assign(static_cast<std::size_t>(n), 0);
         std::uint8_t* mark = seen.data();
         LaserDisk disk;
-        for (;;) {
-            const std::size_t from = next_chunk.fetch_add(kPosesPerChunk, std::memory_order_relaxed);
-            if (from >= poses.size()) return;
-            for (std::size_t k = from; k < std::min(from + kPosesPerChunk, poses.size()); ++k) {
+        take_chunks(next_chunk, poses.size(), kPosesPerChunk, [&](std::size_t from, std::size_t to) {
+            for (std::size_t k = from; k < to; ++k) {
                 disk.reset(g, poses[k], reach.laser.range_m);
                 for (int r = 0; r < rays; ++r)
                     walk_laser_ray(g, disk, fan[r], [&](int i) {
@@ -106,7 +105,7 @@ std::vector<std::uint8_t> ugv_observable(const World& world, const std::vector<V
                         return !obstacle[i];
                     });
             }
-        }
+        });
     };
     // A second thread when there are many poses.
     std::vector<std::uint8_t> seen, other;

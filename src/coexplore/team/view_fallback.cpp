@@ -280,16 +280,14 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     std::atomic<std::size_t> next_chunk{0};
     auto cast_chunks = [&] {
         CastScratch& scratch = cast_scratch(g.size());
-        for (;;) {
-            const std::size_t from = next_chunk.fetch_add(kCandidatesPerChunk, std::memory_order_relaxed);
-            if (from >= missing.size()) return;
-            for (std::size_t m = from; m < std::min(from + kCandidatesPerChunk, missing.size()); ++m) {
+        take_chunks(next_chunk, missing.size(), kCandidatesPerChunk, [&](std::size_t from, std::size_t to) {
+            for (std::size_t m = from; m < to; ++m) {
                 const int k = missing[m];
                 const Vec2 p = g.center(candidates[k]);
                 promised_cells(belief, p, missed_from_m, left_out, params, fan, scratch, scratch.cells, rays_into_unknown.from(p, params.rays, scratch.cast));
                 gains[k] = static_cast<int>(scratch.cells.size());
             }
-        }
+        });
     };
     if (worker && missing.size() >= 2 * kCandidatesPerChunk) run_both(worker, cast_chunks, cast_chunks);
     else cast_chunks();

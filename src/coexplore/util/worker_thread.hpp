@@ -12,8 +12,10 @@
 // wake(), which a caller sends ahead of a post() it expects (the coordinator at the start of a
 // frame in which a UAV plans); the waiting thread for kSpinWait. Then they block (std::atomic
 // wait), so that an idle worker costs nothing.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <exception>
 #include <functional>
 #include <thread>
@@ -78,6 +80,19 @@ void run_both(WorkerThread* worker, First&& first, Second&& second) {
         throw;
     }
     worker->wait_or_run();
+}
+
+/// The work of [0, n) in chunks of `chunk` items taken from a shared counter: each thread that
+/// calls this with the same counter (from 0) runs each(from, to) for the chunks it takes, until
+/// none is left, so that a thread that starts late or runs slow does less. Every chunk is run
+/// once, by one of them.
+template <typename Each>
+void take_chunks(std::atomic<std::size_t>& next, std::size_t n, std::size_t chunk, Each&& each) {
+    for (;;) {
+        const std::size_t from = next.fetch_add(chunk, std::memory_order_relaxed);
+        if (from >= n) return;
+        each(from, std::min(from + chunk, n));
+    }
 }
 
 }  // namespace coex
