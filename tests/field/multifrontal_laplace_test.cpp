@@ -264,6 +264,44 @@ TEST(MultifrontalLaplace, RandomChangesAlongTheEdgeOfAGrowingWindowGiveTheBitsOf
     }
 }
 
+TEST(MultifrontalLaplace, AFrontLeftDirtyOutsideTheWindowPassesItsNextChangeOnToItsAncestors) {
+    // Fronts outside the window are not walked, so they stay dirty: from the first call (a
+    // large map's tree is factorised only where its window is), or marked as neighbours of a
+    // changed cell on the window's edge. When the window later grows over one and cells inside
+    // it, away from the old window, join the domain, its ancestors, walked and clean, must be
+    // factorised again too. Windowed and whole-grid solves agree bit for bit at each step.
+    const GridGeometry g{48, 40, 0.1, 0, 0};
+    for (const bool flip_edge : {false, true}) {
+        MultifrontalLaplace windowed(g), whole(g);
+        std::vector<std::uint8_t> d(g.size(), 0);
+        const GridBox small{1, 1, 10, 9};
+        for (int y = small.y0; y < small.y1; ++y)
+            for (int x = small.x0; x < small.x1; ++x) d[g.index(x, y)] = 1;
+        Rng rng(flip_edge ? 5 : 4);
+        auto step = [&](const GridBox& w, const char* what) {
+            const std::vector<double> b = random_rhs(g, rng);
+            windowed.factorise(d, w);
+            whole.factorise(d);
+            std::vector<double> xw, xa;
+            windowed.solve(b, xw);
+            whole.solve(b, xa);
+            ASSERT_EQ(xw, xa) << what << (flip_edge ? ", after a flip on the edge" : "");
+        };
+        step(small, "the first window");
+        if (flip_edge) {
+            d[g.index(small.x1 - 1, 5)] = 0;  // its neighbour outside the window is marked, not walked
+            step(small, "a cell on the edge");
+        }
+        const GridBox all{1, 1, g.width - 1, g.height - 1};
+        for (int y = 3; y < 8; ++y)  // apart from the old window (no changed cell beside it), across the root's line
+            for (int x = 14; x < 34; ++x) d[g.index(x, y)] = 1;
+        step(all, "a block outside the first window");
+        for (int y = 20; y < 30; ++y)
+            for (int x = 30; x < 40; ++x) d[g.index(x, y)] = 1;
+        step(all, "a second block");
+    }
+}
+
 TEST(MultifrontalLaplace, SmallValuesFarFromTheSourceKeepTheirRelativeAccuracy) {
     // A one-cell corridor of 400 cells with 1 at one end: the solution decays by 2 - sqrt 3 per
     // cell, to about 1e-229 at the far end; every value comes out with a small relative error.

@@ -30,7 +30,10 @@ void DirectField::update_order(const std::vector<FieldCellKind>& kind, bool nest
     // the last solve (their positions are -1 already), so they are left out.
     const std::vector<int>* cells = &grid_order_;
     if (nested) {
-        multifrontal_.elimination_order(window, window_order_);
+        if (!(window == window_order_box_) || window_order_.empty()) {  // the same window: the same cells
+            multifrontal_.elimination_order(window, window_order_);
+            window_order_box_ = window;
+        }
         cells = &window_order_;
     } else if (grid_order_.empty()) {
         grid_order_ = multifrontal_.elimination_order();

@@ -127,6 +127,7 @@ private:
     std::vector<int> position_;  // of each cell in order_, -1 when not in the domain
     std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
     std::vector<int> window_order_;  // the cells of the rectangles meeting the window, in that order
+    GridBox window_order_box_;     // the window of window_order_
     mutable MultifrontalLaplace multifrontal_;
     WorkerThread* worker_ = nullptr;
     std::vector<std::uint8_t> mask_;

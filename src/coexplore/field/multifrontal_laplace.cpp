@@ -19,6 +19,7 @@ MultifrontalLaplace::MultifrontalLaplace(const GridGeometry& g)
     if (g.size() <= 0) return;
     nodes_.reserve(static_cast<std::size_t>(count_nodes(g.width, g.height)));  // no moves while it grows (1000 x 1000: 2^17 nodes)
     build(0, g.width, 0, g.height, -1);
+    slot_.assign(nodes_.size(), -1);
 }
 
 int MultifrontalLaplace::count_nodes(int w, int h) {
@@ -36,25 +37,22 @@ int MultifrontalLaplace::build(int x0, int x1, int y0, int y1, int parent) {
     const int w = x1 - x0, h = y1 - y0;
     int children[2] = {-1, -1};
     if (w * h <= kLeafCells || (w < 3 && h < 3)) {
-        node.own.reserve(static_cast<std::size_t>(w * h));
-        for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) node.own.push_back(g_.index(x, y));
+        // a leaf: all its cells
     } else if (w >= h) {  // a line across the longer side, the halves beside it
         const int xm = x0 + w / 2;
         children[0] = build(x0, xm, y0, y1, -1);
         children[1] = xm + 1 < x1 ? build(xm + 1, x1, y0, y1, -1) : -1;
-        node.own.reserve(static_cast<std::size_t>(h));
-        for (int y = y0; y < y1; ++y) node.own.push_back(g_.index(xm, y));
+        node.line = xm;
+        node.across_x = true;
     } else {
         const int ym = y0 + h / 2;
         children[0] = build(x0, x1, y0, ym, -1);
         children[1] = ym + 1 < y1 ? build(x0, x1, ym + 1, y1, -1) : -1;
-        node.own.reserve(static_cast<std::size_t>(w));
-        for (int x = x0; x < x1; ++x) node.own.push_back(g_.index(x, ym));
+        node.line = ym;
     }
     const int id = static_cast<int>(nodes_.size());
     node.child[0] = children[0], node.child[1] = children[1];
-    for (const int c : node.own) owner_[c] = id;
+    for_each_own(node, [&](int c) { owner_[c] = id; });
     nodes_.push_back(std::move(node));
     for (const int c : children)
         if (c >= 0) nodes_[c].parent = id;
@@ -64,30 +62,37 @@ int MultifrontalLaplace::build(int x0, int x1, int y0, int y1, int parent) {
 std::vector<int> MultifrontalLaplace::elimination_order() const {
     std::vector<int> out;
     out.reserve(static_cast<std::size_t>(g_.size()));
-    for (const Node& n : nodes_) out.insert(out.end(), n.own.begin(), n.own.end());  // children before parents
+    for (const Node& n : nodes_) append_own(n, out);  // children before parents
     return out;
 }
 
 void MultifrontalLaplace::elimination_order(const GridBox& window, std::vector<int>& out) const {
     out.clear();
     if (nodes_.empty()) return;
-    for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, window, [&](int id) { out.insert(out.end(), nodes_[id].own.begin(), nodes_[id].own.end()); });
+    for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, window, [&](int id) { append_own(nodes_[id], out); });
 }
 
 void MultifrontalLaplace::mark(int cell) {
-    // Stopping at a node marked already is right although a node outside the region stays
-    // marked (it is not walked): an ancestor of it that meets the region, a box, also holds
-    // the changed cell inside the region beside it, so that cell's own mark reaches it.
-    for (int n = owner_[cell]; n >= 0 && !nodes_[n].dirty; n = nodes_[n].parent) nodes_[n].dirty = true;
+    // The walk up stops at a node marked in this call, whose ancestors are then marked too; not
+    // at one that is merely dirty: a node outside the region is not walked, so it stays dirty
+    // (from the first call, or marked as a neighbour of a changed cell) below clean ancestors.
+    for (int n = owner_[cell]; n >= 0 && nodes_[n].marked_in != pass_; n = nodes_[n].parent) {
+        nodes_[n].dirty = true;
+        nodes_[n].marked_in = pass_;
+    }
 }
 
 void MultifrontalLaplace::mark_forward(int cell) {
-    for (int n = owner_[cell]; n >= 0 && !nodes_[n].forward_dirty; n = nodes_[n].parent) nodes_[n].forward_dirty = true;
+    for (int n = owner_[cell]; n >= 0 && nodes_[n].forward_marked_in != forward_pass_; n = nodes_[n].parent) {
+        nodes_[n].forward_dirty = true;
+        nodes_[n].forward_marked_in = forward_pass_;
+    }
 }
 
 MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>& domain, const GridBox& window) {
     require(static_cast<int>(domain.size()) == g_.size(), "MultifrontalLaplace: the domain mask differs from the grid");
     back_done_.clear();  // solution() needs a forward() on the new factor
+    ++pass_;
     const int w = g_.width, h = g_.height;
     // The 5-point stencil reads all four neighbours of a domain cell without bounds checks.
     auto on_border = [&](int x, int y) {
@@ -97,14 +102,21 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     for (int y = 0; y < h; ++y) on_border(0, y), on_border(w - 1, y);
     // Outside the last window and this one the domain is empty in both, so the comparison and
     // the copy can stop at this window when it holds the last.
+    // The first call too: every node is dirty and has no front yet, and no domain cell lies
+    // outside the window, so the nodes that miss it stay empty.
     const bool fresh = domain_.size() != domain.size();
-    region_ = !fresh && window.contains(window_) ? window : GridBox::all(g_);
+    region_ = fresh || window.contains(window_) ? window : GridBox::all(g_);
     window_ = window;
     // The fronts to walk: those whose rectangle meets the region, in the tree's order. The
     // others hold no domain cell now or since they were last walked (their fronts are empty),
     // and a rectangle meets the region whenever one of its children's does.
     active_.clear();
     if (!nodes_.empty()) for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, region_, [&](int id) { active_.push_back(id); });
+    for (const int id : active_)  // here, not on the worker: fronts_ may grow
+        if (slot_[id] < 0) {
+            slot_[id] = static_cast<int>(fronts_.size());
+            fronts_.emplace_back();
+        }
     if (fresh) {
         for (Node& n : nodes_) n.dirty = true;
         domain_ = domain;
@@ -123,8 +135,8 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
             }
     }
     // Entries of L below the diagonal in a front: L_EE's strict lower triangle and L_BE.
-    auto entries = [](const Node& n) {
-        const long long e = static_cast<long long>(n.e.size()), b = static_cast<long long>(n.b.size());
+    auto entries = [&](int id) {
+        const long long e = static_cast<long long>(e_of(id).size()), b = static_cast<long long>(b_of(id).size());
         return e * (e > 0 ? e - 1 : 0) / 2 + e * b;
     };
     // The dirty fronts, children before parents. Those of the root's two subtrees depend on
@@ -136,9 +148,8 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
         if (nodes_[id].dirty) dirty_.push_back(id);
     const auto factorise_range = [&](std::size_t from, std::size_t to, std::vector<int>& local) {
         for (std::size_t k = from; k < to; ++k) {
-            Node& n = nodes_[dirty_[k]];
-            factorise_node(n, local);
-            n.forward_dirty = true;
+            factorise_node(dirty_[k], local);
+            nodes_[dirty_[k]].forward_dirty = true;
         }
     };
     const int root = static_cast<int>(nodes_.size()) - 1;
@@ -159,30 +170,33 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     }
     MultifrontalStats stats;
     stats.factorised = static_cast<int>(dirty_.size());
-    for (const int id : dirty_) stats.factorised_entries += entries(nodes_[id]);
+    for (const int id : dirty_) stats.factorised_entries += entries(id);
     for (const int id : active_) {
-        const Node& n = nodes_[id];
-        if (!n.e.empty() || !n.b.empty()) ++stats.fronts;
-        stats.factor_entries += entries(n);
+        if (!e_of(id).empty() || !b_of(id).empty()) ++stats.fronts;
+        stats.factor_entries += entries(id);
     }
     return stats;
 }
 
-void MultifrontalLaplace::factorise_node(Node& node, std::vector<int>& local) {
+void MultifrontalLaplace::factorise_node(int id, std::vector<int>& local) {
     const int w = g_.width;
+    Node& rect = nodes_[id];
+    rect.dirty = false;
+    Front& node = fronts_[slot_[id]];
     node.e.clear();
-    for (const int c : node.own)
+    for_each_own(rect, [&](int c) {
         if (domain_[c]) node.e.push_back(c);
+    });
     // B: the children's coupled cells outside this rectangle, and the domain neighbours of E
     // outside it (cells inside it are this node's own line or eliminated below).
     auto outside = [&](int c) {
         const Cell p = g_.cell_of_index(c);
-        return p.x < node.x0 || p.x >= node.x1 || p.y < node.y0 || p.y >= node.y1;
+        return p.x < rect.x0 || p.x >= rect.x1 || p.y < rect.y0 || p.y >= rect.y1;
     };
     node.b.clear();
-    for (const int ch : node.child)
+    for (const int ch : rect.child)
         if (ch >= 0)
-            for (const int c : nodes_[ch].b)
+            for (const int c : b_of(ch))
                 if (outside(c)) node.b.push_back(c);
     for (const int c : node.e)
         for (const int j : {c - w, c - 1, c + 1, c + w})
@@ -192,7 +206,6 @@ void MultifrontalLaplace::factorise_node(Node& node, std::vector<int>& local) {
 
     const int ne = static_cast<int>(node.e.size()), nb = static_cast<int>(node.b.size()), nf = ne + nb;
     node.front.setZero(nf, nf);
-    node.dirty = false;
     if (nf == 0) return;
     for (int k = 0; k < ne; ++k) local[node.e[k]] = k;
     for (int k = 0; k < nb; ++k) local[node.b[k]] = ne + k;
@@ -208,9 +221,9 @@ void MultifrontalLaplace::factorise_node(Node& node, std::vector<int>& local) {
         }
     }
     // Extend-add the children's updates (their B lies in this node's E and B).
-    for (const int ch : node.child) {
-        if (ch < 0) continue;
-        const Node& child = nodes_[ch];
+    for (const int ch : rect.child) {
+        if (ch < 0 || slot_[ch] < 0) continue;  // a child that never met a window is empty
+        const Front& child = fronts_[slot_[ch]];
         const int cne = static_cast<int>(child.e.size()), cnb = static_cast<int>(child.b.size());
         for (int q = 0; q < cnb; ++q) {
             const int lq = local[child.b[q]];
@@ -268,6 +281,7 @@ void MultifrontalLaplace::forward(const std::vector<double>& b) {
     // x_ is 0 outside the domain; the domain, this one and every earlier one since the region
     // was last the whole grid, lies in the region.
     const bool compare = last_b_.size() == b.size() && x_.size() == b.size();
+    ++forward_pass_;
     if (!compare) {
         x_.assign(b.size(), 0.0);
         last_b_.assign(b.size(), 0.0);
@@ -287,13 +301,15 @@ void MultifrontalLaplace::forward(const std::vector<double>& b) {
     back_done_.assign(nodes_.size(), 0);
     // Forward: y_E = L_EE^-1 (b_E - contributions of the eliminated cells), passed on to B.
     for (const int id : active_) {
-        Node& n = nodes_[id];
-        const int ne = static_cast<int>(n.e.size()), nb = static_cast<int>(n.b.size());
+        Node& tree_node = nodes_[id];
+        const int ne = static_cast<int>(e_of(id).size());
         if (ne == 0) {  // nothing to substitute; clean, so that marks pass on to its ancestors
-            n.forward_dirty = false;
+            tree_node.forward_dirty = false;
             continue;
         }
-        if (!n.forward_dirty) {  // the subtree is as it was: so are y_E and its contribution to B
+        Front& n = fronts_[slot_[id]];
+        const int nb = static_cast<int>(n.b.size());
+        if (!tree_node.forward_dirty) {  // the subtree is as it was: so are y_E and its contribution to B
             for (int k = 0; k < ne; ++k) x_[n.e[k]] = n.y[k];
             for (int k = 0; k < nb; ++k) x_[n.b[k]] -= n.z[k];
             continue;
@@ -312,7 +328,7 @@ void MultifrontalLaplace::forward(const std::vector<double>& b) {
             for (int i = 0; i < nb; ++i) n.z[i] += col[i] * yj;
         }
         for (int k = 0; k < nb; ++k) x_[n.b[k]] -= n.z[k];
-        n.forward_dirty = false;
+        tree_node.forward_dirty = false;
     }
 }
 
@@ -323,10 +339,10 @@ void MultifrontalLaplace::back_substitute(int id) {
     chain_.clear();
     for (int n = id; n >= 0 && !back_done_[n]; n = nodes_[n].parent) chain_.push_back(n);
     for (auto it = chain_.rbegin(); it != chain_.rend(); ++it) {
-        const Node& n = nodes_[*it];
         back_done_[*it] = 1;
+        if (e_of(*it).empty()) continue;
+        const Front& n = fronts_[slot_[*it]];
         const int ne = static_cast<int>(n.e.size()), nb = static_cast<int>(n.b.size());
-        if (ne == 0) continue;
         ++back_computed_;
         const double* f = n.front.data();
         const Eigen::Index ld = n.front.rows();

@@ -80,26 +80,73 @@ public:
     void elimination_order(const GridBox& window, std::vector<int>& out) const;
 
 private:
+    // The dissection's tree, a few ints a node (1000 x 1000 cells: 2^17 nodes), and each
+    // node's factor apart, made when its rectangle first meets the window: a large map's tree
+    // costs little to make, and what is never explored costs nothing more.
     struct Node {
         int x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // rectangle [x0, x1) x [y0, y1)
         int child[2] = {-1, -1};
         int parent = -1;
-        std::vector<int> own;   // the separating line (a leaf: all its cells), grid indices
-        // Factor, valid while !dirty:
+        // Own cells: a leaf's all (row by row); otherwise the line x = line (across_x) or
+        // y = line, in ascending order.
+        int line = -1;
+        bool across_x = false;
+        bool dirty = true;
+        bool forward_dirty = true;
+        // The factorise() and forward() calls that last marked the node (and so its ancestors).
+        unsigned marked_in = 0, forward_marked_in = 0;
+        bool leaf() const { return line < 0; }
+    };
+    struct Front {
+        // Factor, valid while the node is not dirty:
         std::vector<int> e;     // own domain cells, in order
         std::vector<int> b;     // coupled cells outside the rectangle, ascending
         Eigen::MatrixXd front;  // (|e| + |b|)^2, lower triangle: L_EE, L_BE, U
-        bool dirty = true;
-        // The last forward substitution: y_E = L_EE^-1 (...) and z = L_BE y_E, valid while
-        // !forward_dirty (no front and no right-hand side in the subtree changed).
+        // The last forward substitution: y_E = L_EE^-1 (...) and z = L_BE y_E, valid while the
+        // node is not forward_dirty (no front and no right-hand side in the subtree changed).
         std::vector<double> y, z;
-        bool forward_dirty = true;
     };
+    // visit(cell) for a node's own cells, in order.
+    template <typename Visit>
+    void for_each_own(const Node& n, Visit&& visit) const {
+        if (n.leaf()) {
+            for (int y = n.y0; y < n.y1; ++y)
+                for (int x = n.x0; x < n.x1; ++x) visit(g_.index(x, y));
+        } else if (n.across_x) {
+            for (int y = n.y0; y < n.y1; ++y) visit(g_.index(n.line, y));
+        } else {
+            for (int x = n.x0; x < n.x1; ++x) visit(g_.index(x, n.line));
+        }
+    }
+    // The same cells appended to out (one resize, then plain loops: the order is read for
+    // every solve).
+    void append_own(const Node& n, std::vector<int>& out) const {
+        const std::size_t at = out.size();
+        const int w = n.x1 - n.x0, h = n.y1 - n.y0;
+        out.resize(at + static_cast<std::size_t>(n.leaf() ? w * h : n.across_x ? h : w));
+        int* p = out.data() + at;
+        if (n.leaf()) {
+            for (int y = n.y0; y < n.y1; ++y)
+                for (int k = 0, c = g_.index(n.x0, y); k < w; ++k) *p++ = c + k;
+        } else if (n.across_x) {
+            for (int y = n.y0; y < n.y1; ++y) *p++ = g_.index(n.line, y);
+        } else {
+            for (int k = 0, c = g_.index(n.x0, n.line); k < w; ++k) *p++ = c + k;
+        }
+    }
+    static const std::vector<int>& none() {
+        static const std::vector<int> empty;
+        return empty;
+    }
+    // A node's own domain cells and coupled cells (empty before its first factor).
+    const std::vector<int>& e_of(int id) const { return slot_[id] >= 0 ? fronts_[slot_[id]].e : none(); }
+    const std::vector<int>& b_of(int id) const { return slot_[id] >= 0 ? fronts_[slot_[id]].b : none(); }
     int build(int x0, int x1, int y0, int y1, int parent);
     static int count_nodes(int w, int h);  // the nodes build() makes of a w x h rectangle
-    void factorise_node(Node& node, std::vector<int>& local);  // local: scratch, -1 per cell, left so
+    void factorise_node(int id, std::vector<int>& local);  // local: scratch, -1 per cell, left so
     void mark(int cell);  // the node owning this cell and its ancestors become dirty
     void mark_forward(int cell);  // the same for the forward substitution
+    unsigned pass_ = 0, forward_pass_ = 0;  // the calls of factorise() and forward()
     void back_substitute(int id);  // this node's x_E, and its ancestors' first where not yet
     // visit(id) for the nodes of id's subtree whose rectangle meets the window, in the tree's
     // order (child 0, child 1, the node: the order of nodes_ with the other subtrees left out;
@@ -115,6 +162,8 @@ private:
 
     GridGeometry g_;
     std::vector<Node> nodes_;        // children before parents (post-order); the root last
+    std::vector<int> slot_;          // per node: its front in fronts_, -1 before it met a window
+    std::vector<Front> fronts_;      // in the order the nodes first met a window
     std::vector<int> owner_;         // node owning each cell
     std::vector<std::uint8_t> domain_;
     std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
