@@ -15,8 +15,6 @@ DirectField::DirectField(const GridGeometry& g)
     : g_(g),
       kind_(static_cast<std::size_t>(g.size()), FieldCellKind::Outside),
       fixed_(static_cast<std::size_t>(g.size()), 0.0),  // every cell Outside at 0: the first solve is nested in its window too
-      log_psi_(static_cast<std::size_t>(g.size()), -std::numeric_limits<double>::infinity()),
-      position_(static_cast<std::size_t>(g.size()), -1),
       multifrontal_(g) {
 }
 
@@ -27,7 +25,7 @@ void DirectField::update_order(const std::vector<FieldCellKind>& kind, bool nest
     // any domain are separators of that domain, so one order computed once serves every solve.
     // It is the multifrontal factorisation's dissection, so both solves eliminate alike. Nested
     // in the last window: the rectangles that miss this window hold no domain cell, now or at
-    // the last solve (their positions are -1 already), so they are left out.
+    // the last solve, so they are left out.
     const std::vector<int>* cells = &grid_order_;
     if (nested) {
         if (!(window == window_order_box_) || window_order_.empty()) {  // the same window: the same cells
@@ -41,12 +39,7 @@ void DirectField::update_order(const std::vector<FieldCellKind>& kind, bool nest
     previous_order_.swap(order_);
     order_.clear();
     for (const int c : *cells)
-        if (kind[c] == FieldCellKind::Solved) {
-            position_[c] = static_cast<int>(order_.size());
-            order_.push_back(c);
-        } else {
-            position_[c] = -1;
-        }
+        if (kind[c] == FieldCellKind::Solved) order_.push_back(c);
 }
 
 namespace {
@@ -61,6 +54,9 @@ void DirectField::solve_in() const {
     using Matrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
     using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
     const int w = g_.width, n = static_cast<int>(order_.size());
+    // Each domain cell's position in order_ (-1 elsewhere), made here: only this rare solve needs it.
+    position_.assign(static_cast<std::size_t>(g_.size()), -1);
+    for (int k = 0; k < n; ++k) position_[order_[k]] = k;
     // Lower triangle of P A P' by columns, and the right-hand side: the fixed neighbours' values.
     Matrix a(n, n);
     a.reserve(Eigen::VectorXi::Constant(n, 5));
@@ -165,6 +161,7 @@ void DirectField::ensure_exact() const {
     const std::vector<double>& x = multifrontal_.solution();
     if (store_solution<double>([&](int k) { return x[order_[k]]; })) return;
     constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
+    log_psi_.resize(static_cast<std::size_t>(g_.size()));  // the first long-double solve makes it
     for (int i = 0; i < g_.size(); ++i) log_psi_[i] = kind_[i] == FieldCellKind::Fixed && fixed_[i] > 0.0 ? std::log(fixed_[i]) : kMinusInf;
     solve_in<long double>();
     long_double_ = true;

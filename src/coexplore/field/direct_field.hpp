@@ -109,14 +109,14 @@ private:
     bool store_solution(Value value) const;
     template <class Scalar>
     void solve_in() const;
-    // order_ and position_ for this domain, over the grid or (nested) the window's rectangles.
+    // order_ for this domain, over the grid or (nested) the window's rectangles.
     void update_order(const std::vector<FieldCellKind>& kind, bool nested, const GridBox& window);
 
     GridGeometry g_;
     std::vector<FieldCellKind> kind_;
     std::vector<double> fixed_;    // the boundary values of the last solve
     double max_fixed_ = 0.0;       // the largest of them next to the domain: psi <= it (maximum principle)
-    mutable std::vector<double> log_psi_;  // of the long-double solve (long_double_)
+    mutable std::vector<double> log_psi_;  // of the long-double solve (long_double_), made by the first
     mutable bool long_double_ = false;
     mutable bool exact_checked_ = true;  // ensure_exact ran since the last solve
     mutable bool underflow_ = false;
@@ -124,7 +124,7 @@ private:
     GridBox window_;             // of the last solve
     std::vector<int> order_;     // domain cells in elimination order
     std::vector<int> previous_order_;  // of the solve before: where mask_ and rhs_ are cleared
-    std::vector<int> position_;  // of each cell in order_, -1 when not in the domain
+    mutable std::vector<int> position_;  // of the long-double solve: each cell's in order_, -1 when not in the domain
     std::vector<int> grid_order_;  // every cell of the grid in nested-dissection order
     std::vector<int> window_order_;  // the cells of the rectangles meeting the window, in that order
     GridBox window_order_box_;     // the window of window_order_
