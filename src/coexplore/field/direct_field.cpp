@@ -109,7 +109,7 @@ bool DirectField::store_solution(Value value) const {
     // Underflow: a domain cell at 0 next to a positive one means the value fell out of range (a
     // harmonic function is 0 on a whole component or positive on all of it).
     const double* x = nullptr;  // the double solve's values, complete (ensure_exact)
-    if constexpr (!std::is_same_v<Scalar, long double>) x = multifrontal_.solution().data();
+    if constexpr (!std::is_same_v<Scalar, long double>) x = multifrontal_.solution();
     auto positive = [&](int c) {
         if constexpr (std::is_same_v<Scalar, long double>) return log_psi_[c] != kMinusInf;
         else return x[c] > 0.0;
@@ -127,8 +127,8 @@ bool DirectField::store_solution(Value value) const {
 void DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
     const int w = g_.width;
     if (mask_.size() != kind.size()) {
-        mask_.assign(kind.size(), 0);
-        rhs_.assign(kind.size(), 0.0);
+        mask_ = ZeroedArray<std::uint8_t>(kind.size());
+        rhs_ = ZeroedArray<double>(kind.size());
     }
     for (const int c : previous_order_) {  // 0 outside the domain: cleared where it was
         mask_[c] = 0;
@@ -158,7 +158,7 @@ void DirectField::ensure_exact() const {
     exact_checked_ = true;
     // Double precision first; long double when the field comes near the range of double (its
     // smallest values, or the factor's couplings between far ends, which are about as small).
-    const std::vector<double>& x = multifrontal_.solution();
+    const double* x = multifrontal_.solution();
     if (store_solution<double>([&](int k) { return x[order_[k]]; })) return;
     constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
     log_psi_.resize(static_cast<std::size_t>(g_.size()));  // the first long-double solve makes it

@@ -130,8 +130,8 @@ private:
     GridBox window_order_box_;     // the window of window_order_
     mutable MultifrontalLaplace multifrontal_;
     WorkerThread* worker_ = nullptr;
-    std::vector<std::uint8_t> mask_;
-    std::vector<double> rhs_;
+    ZeroedArray<std::uint8_t> mask_;  // the domain, per grid cell (zero pages until written)
+    ZeroedArray<double> rhs_;        // the right-hand side, per grid cell
 };
 
 }  // namespace coex

@@ -12,7 +12,7 @@ constexpr int kLeafCells = 16;
 }  // namespace
 
 MultifrontalLaplace::MultifrontalLaplace(const GridGeometry& g)
-    : g_(g), owner_(static_cast<std::size_t>(g.size()), -1), local_(static_cast<std::size_t>(g.size()), -1) {
+    : g_(g), owner_(static_cast<std::size_t>(g.size()), -1), local_(static_cast<std::size_t>(g.size())) {
     // Eigen chooses the block sizes of its dense kernels from the processor's cache sizes unless
     // they are set; fixed sizes keep the order of the sums, hence the bits, the same everywhere.
     Eigen::setCpuCacheSizes(32 * 1024, 256 * 1024, 2 * 1024 * 1024);
@@ -89,8 +89,12 @@ void MultifrontalLaplace::mark_forward(int cell) {
     }
 }
 
-MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>& domain, const GridBox& window) {
-    require(static_cast<int>(domain.size()) == g_.size(), "MultifrontalLaplace: the domain mask differs from the grid");
+void MultifrontalLaplace::require_per_cell(std::size_t n, const char* what) const {
+    require(n == static_cast<std::size_t>(g_.size()), what);
+}
+
+MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domain, const GridBox& window) {
+    const std::size_t cells = static_cast<std::size_t>(g_.size());
     back_done_.clear();  // solution() needs a forward() on the new factor
     ++pass_;
     const int w = g_.width, h = g_.height;
@@ -104,7 +108,7 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     // the copy can stop at this window when it holds the last.
     // The first call too: every node is dirty and has no front yet, and no domain cell lies
     // outside the window, so the nodes that miss it stay empty.
-    const bool fresh = domain_.size() != domain.size();
+    const bool fresh = domain_.size() != cells;
     region_ = fresh || window.contains(window_) ? window : GridBox::all(g_);
     window_ = window;
     // The fronts to walk: those whose rectangle meets the region, in the tree's order. The
@@ -119,7 +123,9 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
         }
     if (fresh) {
         for (Node& n : nodes_) n.dirty = true;
-        domain_ = domain;
+        domain_ = ZeroedArray<std::uint8_t>(cells);  // the domain lies in the window
+        for (int y = window.y0; y < window.y1; ++y)
+            for (int c = g_.index(window.x0, y), end = c + (window.x1 - window.x0); c < end; ++c) domain_[c] = domain[c];
     } else {
         // A changed cell changes the fronts whose rectangle holds it (its owner and the owner's
         // ancestors) and those whose ring holds it (ancestors of its neighbours' owners).
@@ -146,7 +152,7 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     dirty_.clear();
     for (const int id : active_)
         if (nodes_[id].dirty) dirty_.push_back(id);
-    const auto factorise_range = [&](std::size_t from, std::size_t to, std::vector<int>& local) {
+    const auto factorise_range = [&](std::size_t from, std::size_t to, ZeroedArray<int>& local) {
         for (std::size_t k = from; k < to; ++k) {
             factorise_node(dirty_[k], local);
             nodes_[dirty_[k]].forward_dirty = true;
@@ -161,7 +167,7 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
                                          dirty_.begin());
     }
     if (split + 1 < dirty_.size()) {
-        if (local_worker_.size() != local_.size()) local_worker_.assign(local_.size(), -1);
+        if (local_worker_.size() != local_.size()) local_worker_ = ZeroedArray<int>(local_.size());
         run_both(
             worker_, [&] { factorise_range(split, dirty_.size() - 1, local_worker_); }, [&] { factorise_range(0, split, local_); });
         factorise_range(dirty_.size() - 1, dirty_.size(), local_);
@@ -178,7 +184,7 @@ MultifrontalStats MultifrontalLaplace::factorise(const std::vector<std::uint8_t>
     return stats;
 }
 
-void MultifrontalLaplace::factorise_node(int id, std::vector<int>& local) {
+void MultifrontalLaplace::factorise_node(int id, ZeroedArray<int>& local) {
     const int w = g_.width;
     Node& rect = nodes_[id];
     rect.dirty = false;
@@ -207,8 +213,8 @@ void MultifrontalLaplace::factorise_node(int id, std::vector<int>& local) {
     const int ne = static_cast<int>(node.e.size()), nb = static_cast<int>(node.b.size()), nf = ne + nb;
     node.front.setZero(nf, nf);
     if (nf == 0) return;
-    for (int k = 0; k < ne; ++k) local[node.e[k]] = k;
-    for (int k = 0; k < nb; ++k) local[node.b[k]] = ne + k;
+    for (int k = 0; k < ne; ++k) local[node.e[k]] = k + 1;  // position + 1; 0: not in this front
+    for (int k = 0; k < nb; ++k) local[node.b[k]] = ne + k + 1;
     // This node's columns of A (the lower triangle): 4 on the diagonal, -1 to each domain
     // neighbour that comes later in the order (own cells after this one, cells of B).
     Eigen::MatrixXd& f = node.front;
@@ -216,7 +222,7 @@ void MultifrontalLaplace::factorise_node(int id, std::vector<int>& local) {
         const int c = node.e[k];
         f(k, k) += 4.0;
         for (const int j : {c - w, c - 1, c + 1, c + w}) {
-            const int lj = domain_[j] ? local[j] : -1;
+            const int lj = domain_[j] ? local[j] - 1 : -1;
             if (lj > k) f(lj, k) -= 1.0;
         }
     }
@@ -226,15 +232,15 @@ void MultifrontalLaplace::factorise_node(int id, std::vector<int>& local) {
         const Front& child = fronts_[slot_[ch]];
         const int cne = static_cast<int>(child.e.size()), cnb = static_cast<int>(child.b.size());
         for (int q = 0; q < cnb; ++q) {
-            const int lq = local[child.b[q]];
+            const int lq = local[child.b[q]] - 1;
             for (int p = q; p < cnb; ++p) {
-                const int lp = local[child.b[p]];
+                const int lp = local[child.b[p]] - 1;
                 f(std::max(lp, lq), std::min(lp, lq)) += child.front(cne + p, cne + q);
             }
         }
     }
-    for (const int c : node.e) local[c] = -1;
-    for (const int c : node.b) local[c] = -1;
+    for (const int c : node.e) local[c] = 0;
+    for (const int c : node.b) local[c] = 0;
     if (ne == 0) return;  // no own cells: the children's updates pass through
     Eigen::Ref<Eigen::MatrixXd> ee = f.topLeftCorner(ne, ne);
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(ee);
@@ -276,15 +282,16 @@ void lower_transpose_solve(const double* f, Eigen::Index ld, int n, double* y) {
 
 }  // namespace
 
-void MultifrontalLaplace::forward(const std::vector<double>& b) {
-    require(static_cast<int>(b.size()) == g_.size() && !domain_.empty(), "MultifrontalLaplace::forward: factorise first, b per grid cell");
+void MultifrontalLaplace::forward_cells(const double* b) {
+    require(!domain_.empty(), "MultifrontalLaplace::forward: factorise first");
+    const std::size_t cells = static_cast<std::size_t>(g_.size());
     // x_ is 0 outside the domain; the domain, this one and every earlier one since the region
     // was last the whole grid, lies in the region.
-    const bool compare = last_b_.size() == b.size() && x_.size() == b.size();
+    const bool compare = last_b_.size() == cells && x_.size() == cells;
     ++forward_pass_;
     if (!compare) {
-        x_.assign(b.size(), 0.0);
-        last_b_.assign(b.size(), 0.0);
+        x_ = ZeroedArray<double>(cells);
+        last_b_ = ZeroedArray<double>(cells);
     }
     for (int y = region_.y0; y < region_.y1; ++y)
         for (int c = g_.index(region_.x0, y), end = c + (region_.x1 - region_.x0); c < end; ++c) {
@@ -363,16 +370,11 @@ double MultifrontalLaplace::solution(int cell) {
     return x_[cell];
 }
 
-const std::vector<double>& MultifrontalLaplace::solution() {
+const double* MultifrontalLaplace::solution() {
     require(!back_done_.empty(), "MultifrontalLaplace::solution: forward first");
     for (auto it = active_.rbegin(); it != active_.rend(); ++it)  // the root first
         if (!back_done_[*it]) back_substitute(*it);
-    return x_;
-}
-
-void MultifrontalLaplace::solve(const std::vector<double>& b, std::vector<double>& x) {
-    forward(b);
-    x = solution();
+    return x_.data();
 }
 
 }  // namespace coex

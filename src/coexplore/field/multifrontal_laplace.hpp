@@ -19,6 +19,7 @@
 // bits do not depend on the machine. Exactness over the range of double: A is an M-matrix, L has
 // no positive off-diagonal entries, b >= 0, so the substitutions add non-negative terms only
 // (direct_field.hpp says more).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,7 @@
 
 #include "coexplore/map/grid.hpp"
 #include "coexplore/util/worker_thread.hpp"
+#include "coexplore/util/zeroed_array.hpp"
 
 namespace coex {
 
@@ -41,31 +43,51 @@ public:
     MultifrontalLaplace() = default;
     explicit MultifrontalLaplace(const GridGeometry& g);
 
+    // The per-cell arrays below (PerCell) are a std::vector or a ZeroedArray of one value per
+    // grid cell (data() and size(); the size is checked).
+
     /// Factorises for this domain (1 = domain cell; never on the grid border), reusing every
     /// front whose rectangle and ring did not change since the last call.
-    MultifrontalStats factorise(const std::vector<std::uint8_t>& domain) { return factorise(domain, GridBox::all(g_)); }
+    template <class PerCell>
+    MultifrontalStats factorise(const PerCell& domain) {
+        return factorise(domain, GridBox::all(g_));
+    }
     /// The same, told that every domain cell lies in `window` (a precondition, not checked):
     /// when the window holds the last call's, only its cells are compared, copied and
     /// substituted (work that follows the explored part of a large map, not the map).
-    MultifrontalStats factorise(const std::vector<std::uint8_t>& domain, const GridBox& window);
+    template <class PerCell>
+    MultifrontalStats factorise(const PerCell& domain, const GridBox& window) {
+        require_per_cell(domain.size(), "MultifrontalLaplace: the domain mask differs from the grid");
+        return factorise_cells(domain.data(), window);
+    }
     /// A second thread for factorise(): the root's second subtree is factorised there (the same
     /// factor, bit for bit). Null: one thread. The worker must outlive its use and run nothing
     /// else meanwhile.
     void use_worker(WorkerThread* worker) { worker_ = worker; }
     /// Solves A x = b for the last factorised domain: b and x are per grid cell (x is 0 outside
     /// the domain). forward(b), then every front's back substitution.
-    void solve(const std::vector<double>& b, std::vector<double>& x);
+    template <class PerCell>
+    void solve(const PerCell& b, std::vector<double>& x) {
+        forward(b);
+        const double* all = solution();
+        x.assign(all, all + g_.size());
+    }
     /// The forward substitution L y = b for the last factorised domain (b per grid cell, read at
     /// domain cells). That of a subtree whose fronts and right-hand side did not change since
     /// the last solve is reused (the same bits). The back substitution waits for solution().
-    void forward(const std::vector<double>& b);
+    template <class PerCell>
+    void forward(const PerCell& b) {
+        require_per_cell(b.size(), "MultifrontalLaplace::forward: b per grid cell");
+        forward_cells(b.data());
+    }
     /// x at a cell (0 outside the domain) of the last forward(): back-substitutes the fronts
     /// from the root down to the cell's own front that are not yet, each once per forward. The
     /// same operations in the same order as solve(), so the same bits; a descent that reads a
     /// few hundred cells pays for the fronts above them only.
     double solution(int cell);
-    /// x per grid cell (0 outside the domain), every front back-substituted.
-    const std::vector<double>& solution();
+    /// x per grid cell (geometry().size() values, 0 outside the domain), every front
+    /// back-substituted.
+    const double* solution();
     /// Fronts whose forward substitution the last forward computed (the rest were reused).
     int forward_computed() const { return forward_computed_; }
     /// Fronts back-substituted since the last forward.
@@ -80,6 +102,9 @@ public:
     void elimination_order(const GridBox& window, std::vector<int>& out) const;
 
 private:
+    void require_per_cell(std::size_t n, const char* what) const;
+    MultifrontalStats factorise_cells(const std::uint8_t* domain, const GridBox& window);
+    void forward_cells(const double* b);
     // The dissection's tree, a few ints a node (1000 x 1000 cells: 2^17 nodes), and each
     // node's factor apart, made when its rectangle first meets the window: a large map's tree
     // costs little to make, and what is never explored costs nothing more.
@@ -143,7 +168,7 @@ private:
     const std::vector<int>& b_of(int id) const { return slot_[id] >= 0 ? fronts_[slot_[id]].b : none(); }
     int build(int x0, int x1, int y0, int y1, int parent);
     static int count_nodes(int w, int h);  // the nodes build() makes of a w x h rectangle
-    void factorise_node(int id, std::vector<int>& local);  // local: scratch, -1 per cell, left so
+    void factorise_node(int id, ZeroedArray<int>& local);  // local: scratch, 0 per cell, left so
     void mark(int cell);  // the node owning this cell and its ancestors become dirty
     void mark_forward(int cell);  // the same for the forward substitution
     unsigned pass_ = 0, forward_pass_ = 0;  // the calls of factorise() and forward()
@@ -165,16 +190,18 @@ private:
     std::vector<int> slot_;          // per node: its front in fronts_, -1 before it met a window
     std::vector<Front> fronts_;      // in the order the nodes first met a window
     std::vector<int> owner_;         // node owning each cell
-    std::vector<std::uint8_t> domain_;
-    std::vector<int> local_;         // scratch: position of a cell in the front being assembled, -1
-    std::vector<int> local_worker_;  // the same for the worker's fronts
+    // Per grid cell, zero pages until written (util/zeroed_array.hpp): a large map costs the
+    // rows of its window.
+    ZeroedArray<std::uint8_t> domain_;
+    ZeroedArray<int> local_;         // scratch: position + 1 of a cell in the front being assembled, 0
+    ZeroedArray<int> local_worker_;  // the same for the worker's fronts
     std::vector<int> dirty_;         // scratch of factorise: the fronts to factorise, children before parents
     WorkerThread* worker_ = nullptr;
     std::vector<int> active_;        // nodes meeting region_, children before parents
     GridBox window_;                 // the last factorisation's window
     GridBox region_;                 // where it compared, copied and where forward() works
-    std::vector<double> last_b_;     // the right-hand side of the last solve
-    std::vector<double> x_;          // per grid cell: y after forward(), x where back_done_
+    ZeroedArray<double> last_b_;     // the right-hand side of the last solve
+    ZeroedArray<double> x_;          // per grid cell: y after forward(), x where back_done_
     std::vector<std::uint8_t> back_done_;  // per node, since the last forward()
     std::vector<int> chain_;         // scratch of back_substitute
     std::vector<double> back_y_, back_z_;
