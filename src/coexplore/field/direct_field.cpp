@@ -13,14 +13,14 @@ namespace coex {
 
 DirectField::DirectField(const GridGeometry& g)
     : g_(g),
-      kind_(static_cast<std::size_t>(g.size()), FieldCellKind::Outside),
-      fixed_(static_cast<std::size_t>(g.size()), 0.0),  // every cell Outside at 0: the first solve is nested in its window too
+      kind_(static_cast<std::size_t>(g.size())),   // every cell Outside
+      fixed_(static_cast<std::size_t>(g.size())),  // at 0: the first solve is nested in its window too
       multifrontal_(g) {
 }
 
 double DirectField::psi(int i) const { return std::exp(log_psi(i)); }
 
-void DirectField::update_order(const std::vector<FieldCellKind>& kind, bool nested, const GridBox& window) {
+void DirectField::update_order(const FieldCellKind* kind, bool nested, const GridBox& window) {
     // The grid's nested-dissection order restricted to the domain: its separators restricted to
     // any domain are separators of that domain, so one order computed once serves every solve.
     // It is the multifrontal factorisation's dissection, so both solves eliminate alike. Nested
@@ -49,8 +49,8 @@ constexpr double kNearRange = 1e-280;
 
 template <class Scalar>
 void DirectField::solve_in() const {
-    const std::vector<FieldCellKind>& kind = kind_;
-    const std::vector<double>& fixed_psi = fixed_;
+    const ZeroedArray<FieldCellKind>& kind = kind_;
+    const ZeroedArray<double>& fixed_psi = fixed_;
     using Matrix = Eigen::SparseMatrix<Scalar, Eigen::ColMajor, int>;
     using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
     const int w = g_.width, n = static_cast<int>(order_.size());
@@ -92,7 +92,7 @@ void DirectField::solve_in() const {
 
 template <class Scalar, class Value>
 bool DirectField::store_solution(Value value) const {
-    const std::vector<FieldCellKind>& kind = kind_;
+    const ZeroedArray<FieldCellKind>& kind = kind_;
     const int w = g_.width, n = static_cast<int>(order_.size());
     constexpr double kMinusInf = -std::numeric_limits<double>::infinity();
     const Scalar near_range = static_cast<Scalar>(kNearRange);
@@ -124,11 +124,12 @@ bool DirectField::store_solution(Value value) const {
     return !underflow_ || std::is_same_v<Scalar, long double>;
 }
 
-void DirectField::solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats) {
+void DirectField::solve_multifrontal(const FieldCellKind* kind, const double* fixed_psi, DirectFieldStats& stats) {
     const int w = g_.width;
-    if (mask_.size() != kind.size()) {
-        mask_ = ZeroedArray<std::uint8_t>(kind.size());
-        rhs_ = ZeroedArray<double>(kind.size());
+    const std::size_t cells = static_cast<std::size_t>(g_.size());
+    if (mask_.size() != cells) {
+        mask_ = ZeroedArray<std::uint8_t>(cells);
+        rhs_ = ZeroedArray<double>(cells);
     }
     for (const int c : previous_order_) {  // 0 outside the domain: cleared where it was
         mask_[c] = 0;
@@ -193,23 +194,25 @@ bool DirectField::underflow() const {
     return underflow_;
 }
 
-DirectFieldStats DirectField::solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, const GridBox& window) {
-    require_valid_boundary(g_, kind, fixed_psi);
+DirectFieldStats DirectField::solve_cells(const FieldCellKind* kind, const double* fixed_psi, const GridBox& window) {
     DirectFieldStats stats;
+    const std::size_t cells = static_cast<std::size_t>(g_.size());
     // Nested: outside this window every cell is Outside with value 0, now and at the last solve
     // (whose window this one holds), so kind_ and fixed_ need copying inside it only.
-    const bool nested = kind_.size() == kind.size() && fixed_.size() == fixed_psi.size() && window.contains(window_);
+    const bool nested = kind_.size() == cells && fixed_.size() == cells && window.contains(window_);
     window_ = window;
     update_order(kind, nested, window);
     if (nested) {
         for (int y = window.y0; y < window.y1; ++y) {
             const int a = g_.index(window.x0, y), b = a + (window.x1 - window.x0);
-            std::copy(kind.begin() + a, kind.begin() + b, kind_.begin() + a);
-            std::copy(fixed_psi.begin() + a, fixed_psi.begin() + b, fixed_.begin() + a);
+            std::copy(kind + a, kind + b, kind_.begin() + a);
+            std::copy(fixed_psi + a, fixed_psi + b, fixed_.begin() + a);
         }
     } else {
-        kind_ = kind;
-        fixed_ = fixed_psi;
+        kind_ = ZeroedArray<FieldCellKind>(cells);
+        fixed_ = ZeroedArray<double>(cells);
+        std::copy(kind, kind + cells, kind_.begin());
+        std::copy(fixed_psi, fixed_psi + cells, fixed_.begin());
     }
     long_double_ = false;
     underflow_ = false;

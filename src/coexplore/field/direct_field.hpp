@@ -64,14 +64,20 @@ public:
     /// Solves the Dirichlet problem for these cell kinds and fixed values (as
     /// HarmonicField::set_boundary takes them: a solved cell never on the grid border, fixed
     /// values >= 0). The factorisation and the forward substitution are done here; the back
-    /// substitution of each front when a value below it is first read.
-    DirectFieldStats solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
+    /// substitution of each front when a value below it is first read. Kinds and values: a
+    /// std::vector or a ZeroedArray of one per grid cell (sizes checked).
+    template <class Kinds, class Values>
+    DirectFieldStats solve(const Kinds& kind, const Values& fixed_psi) {
         return solve(kind, fixed_psi, GridBox::all(g_));
     }
     /// The same, told that every cell whose kind is not Outside lies in `window` (a
     /// precondition, not checked; the planner passes the box of the known cells): when the
     /// window holds the last solve's, the work outside it is skipped (the same bits).
-    DirectFieldStats solve(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, const GridBox& window);
+    template <class Kinds, class Values>
+    DirectFieldStats solve(const Kinds& kind, const Values& fixed_psi, const GridBox& window) {
+        require_valid_boundary(g_, kind.data(), kind.size(), fixed_psi.size());
+        return solve_cells(kind.data(), fixed_psi.data(), window);
+    }
 
     const GridGeometry& geometry() const { return g_; }
     FieldCellKind kind(int i) const { return kind_[i]; }
@@ -99,7 +105,8 @@ public:
 private:
     // The double solve: the multifrontal factorisation (kept between solves) and the forward
     // substitution.
-    void solve_multifrontal(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi, DirectFieldStats& stats);
+    DirectFieldStats solve_cells(const FieldCellKind* kind, const double* fixed_psi, const GridBox& window);
+    void solve_multifrontal(const FieldCellKind* kind, const double* fixed_psi, DirectFieldStats& stats);
     // Every value of the double solve checked for its range; where one came near it or
     // underflowed, the long-double solve (log_psi_, underflow_). Once per solve.
     void ensure_exact() const;
@@ -110,11 +117,11 @@ private:
     template <class Scalar>
     void solve_in() const;
     // order_ for this domain, over the grid or (nested) the window's rectangles.
-    void update_order(const std::vector<FieldCellKind>& kind, bool nested, const GridBox& window);
+    void update_order(const FieldCellKind* kind, bool nested, const GridBox& window);
 
     GridGeometry g_;
-    std::vector<FieldCellKind> kind_;
-    std::vector<double> fixed_;    // the boundary values of the last solve
+    ZeroedArray<FieldCellKind> kind_;  // the kinds of the last solve (zero pages: Outside, until written)
+    ZeroedArray<double> fixed_;    // the boundary values of the last solve
     double max_fixed_ = 0.0;       // the largest of them next to the domain: psi <= it (maximum principle)
     mutable std::vector<double> log_psi_;  // of the long-double solve (long_double_), made by the first
     mutable bool long_double_ = false;

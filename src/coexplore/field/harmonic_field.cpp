@@ -44,7 +44,11 @@ HarmonicField::HarmonicField(const GridGeometry& g, FieldParams params)
 }
 
 void require_valid_boundary(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
-    require(static_cast<int>(kind.size()) == g.size() && kind.size() == fixed_psi.size(), "harmonic field: boundary arrays differ from the grid");
+    require_valid_boundary(g, kind.data(), kind.size(), fixed_psi.size());
+}
+
+void require_valid_boundary(const GridGeometry& g, const FieldCellKind* kind, std::size_t kinds, std::size_t values) {
+    require(kinds == static_cast<std::size_t>(g.size()) && kinds == values, "harmonic field: boundary arrays differ from the grid");
     const int w = g.width, h = g.height;
     auto not_solved = [&](int x, int y) {
         require(kind[g.index(x, y)] != FieldCellKind::Solved,
@@ -54,8 +58,7 @@ void require_valid_boundary(const GridGeometry& g, const std::vector<FieldCellKi
     for (int y = 0; y < h; ++y) not_solved(0, y), not_solved(w - 1, y);
 }
 
-void HarmonicField::set_boundary(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
-    require_valid_boundary(g_, kind, fixed_psi);
+void HarmonicField::set_boundary_cells(const FieldCellKind* kind, const double* fixed_psi) {
     const int w = g_.width;
     seeds_.clear();
     new_cells_.clear();

@@ -15,6 +15,7 @@
 // a cell's update counts as converged when |delta psi| <= tol * psi (tol = 1e-6 by default), and
 // a cell whose neighbours all changed by less than that is not revisited. Both orders use the
 // same rule, the same cells and the same omega, so their iteration counts are comparable.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,8 @@ enum class FieldCellKind : std::uint8_t { Outside = 0, Fixed = 1, Solved = 2 };
 /// and one fixed value per cell of g, and no Solved cell on the grid border (the 5-point stencil
 /// reads all four neighbours without bounds checks). PreconditionError otherwise.
 void require_valid_boundary(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
+/// The same for arrays of `kinds` kinds and `values` fixed values.
+void require_valid_boundary(const GridGeometry& g, const FieldCellKind* kind, std::size_t kinds, std::size_t values);
 
 struct FieldSolveStats {
     int iterations = 0;          ///< sweeps until no cell changed by more than the tolerance
@@ -64,7 +67,12 @@ public:
     /// Sets the domain and boundary conditions: kind per cell and the fixed psi of Fixed cells.
     /// Records the cells whose kind or fixed value changed since the previous call. Cells new to
     /// the domain start from the mean of their already-valued 4-neighbours (0 if none).
-    void set_boundary(const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
+    /// Kinds and values: a std::vector or a ZeroedArray of one per grid cell (sizes checked).
+    template <class Kinds, class Values>
+    void set_boundary(const Kinds& kind, const Values& fixed_psi) {
+        require_valid_boundary(g_, kind.data(), kind.size(), fixed_psi.size());
+        set_boundary_cells(kind.data(), fixed_psi.data());
+    }
     /// Solves from the current field (warm start) with the given order, at the relative
     /// tolerance of the parameters or the one given.
     FieldSolveStats solve(UpdateOrder order);
@@ -102,6 +110,7 @@ public:
     const std::vector<double>& values() const { return psi_; }
 
 private:
+    void set_boundary_cells(const FieldCellKind* kind, const double* fixed_psi);
     void build_order(UpdateOrder order);  // fills sweep_
 
     GridGeometry g_;

@@ -5,14 +5,14 @@
 namespace coex {
 
 void ZeroComponents::reset() {
-    if (base_ > std::numeric_limits<std::uint32_t>::max() - 6) stamp_.clear();  // wraps: start again
+    if (base_ > std::numeric_limits<std::uint32_t>::max() - 6) stamp_ = {};  // wraps: start again
     base_ += 3;
 }
 
-bool ZeroComponents::zero(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed, int i) {
+bool ZeroComponents::zero(const GridGeometry& g, const FieldCellKind* kind, const double* fixed, int i) {
     if (kind[i] != FieldCellKind::Solved) return false;
-    if (stamp_.size() != kind.size()) {
-        stamp_.assign(kind.size(), 0);
+    if (stamp_.size() != static_cast<std::size_t>(g.size())) {
+        stamp_ = ZeroedArray<std::uint32_t>(static_cast<std::size_t>(g.size()));
         base_ = 3;  // above the stamps 0 of the cells never walked
     }
     const std::uint32_t walking = base_, is_zero = base_ + 1, not_zero = base_ + 2;

@@ -9,6 +9,7 @@
 
 #include "coexplore/field/harmonic_field.hpp"
 #include "coexplore/map/grid.hpp"
+#include "coexplore/util/zeroed_array.hpp"
 
 namespace coex {
 
@@ -20,12 +21,17 @@ public:
     /// (kind and fixed as HarmonicField::set_boundary takes them: no solved cell on the grid
     /// border). Costs the component's size the first time one of its cells is asked after a
     /// reset, nothing after.
-    bool zero(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed, int i);
+    /// Kinds and values: a std::vector or a ZeroedArray of one per grid cell.
+    template <class Kinds, class Values>
+    bool zero(const GridGeometry& g, const Kinds& kind, const Values& fixed, int i) {
+        return zero(g, kind.data(), fixed.data(), i);
+    }
+    bool zero(const GridGeometry& g, const FieldCellKind* kind, const double* fixed, int i);
 
 private:
     // Per cell, base_ + 1 (its component is zero) or base_ + 2 (it is not) when answered since
     // the last reset, base_ while it is being walked; the cells of the component being walked.
-    std::vector<std::uint32_t> stamp_;
+    ZeroedArray<std::uint32_t> stamp_;  // zero pages until walked (util/zeroed_array.hpp)
     std::uint32_t base_ = 3;
     std::vector<int> cells_;
 };

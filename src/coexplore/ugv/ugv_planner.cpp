@@ -51,12 +51,12 @@ void UgvPlanner::update_configuration_space(const BeliefMap& belief) {
         field_ = params_.solver == FieldSolver::Direct ? HarmonicField() : HarmonicField(g_, sor_params());
         used_ = params_.solver == FieldSolver::Direct ? FieldSolver::Direct : FieldSolver::Sor;
         direct_ = DirectField(g_);
-        known_.assign(static_cast<std::size_t>(g_.size()), CellState::Unknown);
-        occ_near_.assign(static_cast<std::size_t>(g_.size()), 0);
+        known_ = ZeroedArray<CellState>(static_cast<std::size_t>(g_.size()));  // Unknown, 0
+        occ_near_ = ZeroedArray<int>(static_cast<std::size_t>(g_.size()));
         disk_ = disk_offsets(params_.radius_m, g_.resolution_m);
         border_cells_ = static_cast<int>(std::floor(params_.radius_m / g_.resolution_m + 1e-9));
-        kind_.assign(static_cast<std::size_t>(g_.size()), FieldCellKind::Outside);
-        fixed_.assign(static_cast<std::size_t>(g_.size()), 0.0);
+        kind_ = ZeroedArray<FieldCellKind>(static_cast<std::size_t>(g_.size()));  // Outside
+        fixed_ = ZeroedArray<double>(static_cast<std::size_t>(g_.size()));
         box_ = GridBox{};
         ugv_cell_ = -1;
     }

@@ -9,6 +9,7 @@
 #include "coexplore/frontier/frontier_map.hpp"
 #include "coexplore/map/belief_map.hpp"
 #include "coexplore/ugv/corridor.hpp"
+#include "coexplore/util/zeroed_array.hpp"
 
 namespace coex {
 
@@ -140,18 +141,18 @@ private:
     mutable bool field_pending_ = false;  // kind_ and fixed_ are the last plan's, not yet solved
     ZeroComponents zero_;                 // of kind_ and fixed_ (set_boundary_values resets it)
     std::vector<double> warm_;             // the direct field as the SOR field's warm start
-    std::vector<CellState> known_;       // belief states at the last update (Unknown for Outside
+    ZeroedArray<CellState> known_;       // belief states at the last update (Unknown for Outside
                                          // cells outside box_: both are Outside to the field)
     // Every cell that was ever known here (the beliefs' known boxes, united: the multi-UGV view
     // adds and removes other UGVs' disks) and the UGV's cells: outside it known_ is Unknown and
     // kind_ Outside, so the passes of a plan stop at it.
     GridBox box_;
     int ugv_cell_ = -1;  // the cell set Fixed for the UGV by the last set_boundary_values
-    std::vector<int> occ_near_;      // occupied cells within the radius, per cell
+    ZeroedArray<int> occ_near_;      // occupied cells within the radius, per cell (zero pages until written)
     std::vector<Cell> disk_;
     int border_cells_ = 0;           // cells within radius_m of the map border are blocked
-    std::vector<FieldCellKind> kind_;
-    std::vector<double> fixed_;
+    ZeroedArray<FieldCellKind> kind_;  // the field's boundary, per cell (zero pages until written)
+    ZeroedArray<double> fixed_;
 };
 
 }  // namespace coex
