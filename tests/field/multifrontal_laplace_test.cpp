@@ -57,6 +57,18 @@ double max_relative_difference(const std::vector<double>& a, const std::vector<d
     return worst;
 }
 
+// Factorises and solves (d, b) in the window w and on the whole grid: the same bits?
+::testing::AssertionResult windowed_equals_whole(MultifrontalLaplace& windowed, MultifrontalLaplace& whole, const std::vector<std::uint8_t>& d,
+                                                 const GridBox& w, const std::vector<double>& b) {
+    windowed.factorise(d, w);
+    whole.factorise(d);
+    std::vector<double> xw, xa;
+    windowed.solve(b, xw);
+    whole.solve(b, xa);
+    if (xw == xa) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "the windowed solve differs from the whole grid's";
+}
+
 }  // namespace
 
 TEST(MultifrontalLaplace, MatchesADenseSolveOnRandomDomains) {
@@ -254,13 +266,7 @@ TEST(MultifrontalLaplace, RandomChangesAlongTheEdgeOfAGrowingWindowGiveTheBitsOf
             else if (edge) y = w.y1 - 1;                    // the top edge
             d[g.index(x, y)] ^= 1;
         }
-        const std::vector<double> b = random_rhs(g, rng);
-        windowed.factorise(d, w);
-        whole.factorise(d);
-        std::vector<double> xw, xa;
-        windowed.solve(b, xw);
-        whole.solve(b, xa);
-        ASSERT_EQ(xw, xa) << "step " << step;
+        ASSERT_TRUE(windowed_equals_whole(windowed, whole, d, w, random_rhs(g, rng))) << "step " << step;
     }
 }
 
@@ -279,13 +285,7 @@ TEST(MultifrontalLaplace, AFrontLeftDirtyOutsideTheWindowPassesItsNextChangeOnTo
             for (int x = small.x0; x < small.x1; ++x) d[g.index(x, y)] = 1;
         Rng rng(flip_edge ? 5 : 4);
         auto step = [&](const GridBox& w, const char* what) {
-            const std::vector<double> b = random_rhs(g, rng);
-            windowed.factorise(d, w);
-            whole.factorise(d);
-            std::vector<double> xw, xa;
-            windowed.solve(b, xw);
-            whole.solve(b, xa);
-            ASSERT_EQ(xw, xa) << what << (flip_edge ? ", after a flip on the edge" : "");
+            ASSERT_TRUE(windowed_equals_whole(windowed, whole, d, w, random_rhs(g, rng))) << what << (flip_edge ? ", after a flip on the edge" : "");
         };
         step(small, "the first window");
         if (flip_edge) {
