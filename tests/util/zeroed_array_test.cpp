@@ -12,7 +12,7 @@ namespace coex {
 namespace {
 
 // The resident set of this process in bytes (Linux: /proc/self/statm, in pages).
-long long resident_bytes() {
+[[maybe_unused]] long long resident_bytes() {
     std::ifstream statm("/proc/self/statm");
     long long total = 0, resident = 0;
     statm >> total >> resident;
