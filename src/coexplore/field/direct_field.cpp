@@ -202,18 +202,13 @@ DirectFieldStats DirectField::solve_cells(const FieldCellKind* kind, const doubl
     const bool nested = kind_.size() == cells && fixed_.size() == cells && window.contains(window_);
     window_ = window;
     update_order(kind, nested, window);
-    if (nested) {
-        for (int y = window.y0; y < window.y1; ++y) {
-            const int a = g_.index(window.x0, y), b = a + (window.x1 - window.x0);
-            std::copy(kind + a, kind + b, kind_.begin() + a);
-            std::copy(fixed_psi + a, fixed_psi + b, fixed_.begin() + a);
-        }
-    } else {
+    if (!nested && kind_.size() != cells) {
         kind_ = ZeroedArray<FieldCellKind>(cells);
         fixed_ = ZeroedArray<double>(cells);
-        std::copy(kind, kind + cells, kind_.begin());
-        std::copy(fixed_psi, fixed_psi + cells, fixed_.begin());
     }
+    const GridBox copied = nested ? window : GridBox::all(g_);
+    copy_box(g_, copied, kind, kind_.data());
+    copy_box(g_, copied, fixed_psi, fixed_.data());
     long_double_ = false;
     underflow_ = false;
     zero_.reset();

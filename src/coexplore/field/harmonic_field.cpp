@@ -43,10 +43,6 @@ HarmonicField::HarmonicField(const GridGeometry& g, FieldParams params)
     require(params.relative_tolerance > 0.0, "HarmonicField: tolerance must be positive");
 }
 
-void require_valid_boundary(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi) {
-    require_valid_boundary(g, kind.data(), kind.size(), fixed_psi.size());
-}
-
 void require_valid_boundary(const GridGeometry& g, const FieldCellKind* kind, std::size_t kinds, std::size_t values) {
     require(kinds == static_cast<std::size_t>(g.size()) && kinds == values, "harmonic field: boundary arrays differ from the grid");
     const int w = g.width, h = g.height;

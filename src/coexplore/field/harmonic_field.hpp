@@ -45,10 +45,8 @@ struct FieldParams {
 enum class FieldCellKind : std::uint8_t { Outside = 0, Fixed = 1, Solved = 2 };
 
 /// The preconditions of a boundary (HarmonicField::set_boundary, DirectField::solve): one kind
-/// and one fixed value per cell of g, and no Solved cell on the grid border (the 5-point stencil
+/// and one fixed value per cell of g (`kinds` kinds, `values` values), and no Solved cell on the grid border (the 5-point stencil
 /// reads all four neighbours without bounds checks). PreconditionError otherwise.
-void require_valid_boundary(const GridGeometry& g, const std::vector<FieldCellKind>& kind, const std::vector<double>& fixed_psi);
-/// The same for arrays of `kinds` kinds and `values` fixed values.
 void require_valid_boundary(const GridGeometry& g, const FieldCellKind* kind, std::size_t kinds, std::size_t values);
 
 struct FieldSolveStats {

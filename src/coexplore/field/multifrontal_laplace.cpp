@@ -124,8 +124,7 @@ MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domai
     if (fresh) {
         for (Node& n : nodes_) n.dirty = true;
         domain_ = ZeroedArray<std::uint8_t>(cells);  // the domain lies in the window
-        for (int y = window.y0; y < window.y1; ++y)
-            for (int c = g_.index(window.x0, y), end = c + (window.x1 - window.x0); c < end; ++c) domain_[c] = domain[c];
+        copy_box(g_, window, domain, domain_.data());
     } else {
         // A changed cell changes the fronts whose rectangle holds it (its owner and the owner's
         // ancestors) and those whose ring holds it (ancestors of its neighbours' owners).

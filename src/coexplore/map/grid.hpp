@@ -1,6 +1,7 @@
 #pragma once
 // Grid indexing shared by every map (C++17-clean, like every header the ROS nodes include): cell (ix, iy) covers
 // [origin_x + ix*res, origin_x + (ix+1)*res) x [origin_y + iy*res, ...); iy = 0 is the smallest y.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -79,6 +80,16 @@ struct GridBox {
     }
     friend bool operator==(const GridBox& a, const GridBox& b) { return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1; }
 };
+
+/// Copies the cells of `box` (inside g) from one per-cell array of g to another, row by row.
+template <class T>
+void copy_box(const GridGeometry& g, const GridBox& box, const T* from, T* to) {
+    if (box.empty()) return;
+    for (int y = box.y0; y < box.y1; ++y) {
+        const int a = g.index(box.x0, y);
+        std::copy(from + a, from + a + (box.x1 - box.x0), to + a);
+    }
+}
 
 /// The largest grid any loader accepts, an image in a file or a planning grid: 2^25 cells (for
 /// example 5792 x 5792, a 579 m square at 0.1 m). The sizes are checked before anything is
