@@ -66,6 +66,39 @@ TEST(GridDijkstra, BucketDistancesWithinARangeEqualDijkstrasBitForBit) {
     }
 }
 
+// GridDistanceOutput::Reached gives the cells and distances of a PerCell call, in the order of
+// touched, without the per-cell array; interleaved with PerCell calls on one result, those stay
+// right (the array is all infinity but at the last PerCell call's cells).
+TEST(GridDijkstra, ReachedOutputListsThePerCellDistancesWithoutTheArray) {
+    Rng rng(11);
+    const GridGeometry g{45, 38, 0.1, 0, 0};
+    GridDistances reached, per_cell;
+    for (int trial = 0; trial < 6; ++trial) {
+        std::vector<std::uint8_t> free(static_cast<std::size_t>(g.size()));
+        for (auto& f : free) f = rng.uniform() > 0.25;
+        const int start = g.index(5 + 6 * trial, 4 + 5 * trial);
+        free[start] = 1;
+        auto passable = [&](int i) { return free[i] != 0; };
+        const double max_cells = 5.5 + 4 * trial;
+        grid_distances_within(g, start, passable, max_cells, per_cell);
+        const GridDistanceOutput output = trial % 3 == 2 ? GridDistanceOutput::PerCell : GridDistanceOutput::Reached;
+        grid_distances_within(g, start, passable, max_cells, reached, output);
+        if (output == GridDistanceOutput::Reached && trial < 2) {
+            EXPECT_TRUE(reached.distance_cells.empty()) << "trial " << trial;  // no PerCell call yet
+        }
+        ASSERT_EQ(reached.touched, per_cell.touched) << "trial " << trial;
+        ASSERT_EQ(reached.touched_distance.size(), per_cell.touched.size());
+        EXPECT_GT(per_cell.touched.size(), 10u);
+        for (std::size_t k = 0; k < per_cell.touched.size(); ++k)
+            EXPECT_EQ(reached.touched_distance[k], per_cell.distance_cells[static_cast<std::size_t>(per_cell.touched[k])]) << "trial " << trial;
+        if (output == GridDistanceOutput::PerCell) {
+            for (int i = 0; i < g.size(); ++i) ASSERT_EQ(reached.distance_cells[i], per_cell.distance_cells[i]) << "trial " << trial << " cell " << i;
+        } else {
+            for (double d : reached.distance_cells) ASSERT_TRUE(std::isinf(d)) << "trial " << trial;
+        }
+    }
+}
+
 // grid_dijkstra_inline (a bucket queue) settles the cells of a binary heap's Dijkstra (A* with a
 // zero heuristic) in the same order, with the same distances, parents, reached cells and stop,
 // bit for bit: on open grids (many ties), cluttered ones and with a stop after some cells.

@@ -249,7 +249,7 @@ TEST(Camera, PredictedCellsAreWhatItCapturesOfAKnownTop) {
     DepthCamera camera;
     for (const Vec2 p : {Vec2{10.0, 10.0}, Vec2{10.03, 9.91}}) {
         std::vector<int> predicted, flat, captured;
-        camera.predicted_cells(g, p, &z, predicted);
+        camera.predicted_cells(g, p, z.data(), predicted);
         camera.footprint_cells(g, p, flat);
         for (const auto& o : camera.capture(w, p)) captured.push_back(o.index);
         std::sort(captured.begin(), captured.end());

@@ -12,15 +12,10 @@ void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8
 }
 
 void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window) {
-    label(belief, excluded, window, nullptr);
+    label_cells(belief, excluded, window, nullptr);
 }
 
-void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const std::vector<double>& values) {
-    require(values.size() == static_cast<std::size_t>(belief.geometry().size()), "UnknownRegions::label: one value per cell expected");
-    label(belief, excluded, window, values.data());
-}
-
-void UnknownRegions::label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const double* values) {
+void UnknownRegions::label_cells(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const double* values) {
     // Regions are numbered in the order of their first cell by index, whatever the order of the
     // fill (span_fill). Only the last call's window (window_) holds labels: resetting it leaves
     // -1 everywhere, so only that window and this one are passed over.

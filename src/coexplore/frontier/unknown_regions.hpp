@@ -2,10 +2,12 @@
 // Connected regions of unknown cells (4-neighbours), for the UAV's global target selection in
 // the team (UavPlannerParams::region_rate_targets): which unknown area a frontier cell opens
 // onto, and how large that area is.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "coexplore/map/belief_map.hpp"
+#include "coexplore/util/error.hpp"
 
 namespace coex {
 
@@ -21,8 +23,13 @@ public:
     void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window);
     /// The same, and the sum of values[i] over each region's cells (value_sum), added cell by
     /// cell in the order of their index as the labels are found: the same sums, bit for bit, as a
-    /// pass over the window after labelling, without that pass. values holds one per grid cell.
-    void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const std::vector<double>& values);
+    /// pass over the window after labelling, without that pass. values (a std::vector or a
+    /// ZeroedArray of double) holds one per grid cell.
+    template <typename PerCell>
+    void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const PerCell& values) {
+        require(values.size() == static_cast<std::size_t>(belief.geometry().size()), "UnknownRegions::label: one value per cell expected");
+        label_cells(belief, excluded, window, values.data());
+    }
     /// The region of cell i, or -1 when i is not a labelled unknown cell.
     int region_of(int i) const { return label_[static_cast<std::size_t>(i)]; }
     /// The region that cell i borders through a 4-neighbour (the one with the most cells when
@@ -34,7 +41,7 @@ public:
     double value_sum(int region) const { return value_sum_[static_cast<std::size_t>(region)]; }
 
 private:
-    void label(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const double* values);
+    void label_cells(const BeliefMap& belief, const std::vector<std::uint8_t>* excluded, const GridBox& window, const double* values);
     std::vector<int> label_;
     GridBox window_;  ///< the window of the last call: label_ is -1 outside it
     std::vector<int> cell_count_;

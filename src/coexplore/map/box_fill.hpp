@@ -8,12 +8,12 @@
 
 namespace coex {
 
-/// values[i] = value for every cell i of box (an empty box changes nothing). values holds one
-/// entry per cell of g, and box lies in g.
-template <typename T>
-void fill_box(const GridGeometry& g, const GridBox& box, T value, std::vector<T>& values) {
+/// values[i] = value for every cell i of box (an empty box changes nothing). values (a
+/// std::vector or a ZeroedArray of T) holds one entry per cell of g, and box lies in g.
+template <typename T, typename PerCell>
+void fill_box(const GridGeometry& g, const GridBox& box, T value, PerCell& values) {
     if (box.empty()) return;
-    for (int y = box.y0; y < box.y1; ++y) std::fill_n(values.begin() + g.index(box.x0, y), box.x1 - box.x0, value);
+    for (int y = box.y0; y < box.y1; ++y) std::fill_n(values.data() + g.index(box.x0, y), box.x1 - box.x0, value);
 }
 
 }  // namespace coex

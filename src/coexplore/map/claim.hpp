@@ -13,9 +13,10 @@
 namespace coex {
 
 /// flags[i] = 1 for every cell whose centre lies within radius_m of target (Euclidean, the
-/// boundary included) and for which take(i) holds; other flags are left as they are.
-template <typename Take>
-void mark_claim(const GridGeometry& g, Vec2 target, double radius_m, Take&& take, std::vector<std::uint8_t>& flags) {
+/// boundary included) and for which take(i) holds; other flags are left as they are. flags: a
+/// std::vector or a ZeroedArray of std::uint8_t, one per cell of g.
+template <typename Take, typename Flags>
+void mark_claim(const GridGeometry& g, Vec2 target, double radius_m, Take&& take, Flags& flags) {
     if (!(radius_m > 0)) return;
     const Cell lo = g.cell_at({target.x - radius_m, target.y - radius_m}), hi = g.cell_at({target.x + radius_m, target.y + radius_m});
     for (int y = std::max(0, lo.y); y <= std::min(g.height - 1, hi.y); ++y)

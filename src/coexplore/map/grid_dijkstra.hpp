@@ -146,8 +146,9 @@ GridDijkstra grid_dijkstra_inline(const GridGeometry& g, int start, Passable&& p
 
 /// grid_distances_within's result and working memory, reused across calls.
 struct GridDistances {
-    std::vector<double> distance_cells;  ///< infinity where unreached
+    std::vector<double> distance_cells;  ///< infinity where unreached (GridDistanceOutput::PerCell only)
     std::vector<int> touched;  ///< the cells the last call gave a distance: the next call resets only these
+    std::vector<double> touched_distance;  ///< their distances, in the same order
     // The search's window (the cells within reach of the start, and a ring of impassable
     // cells around them), row by row: passability, settled, distance and each cell's grid index.
     // (A state byte instead of filling the distances was slower: 0.24 -> 0.27 ms.)
@@ -171,16 +172,23 @@ struct GridDistances {
 /// predicate takes a cell's coordinates (no division) and else passable(index), and stored with
 /// a ring of impassable cells around it, so that a step needs neither a bounds test nor a cell's
 /// coordinates.
+/// With GridDistanceOutput::Reached the result is touched and touched_distance only: no array of
+/// the grid's size is made (on a 1000 x 1000 map its 8 MB cost more than the search).
+enum class GridDistanceOutput { PerCell, Reached };
 template <typename Passable>
-void grid_distances_within(const GridGeometry& g, int start, Passable&& passable, double max_cells, GridDistances& out) {
+void grid_distances_within(const GridGeometry& g, int start, Passable&& passable, double max_cells, GridDistances& out,
+                           GridDistanceOutput output = GridDistanceOutput::PerCell) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     std::vector<double>& distance = out.distance_cells;
     // The search reaches a few thousand cells of a large map: reset only what the last call
-    // touched (the whole array when the grid changed size).
-    if (distance.size() != static_cast<std::size_t>(g.size())) distance.assign(static_cast<std::size_t>(g.size()), kInf);
-    else
+    // touched (the whole array when the grid changed size). distance_cells is all infinity
+    // after a Reached call.
+    const bool per_cell = output == GridDistanceOutput::PerCell;
+    if (per_cell && distance.size() != static_cast<std::size_t>(g.size())) distance.assign(static_cast<std::size_t>(g.size()), kInf);
+    else if (!distance.empty())
         for (int i : out.touched) distance[i] = kInf;
     out.touched.clear();
+    out.touched_distance.clear();
     const int settled_reach = static_cast<int>(std::floor(max_cells));  // the last bucket that settles, and its chessboard reach
     const int last = settled_reach + 2;  // a step from the last settled bucket lands at most here
     const Cell s = g.cell_of_index(start);
@@ -244,8 +252,9 @@ void grid_distances_within(const GridGeometry& g, int start, Passable&& passable
     }
     for (int w : out.window_touched) {
         const int i = out.window_index[w];
-        distance[i] = wd[w];
+        if (per_cell) distance[i] = wd[w];
         out.touched.push_back(i);
+        out.touched_distance.push_back(wd[w]);
     }
 }
 

@@ -57,11 +57,11 @@ void DepthCamera::footprint_cells(const GridGeometry& g, Vec2 p, std::vector<int
         for (int x = x0; x <= x1; ++x) out.push_back(g.index(x, y));
 }
 
-void DepthCamera::predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>* surface_m, std::vector<int>& out) const {
+void DepthCamera::predicted_cells(const GridGeometry& g, Vec2 p, const float* surface_m, std::vector<int>& out) const {
     footprint_cells(g, p, out);
     if (!surface_m) return;
     // Ground cells of the footprint are in view by construction; raised surfaces only nearer p.
-    std::erase_if(out, [&](int i) { return !predicted_in_view(p, g.center(i), (*surface_m)[i]); });
+    std::erase_if(out, [&](int i) { return !predicted_in_view(p, g.center(i), surface_m[i]); });
 }
 
 bool DepthCamera::surface_in_view(Vec2 p, Vec2 c, double z) const {

@@ -55,10 +55,10 @@ public:
     /// The same footprint as an inclusive cell range (empty when x0 > x1 or y0 > y1); with z_m,
     /// the cells whose surface at that height is in view (surface_in_view).
     void footprint_range(const GridGeometry& g, Vec2 p, int& x0, int& x1, int& y0, int& y1, double z_m = 0.0) const;
-    /// What a pose is predicted to see (no occlusion): with surface_m (expected heights,
-    /// expected_surface_heights) the footprint cells whose surface lies in view at its height;
+    /// What a pose is predicted to see (no occlusion): with surface_m (expected heights, one per
+    /// cell of g: expected_surface_heights) the footprint cells whose surface lies in view at its height;
     /// without, the flat footprint (footprint_cells).
-    void predicted_cells(const GridGeometry& g, Vec2 p, const std::vector<float>* surface_m, std::vector<int>& out) const;
+    void predicted_cells(const GridGeometry& g, Vec2 p, const float* surface_m, std::vector<int>& out) const;
     /// Whether a surface at height z [m] centred at c is inside the frustum from p: below the
     /// camera and within (altitude - z) tan(fov / 2) of p on both axes.
     bool surface_in_view(Vec2 p, Vec2 c, double z) const;

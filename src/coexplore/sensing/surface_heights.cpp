@@ -24,8 +24,12 @@ void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, 
 }
 
 void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, const GridBox& window, std::vector<float>& out) {
+    out.resize(static_cast<std::size_t>(belief.geometry().size()));
+    expected_surface_heights(belief, unseen_obstacle_m, window, out.data());
+}
+
+void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, const GridBox& window, float* out) {
     const GridGeometry& g = belief.geometry();
-    out.resize(static_cast<std::size_t>(g.size()));
     for (int y = window.y0; y < window.y1; ++y)
         for (int x = window.x0; x < window.x1; ++x) out[g.index(x, y)] = expected_surface_height(belief, g.index(x, y), unseen_obstacle_m);
 }

@@ -18,5 +18,7 @@ void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, 
 /// The same for the cells of `window` (out gets one entry per cell of the grid; the others keep
 /// their values).
 void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, const GridBox& window, std::vector<float>& out);
+/// The same into out[i], which holds one entry per cell of the grid.
+void expected_surface_heights(const BeliefMap& belief, float unseen_obstacle_m, const GridBox& window, float* out);
 
 }  // namespace coex

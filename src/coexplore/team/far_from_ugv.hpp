@@ -57,10 +57,12 @@ void far_from_ugv_weights(const GridGeometry& g, int ugv_cell, Drivable&& drivab
     // the full 1 + gain, so the search stops there.
     // (Dial's buckets: the distances of Dijkstra's algorithm, bit for bit, in linear time.)
     thread_local GridDistances d;  // working memory, reused by the next call on this thread
-    grid_distances_within(g, ugv_cell, drivable, saturate_cells, d);
+    grid_distances_within(g, ugv_cell, drivable, saturate_cells, d, GridDistanceOutput::Reached);
     out.reset(static_cast<std::size_t>(g.size()), static_cast<float>(1.0 + params.gain));
-    for (int i : d.touched)
-        if (d.distance_cells[i] < saturate_cells) out.set(i, static_cast<float>(1.0 + params.gain * d.distance_cells[i] / saturate_cells));
+    for (std::size_t k = 0; k < d.touched.size(); ++k) {
+        const double dist = d.touched_distance[k];
+        if (dist < saturate_cells) out.set(d.touched[k], static_cast<float>(1.0 + params.gain * dist / saturate_cells));
+    }
     for (int i : frontiers.cells())
         if (frontiers.type(i) == FrontierType::B) out.set(i, 1.0f);
 }

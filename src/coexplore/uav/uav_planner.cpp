@@ -138,7 +138,7 @@ void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from, const GridBox
                       reach_.size() == static_cast<std::size_t>(g.size()) && !reach_window_.empty() && window.contains(reach_window_) && start >= 0 &&
                       same_start;
     if (!keep) {
-        if (reach_.size() != static_cast<std::size_t>(g.size())) reach_.assign(static_cast<std::size_t>(g.size()), 0);
+        if (reach_.size() != static_cast<std::size_t>(g.size())) reach_ = ZeroedArray<std::uint8_t>(static_cast<std::size_t>(g.size()));
         fill_box(g, window, std::uint8_t{0}, reach_);
         if (start >= 0) span_fill(g, start, open, mark, fill_stack_);
     } else {
@@ -214,7 +214,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     const auto t0 = std::chrono::steady_clock::now();
     const GridGeometry& g = belief.geometry();
     const GridBox w = window(belief, uav);
-    if (seen_count_.size() != static_cast<std::size_t>(g.size())) seen_count_.assign(static_cast<std::size_t>(g.size()), 0);
+    const std::size_t grid_cells = static_cast<std::size_t>(g.size());
+    if (seen_count_.size() != grid_cells) seen_count_ = ZeroedArray<int>(grid_cells);
     UavPlan out;
     std::vector<std::vector<int>> children(1);  // children[0]: of the root; children[k + 1]: of primitive k
     auto grow_tree = [&] {
@@ -261,7 +262,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
         // rest are weighted by gain_weights (one pass over the grid).
         // Only the window is read (window()).
-        gain_.resize(static_cast<std::size_t>(g.size()));
+        if (gain_.size() != grid_cells) gain_ = ZeroedArray<double>(grid_cells);
         for (int y = w.y0; y < w.y1; ++y) {
             const int row = g.index(0, y);
             for (int i = row + w.x0; i < row + w.x1; ++i) {
@@ -283,7 +284,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             }
         }
         if (ugv_target) {
-            claim_.resize(static_cast<std::size_t>(g.size()));
+            if (claim_.size() != grid_cells) claim_ = ZeroedArray<std::uint8_t>(grid_cells);
             fill_box(g, w, std::uint8_t{0}, claim_);
             // The UGV's claim (Sec. 3.2, "left to the UGV"): frontier A, and with claim_unknown the
             // unknown cells, around its target.
@@ -305,14 +306,15 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         if (x0 > x1 || y0 > y1) return Value{0};
         return table[(y1 + 1) * W + x1 + 1] - table[y0 * W + x1 + 1] - table[(y1 + 1) * W + x0] + table[y0 * W + x0];
     };
-    const std::vector<float>* surface = nullptr;  // expected surface heights, when predicting with them
+    const float* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {
-        surface = &surface_m_;
+        if (surface_m_.size() != grid_cells) surface_m_ = ZeroedArray<float>(grid_cells);
+        surface = surface_m_.data();
         raised = nullptr;  // the heights include the raised cells' expectation
     }
     auto prediction_tables = [&] {
         if (surface) {
-            expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), w, surface_m_);
+            expected_surface_heights(belief, static_cast<float>(params_.unseen_obstacle_height_m), w, surface_m_.data());
         } else if (raised) {
             // Summed-area counts of the raised cells over the window: most footprints hold none,
             // and keep every cell without a look at each.
@@ -533,12 +535,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         const std::size_t entries = static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1);
         // The raised cells (plan()'s `raised`) are seen from a smaller footprint: their gains
         // go to a table of their own, built in the same pass.
-        auto reserve = [&](std::vector<double>& table) {
-            if (table.size() < entries) {
-                table.clear();
-                table.shrink_to_fit();
-                table.resize(std::max(entries, static_cast<std::size_t>(g.width + 1) * (g.height + 1)));
-            }
+        auto reserve = [&](ZeroedArray<double>& table) {
+            if (table.size() < entries) table = ZeroedArray<double>(std::max(entries, static_cast<std::size_t>(g.width + 1) * (g.height + 1)));
             std::fill_n(table.begin(), W, 0.0);
             for (int y = w.y0; y < w.y1; ++y) table[static_cast<std::size_t>(y - w.y0 + 1) * W] = 0.0;
         };

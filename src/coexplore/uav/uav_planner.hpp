@@ -13,6 +13,7 @@
 #include "coexplore/sensing/depth_camera.hpp"
 #include "coexplore/uav/double_integrator.hpp"
 #include "coexplore/util/worker_thread.hpp"
+#include "coexplore/util/zeroed_array.hpp"
 
 namespace coex {
 
@@ -160,15 +161,17 @@ private:
     UavPlannerParams params_;
     DepthCamera camera_;
     WorkerThread* worker_ = nullptr;
-    std::vector<int> seen_count_;
+    // The per-cell arrays are ZeroedArrays (util/zeroed_array.hpp): made at the first plan, they
+    // cost only the pages of the windows the plans read, not the whole map.
+    ZeroedArray<int> seen_count_;
     std::vector<int> footprint_;
-    std::vector<double> gain_;
-    std::vector<double> gain_sum_;  ///< summed-area table of gain_ for the global selector (without the raised cells)
-    std::vector<double> raised_sum_;  ///< the same of the raised cells' gains
+    ZeroedArray<double> gain_;
+    ZeroedArray<double> gain_sum_;  ///< summed-area table of gain_ for the global selector (without the raised cells)
+    ZeroedArray<double> raised_sum_;  ///< the same of the raised cells' gains
     std::vector<int> raised_count_;   ///< summed-area counts of the raised cells over the window
     UnknownRegions regions_;        ///< with region_rate_targets
-    std::vector<float> surface_m_;  ///< expected surface heights, when predicted with them
-    std::vector<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in reach_window_)
+    ZeroedArray<float> surface_m_;  ///< expected surface heights, when predicted with them
+    ZeroedArray<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in reach_window_)
     std::vector<int> fill_stack_;  ///< flood_flyable: span_fill's seeds
     // The component kept between plans (note_changes).
     bool reach_valid_ = false;
@@ -179,7 +182,7 @@ private:
     bool reach_start_flyable_ = false;
     std::vector<int> pending_;  ///< cells noted as changed since the last fill and flyable then
     GridDijkstra route_search_;     ///< grid_route's search, its arrays reused
-    std::vector<std::uint8_t> claim_;  ///< mark_claim of the plan's ugv_target (valid in the plan's window)
+    ZeroedArray<std::uint8_t> claim_;  ///< mark_claim of the plan's ugv_target (valid in the plan's window)
 };
 
 }  // namespace coex
