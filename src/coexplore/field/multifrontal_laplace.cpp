@@ -114,13 +114,17 @@ MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domai
     // The fronts to walk: those whose rectangle meets the region, in the tree's order. The
     // others hold no domain cell now or since they were last walked (their fronts are empty),
     // and a rectangle meets the region whenever one of its children's does.
-    active_.clear();
-    if (!nodes_.empty()) for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, region_, [&](int id) { active_.push_back(id); });
-    for (const int id : active_)  // here, not on the worker: fronts_ may grow
-        if (slot_[id] < 0) {
-            slot_[id] = static_cast<int>(fronts_.size());
-            fronts_.emplace_back();
-        }
+    if (active_.empty() || !(region_ == active_region_)) {  // the list of the same region is the same
+        active_.clear();
+        if (!nodes_.empty()) for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, region_, [&](int id) { active_.push_back(id); });
+        active_region_ = region_;
+        for (const int id : active_)  // here, not on the worker: fronts_ may grow
+            if (slot_[id] < 0) {
+                slot_[id] = static_cast<int>(fronts_.size());
+                fronts_.emplace_back();
+                heads_.emplace_back();
+            }
+    }
     if (fresh) {
         for (Node& n : nodes_) n.dirty = true;
         domain_ = ZeroedArray<std::uint8_t>(cells);  // the domain lies in the window
@@ -141,7 +145,8 @@ MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domai
     }
     // Entries of L below the diagonal in a front: L_EE's strict lower triangle and L_BE.
     auto entries = [&](int id) {
-        const long long e = static_cast<long long>(e_of(id).size()), b = static_cast<long long>(b_of(id).size());
+        const FrontHead& f = heads_[static_cast<std::size_t>(slot_[id])];
+        const long long e = f.ne, b = f.nb;
         return e * (e > 0 ? e - 1 : 0) / 2 + e * b;
     };
     // The dirty fronts, children before parents. Those of the root's two subtrees depend on
@@ -177,7 +182,8 @@ MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domai
     stats.factorised = static_cast<int>(dirty_.size());
     for (const int id : dirty_) stats.factorised_entries += entries(id);
     for (const int id : active_) {
-        if (!e_of(id).empty() || !b_of(id).empty()) ++stats.fronts;
+        const FrontHead& f = heads_[static_cast<std::size_t>(slot_[id])];
+        if (f.ne > 0 || f.nb > 0) ++stats.fronts;
         stats.factor_entries += entries(id);
     }
     return stats;
@@ -208,6 +214,32 @@ void MultifrontalLaplace::factorise_node(int id, ZeroedArray<int>& local) {
             if (domain_[j] && outside(j)) node.b.push_back(j);
     std::sort(node.b.begin(), node.b.end());
     node.b.erase(std::unique(node.b.begin(), node.b.end()), node.b.end());
+    // B's positions grouped by owner: a counting sort over the few owners, in order of appearance
+    // (counts, then starts, then each position placed; a group's entry ends at its end).
+    node.b_groups.clear();
+    auto group_of = [&](int c) {
+        const int o = owner_[static_cast<std::size_t>(c)];
+        return std::find_if(node.b_groups.begin(), node.b_groups.end(), [&](const std::pair<int, int>& q) { return q.first == o; });
+    };
+    for (const int c : node.b) {
+        const auto q = group_of(c);
+        if (q == node.b_groups.end()) node.b_groups.emplace_back(owner_[static_cast<std::size_t>(c)], 1);
+        else ++q->second;
+    }
+    for (int at = 0; auto& q : node.b_groups) {
+        const int count = q.second;
+        q.second = at;
+        at += count;
+    }
+    node.b_by_owner.resize(node.b.size());
+    for (std::size_t k = 0; k < node.b.size(); ++k) node.b_by_owner[static_cast<std::size_t>(group_of(node.b[k])->second++)] = static_cast<int>(k);
+    FrontHead& head = heads_[static_cast<std::size_t>(slot_[id])];
+    head = FrontHead{};
+    head.ne = static_cast<int>(node.e.size());
+    head.nb = static_cast<int>(node.b.size());
+    if (node.b_groups.size() > 4) head.owners[0] = FrontHead::kManyOwners;
+    else
+        for (std::size_t q = 0; q < node.b_groups.size(); ++q) head.owners[q] = node.b_groups[q].first;
 
     const int ne = static_cast<int>(node.e.size()), nb = static_cast<int>(node.b.size()), nf = ne + nb;
     node.front.setZero(nf, nf);
@@ -308,16 +340,34 @@ void MultifrontalLaplace::forward_cells(const double* b) {
     // Forward: y_E = L_EE^-1 (b_E - contributions of the eliminated cells), passed on to B.
     for (const int id : active_) {
         Node& tree_node = nodes_[id];
-        const int ne = static_cast<int>(e_of(id).size());
+        const int slot = slot_[id];
+        const FrontHead* head = slot >= 0 ? &heads_[static_cast<std::size_t>(slot)] : nullptr;
+        const int ne = head ? head->ne : 0;
         if (ne == 0) {  // nothing to substitute; clean, so that marks pass on to its ancestors
             tree_node.forward_dirty = false;
             continue;
         }
-        Front& n = fronts_[slot_[id]];
+        if (!tree_node.forward_dirty && head->owners[0] != FrontHead::kManyOwners) {
+            bool needed = false;  // by an owner of B whose forward substitution is redone
+            for (const int o : head->owners) needed = needed || (o >= 0 && nodes_[static_cast<std::size_t>(o)].forward_dirty);
+            if (!needed) continue;
+        }
+        Front& n = fronts_[slot];
         const int nb = static_cast<int>(n.b.size());
-        if (!tree_node.forward_dirty) {  // the subtree is as it was: so are y_E and its contribution to B
-            for (int k = 0; k < ne; ++k) x_[n.e[k]] = n.y[k];
-            for (int k = 0; k < nb; ++k) x_[n.b[k]] -= n.z[k];
+        if (!tree_node.forward_dirty) {
+            // The subtree is as it was: so are y_E (back_substitute reads it from the front) and
+            // z. z is subtracted only from the cells of owners whose forward substitution is
+            // redone (forward-dirty; they come later in the order): elsewhere x_ is not read
+            // before the back substitution writes it. At each such cell the same subtractions
+            // in the same order as over every cell: the same bits.
+            for (int from = 0; const auto& [owner, end] : n.b_groups) {
+                if (nodes_[static_cast<std::size_t>(owner)].forward_dirty)
+                    for (int q = from; q < end; ++q) {
+                        const int k = n.b_by_owner[static_cast<std::size_t>(q)];
+                        x_[n.b[k]] -= n.z[k];
+                    }
+                from = end;
+            }
             continue;
         }
         ++forward_computed_;
@@ -326,7 +376,6 @@ void MultifrontalLaplace::forward_cells(const double* b) {
         n.y.resize(static_cast<std::size_t>(ne));
         for (int k = 0; k < ne; ++k) n.y[k] = x_[n.e[k]];
         lower_solve(f, ld, ne, n.y.data());
-        for (int k = 0; k < ne; ++k) x_[n.e[k]] = n.y[k];
         n.z.assign(static_cast<std::size_t>(nb), 0.0);
         for (int j = 0; j < ne; ++j) {  // z = L_BE y
             const double* col = f + j * ld + ne;
@@ -355,7 +404,7 @@ void MultifrontalLaplace::back_substitute(int id) {
         back_y_.resize(static_cast<std::size_t>(ne));
         back_z_.resize(static_cast<std::size_t>(nb));
         for (int k = 0; k < nb; ++k) back_z_[k] = x_[n.b[k]];
-        for (int j = 0; j < ne; ++j) back_y_[j] = x_[n.e[j]] - dot(f + j * ld + ne, back_z_.data(), nb);
+        for (int j = 0; j < ne; ++j) back_y_[j] = n.y[j] - dot(f + j * ld + ne, back_z_.data(), nb);
         lower_transpose_solve(f, ld, ne, back_y_.data());
         for (int k = 0; k < ne; ++k) x_[n.e[k]] = back_y_[k];
     }

@@ -130,6 +130,21 @@ private:
         // The last forward substitution: y_E = L_EE^-1 (...) and z = L_BE y_E, valid while the
         // node is not forward_dirty (no front and no right-hand side in the subtree changed).
         std::vector<double> y, z;
+        // The positions in b grouped by the node owning the cell (an ancestor: the cells of B lie
+        // on the rectangle's sides, each side on one ancestor's line), and per group its owner
+        // and the end of its positions in b_by_owner. A clean node's z is subtracted only where
+        // the owner's forward substitution is redone.
+        std::vector<int> b_by_owner;
+        std::vector<std::pair<int, int>> b_groups;
+    };
+    // What the forward substitution reads of a clean front before it knows whether it needs the
+    // front (a small array beside fronts_, so that a walk over many clean fronts does not miss
+    // the cache on each): the counts of its own domain cells and of B, and the owners of B
+    // (kManyOwners in owners[0] when they do not fit).
+    struct FrontHead {
+        static constexpr int kManyOwners = -2;
+        int ne = 0, nb = 0;
+        int owners[4] = {-1, -1, -1, -1};
     };
     // visit(cell) for a node's own cells, in order.
     template <typename Visit>
@@ -189,6 +204,7 @@ private:
     std::vector<Node> nodes_;        // children before parents (post-order); the root last
     std::vector<int> slot_;          // per node: its front in fronts_, -1 before it met a window
     std::vector<Front> fronts_;      // in the order the nodes first met a window
+    std::vector<FrontHead> heads_;   // per front
     std::vector<int> owner_;         // node owning each cell
     // Per grid cell, zero pages until written (util/zeroed_array.hpp): a large map costs the
     // rows of its window.
@@ -198,10 +214,11 @@ private:
     std::vector<int> dirty_;         // scratch of factorise: the fronts to factorise, children before parents
     WorkerThread* worker_ = nullptr;
     std::vector<int> active_;        // nodes meeting region_, children before parents
+    GridBox active_region_;          // the region active_ was listed for
     GridBox window_;                 // the last factorisation's window
     GridBox region_;                 // where it compared, copied and where forward() works
     ZeroedArray<double> last_b_;     // the right-hand side of the last solve
-    ZeroedArray<double> x_;          // per grid cell: y after forward(), x where back_done_
+    ZeroedArray<double> x_;          // per grid cell: x where back_done_ (the rest is scratch)
     std::vector<std::uint8_t> back_done_;  // per node, since the last forward()
     std::vector<int> chain_;         // scratch of back_substitute
     std::vector<double> back_y_, back_z_;
