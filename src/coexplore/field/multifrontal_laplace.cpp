@@ -141,6 +141,7 @@ MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domai
                 if (y > 0) mark(c - w);
                 if (y + 1 < h) mark(c + w);
                 domain_[c] = domain[c];
+                if (!domain[c] && x_.size() == cells) x_[c] = 0.0;  // forward() leaves x_ 0 outside the domain
             }
     }
     // Entries of L below the diagonal in a front: L_EE's strict lower triangle and L_BE.
@@ -257,16 +258,21 @@ void MultifrontalLaplace::factorise_node(int id, ZeroedArray<int>& local) {
             if (lj > k) f(lj, k) -= 1.0;
         }
     }
-    // Extend-add the children's updates (their B lies in this node's E and B).
+    // Extend-add the children's updates (their B lies in this node's E and B), each entry of a
+    // child's B looked up once (a thread's scratch: the worker factorises fronts too).
+    thread_local std::vector<int> at;
     for (const int ch : rect.child) {
         if (ch < 0 || slot_[ch] < 0) continue;  // a child that never met a window is empty
         const Front& child = fronts_[slot_[ch]];
         const int cne = static_cast<int>(child.e.size()), cnb = static_cast<int>(child.b.size());
+        at.resize(static_cast<std::size_t>(cnb));
+        for (int p = 0; p < cnb; ++p) at[static_cast<std::size_t>(p)] = local[child.b[p]] - 1;
         for (int q = 0; q < cnb; ++q) {
-            const int lq = local[child.b[q]] - 1;
+            const int lq = at[static_cast<std::size_t>(q)];
+            const double* column = child.front.data() + static_cast<Eigen::Index>(cne + q) * child.front.rows() + cne;
             for (int p = q; p < cnb; ++p) {
-                const int lp = local[child.b[p]] - 1;
-                f(std::max(lp, lq), std::min(lp, lq)) += child.front(cne + p, cne + q);
+                const int lp = at[static_cast<std::size_t>(p)];
+                f(std::max(lp, lq), std::min(lp, lq)) += column[p];
             }
         }
     }
@@ -324,16 +330,17 @@ void MultifrontalLaplace::forward_cells(const double* b) {
         x_ = ZeroedArray<double>(cells);
         last_b_ = ZeroedArray<double>(cells);
     }
+    // The changed values mark their fronts; only the fronts to redo start from b (x_ is 0
+    // outside the domain: factorise clears a cell that leaves it).
     for (int y = region_.y0; y < region_.y1; ++y)
-        for (int c = g_.index(region_.x0, y), end = c + (region_.x1 - region_.x0); c < end; ++c) {
-            if (!domain_[c]) {
-                x_[c] = 0.0;
-                continue;
+        for (int c = g_.index(region_.x0, y), end = c + (region_.x1 - region_.x0); c < end; ++c)
+            if (domain_[c] && (!compare || b[c] != last_b_[c])) {
+                mark_forward(c);
+                last_b_[c] = b[c];
             }
-            x_[c] = b[c];
-            if (!compare || b[c] != last_b_[c]) mark_forward(c);
-            last_b_[c] = b[c];
-        }
+    for (const int id : active_)
+        if (nodes_[id].forward_dirty && slot_[id] >= 0)
+            for (const int c : fronts_[static_cast<std::size_t>(slot_[id])].e) x_[c] = b[c];
     forward_computed_ = 0;
     back_computed_ = 0;
     back_done_.assign(nodes_.size(), 0);
