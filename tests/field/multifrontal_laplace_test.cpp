@@ -248,6 +248,40 @@ TEST(MultifrontalLaplace, AGrowingWindowGivesTheBitsOfTheWholeGrid) {
     }
 }
 
+TEST(MultifrontalLaplace, ACellThatLeavesTheDomainIsZeroAndTheRestAreAFreshSolvesBits) {
+    // Kept between solves: cells leave and join the domain, the right-hand side changes in a few
+    // cells; every solution, outside the domain too, is that of a fresh factorisation, bit for
+    // bit (the forward substitution starts only the fronts it redoes from b, so x outside the
+    // domain is only what factorise cleared).
+    const GridGeometry g{36, 30, 0.1, 0, 0};
+    Rng rng(41);
+    std::vector<std::uint8_t> d = random_domain(g, rng, 0.15);
+    std::vector<double> b = random_rhs(g, rng);
+    MultifrontalLaplace kept(g);
+    for (int step = 0; step < 12; ++step) {
+        if (step > 0) {
+            for (int k = 0; k < 8; ++k) {
+                const int i = g.index(1 + static_cast<int>(rng.uniform() * (g.width - 2)), 1 + static_cast<int>(rng.uniform() * (g.height - 2)));
+                d[i] = step % 3 == 0 ? 1 : 0;  // mostly leaving
+            }
+            for (int k = 0; k < 3; ++k) b[static_cast<std::size_t>(rng.uniform() * g.size())] = rng.uniform(0.0, 3.0);
+        }
+        kept.factorise(d);
+        std::vector<double> x;
+        kept.solve(b, x);
+        MultifrontalLaplace fresh(g);
+        fresh.factorise(d);
+        std::vector<double> x_fresh;
+        fresh.solve(b, x_fresh);
+        for (int i = 0; i < g.size(); ++i) {
+            if (!d[i]) {
+                ASSERT_EQ(x[i], 0.0) << "step " << step << " cell " << i;
+            }
+            ASSERT_EQ(x[i], x_fresh[i]) << "step " << step << " cell " << i;
+        }
+    }
+}
+
 TEST(MultifrontalLaplace, RandomChangesAlongTheEdgeOfAGrowingWindowGiveTheBitsOfTheWholeGrid) {
     // Many small steps: the window grows by a cell or two now and then, and cells flip in and
     // out of the domain, most of them on the window's edge (whose neighbours outside mark
