@@ -12,7 +12,7 @@ constexpr int kLeafCells = 16;
 }  // namespace
 
 MultifrontalLaplace::MultifrontalLaplace(const GridGeometry& g)
-    : g_(g), owner_(static_cast<std::size_t>(g.size()), -1), local_(static_cast<std::size_t>(g.size())) {
+    : g_(g), owner_(static_cast<std::size_t>(g.size())), local_(static_cast<std::size_t>(g.size())) {
     // Eigen chooses the block sizes of its dense kernels from the processor's cache sizes unless
     // they are set; fixed sizes keep the order of the sums, hence the bits, the same everywhere.
     Eigen::setCpuCacheSizes(32 * 1024, 256 * 1024, 2 * 1024 * 1024);
@@ -52,7 +52,6 @@ int MultifrontalLaplace::build(int x0, int x1, int y0, int y1, int parent) {
     }
     const int id = static_cast<int>(nodes_.size());
     node.child[0] = children[0], node.child[1] = children[1];
-    for_each_own(node, [&](int c) { owner_[c] = id; });
     nodes_.push_back(std::move(node));
     for (const int c : children)
         if (c >= 0) nodes_[c].parent = id;
@@ -72,18 +71,31 @@ void MultifrontalLaplace::elimination_order(const GridBox& window, std::vector<i
     for_each_node_meeting(static_cast<int>(nodes_.size()) - 1, window, [&](int id) { append_own(nodes_[id], out); });
 }
 
+int MultifrontalLaplace::find_owner(int cell) const {
+    // Down from the root: the half holding the cell until a node's line or a leaf holds it.
+    const Cell c = g_.cell_of_index(cell);
+    int id = static_cast<int>(nodes_.size()) - 1;
+    for (;;) {
+        const Node& n = nodes_[static_cast<std::size_t>(id)];
+        if (n.leaf()) return id;
+        const int at = n.across_x ? c.x : c.y;
+        if (at == n.line) return id;
+        id = n.child[at < n.line ? 0 : 1];
+    }
+}
+
 void MultifrontalLaplace::mark(int cell) {
     // The walk up stops at a node marked in this call, whose ancestors are then marked too; not
     // at one that is merely dirty: a node outside the region is not walked, so it stays dirty
     // (from the first call, or marked as a neighbour of a changed cell) below clean ancestors.
-    for (int n = owner_[cell]; n >= 0 && nodes_[n].marked_in != pass_; n = nodes_[n].parent) {
+    for (int n = owner(cell); n >= 0 && nodes_[n].marked_in != pass_; n = nodes_[n].parent) {
         nodes_[n].dirty = true;
         nodes_[n].marked_in = pass_;
     }
 }
 
 void MultifrontalLaplace::mark_forward(int cell) {
-    for (int n = owner_[cell]; n >= 0 && nodes_[n].forward_marked_in != forward_pass_; n = nodes_[n].parent) {
+    for (int n = owner(cell); n >= 0 && nodes_[n].forward_marked_in != forward_pass_; n = nodes_[n].parent) {
         nodes_[n].forward_dirty = true;
         nodes_[n].forward_marked_in = forward_pass_;
     }
@@ -123,6 +135,7 @@ MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domai
                 slot_[id] = static_cast<int>(fronts_.size());
                 fronts_.emplace_back();
                 heads_.emplace_back();
+                for_each_own(nodes_[id], [&](int c) { owner_[c] = id + 1; });
             }
     }
     if (fresh) {
@@ -219,12 +232,12 @@ void MultifrontalLaplace::factorise_node(int id, ZeroedArray<int>& local) {
     // (counts, then starts, then each position placed; a group's entry ends at its end).
     node.b_groups.clear();
     auto group_of = [&](int c) {
-        const int o = owner_[static_cast<std::size_t>(c)];
+        const int o = owner(c);
         return std::find_if(node.b_groups.begin(), node.b_groups.end(), [&](const std::pair<int, int>& q) { return q.first == o; });
     };
     for (const int c : node.b) {
         const auto q = group_of(c);
-        if (q == node.b_groups.end()) node.b_groups.emplace_back(owner_[static_cast<std::size_t>(c)], 1);
+        if (q == node.b_groups.end()) node.b_groups.emplace_back(owner(c), 1);
         else ++q->second;
     }
     for (int at = 0; auto& q : node.b_groups) {
@@ -420,7 +433,7 @@ void MultifrontalLaplace::back_substitute(int id) {
 double MultifrontalLaplace::solution(int cell) {
     require(cell >= 0 && cell < g_.size() && !back_done_.empty(), "MultifrontalLaplace::solution: forward first, a cell of the grid");
     if (!domain_[cell]) return 0.0;
-    const int id = owner_[cell];
+    const int id = owner(cell);
     if (!back_done_[id]) back_substitute(id);
     return x_[cell];
 }

@@ -205,7 +205,14 @@ private:
     std::vector<int> slot_;          // per node: its front in fronts_, -1 before it met a window
     std::vector<Front> fronts_;      // in the order the nodes first met a window
     std::vector<FrontHead> heads_;   // per front
-    std::vector<int> owner_;         // node owning each cell
+    // The node owning each cell, + 1: written for a node's cells when its front is made (a large
+    // map's tree costs the pages of what is explored), 0 (unknown yet) elsewhere.
+    ZeroedArray<int> owner_;
+    int owner(int cell) const {
+        const int o = owner_[static_cast<std::size_t>(cell)];
+        return o > 0 ? o - 1 : find_owner(cell);
+    }
+    int find_owner(int cell) const;  // by a walk down the tree
     // Per grid cell, zero pages until written (util/zeroed_array.hpp): a large map costs the
     // rows of its window.
     ZeroedArray<std::uint8_t> domain_;
