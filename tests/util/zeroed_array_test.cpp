@@ -55,6 +55,19 @@ TEST(ZeroedArray, CopiesAndMovesTheValues) {
     EXPECT_EQ(s[4], 6.0);
 }
 
+TEST(ZeroedArray, EnsureSizeKeepsTheValuesOfTheSameSizeAndZeroesANewOne) {
+    ZeroedArray<int> a(10);
+    a[3] = 7;
+    EXPECT_FALSE(a.ensure_size(10));
+    EXPECT_EQ(a[3], 7);
+    EXPECT_TRUE(a.ensure_size(12));
+    ASSERT_EQ(a.size(), 12u);
+    for (const int v : a) EXPECT_EQ(v, 0);
+    ZeroedArray<double> empty;
+    EXPECT_TRUE(empty.ensure_size(5));
+    EXPECT_EQ(empty.size(), 5u);
+}
+
 TEST(ZeroedArray, MapsOnlyThePagesItsCellsTouch) {
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "AddressSanitizer's calloc maps what it allocates";

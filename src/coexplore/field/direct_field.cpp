@@ -127,10 +127,8 @@ bool DirectField::store_solution(Value value) const {
 void DirectField::solve_multifrontal(const FieldCellKind* kind, const double* fixed_psi, DirectFieldStats& stats) {
     const int w = g_.width;
     const std::size_t cells = static_cast<std::size_t>(g_.size());
-    if (mask_.size() != cells) {
-        mask_ = ZeroedArray<std::uint8_t>(cells);
-        rhs_ = ZeroedArray<double>(cells);
-    }
+    mask_.ensure_size(cells);
+    rhs_.ensure_size(cells);
     for (const int c : previous_order_) {  // 0 outside the domain: cleared where it was
         mask_[c] = 0;
         rhs_[c] = 0.0;
@@ -202,10 +200,8 @@ DirectFieldStats DirectField::solve_cells(const FieldCellKind* kind, const doubl
     const bool nested = kind_.size() == cells && fixed_.size() == cells && window.contains(window_);
     window_ = window;
     update_order(kind, nested, window);
-    if (!nested && kind_.size() != cells) {
-        kind_ = ZeroedArray<FieldCellKind>(cells);
-        fixed_ = ZeroedArray<double>(cells);
-    }
+    kind_.ensure_size(cells);  // of this size already when nested
+    fixed_.ensure_size(cells);
     const GridBox copied = nested ? window : GridBox::all(g_);
     copy_box(g_, copied, kind, kind_.data());
     copy_box(g_, copied, fixed_psi, fixed_.data());

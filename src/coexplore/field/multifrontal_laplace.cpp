@@ -185,7 +185,7 @@ MultifrontalStats MultifrontalLaplace::factorise_cells(const std::uint8_t* domai
                                          dirty_.begin());
     }
     if (split + 1 < dirty_.size()) {
-        if (local_worker_.size() != local_.size()) local_worker_ = ZeroedArray<int>(local_.size());
+        local_worker_.ensure_size(local_.size());
         run_both(
             worker_, [&] { factorise_range(split, dirty_.size() - 1, local_worker_); }, [&] { factorise_range(0, split, local_); });
         factorise_range(dirty_.size() - 1, dirty_.size(), local_);
@@ -231,13 +231,13 @@ void MultifrontalLaplace::factorise_node(int id, ZeroedArray<int>& local) {
     // B's positions grouped by owner: a counting sort over the few owners, in order of appearance
     // (counts, then starts, then each position placed; a group's entry ends at its end).
     node.b_groups.clear();
-    auto group_of = [&](int c) {
-        const int o = owner(c);
+    auto group_of = [&](int o) {
         return std::find_if(node.b_groups.begin(), node.b_groups.end(), [&](const std::pair<int, int>& q) { return q.first == o; });
     };
     for (const int c : node.b) {
-        const auto q = group_of(c);
-        if (q == node.b_groups.end()) node.b_groups.emplace_back(owner(c), 1);
+        const int o = owner(c);
+        const auto q = group_of(o);
+        if (q == node.b_groups.end()) node.b_groups.emplace_back(o, 1);
         else ++q->second;
     }
     for (int at = 0; auto& q : node.b_groups) {
@@ -246,7 +246,7 @@ void MultifrontalLaplace::factorise_node(int id, ZeroedArray<int>& local) {
         at += count;
     }
     node.b_by_owner.resize(node.b.size());
-    for (std::size_t k = 0; k < node.b.size(); ++k) node.b_by_owner[static_cast<std::size_t>(group_of(node.b[k])->second++)] = static_cast<int>(k);
+    for (std::size_t k = 0; k < node.b.size(); ++k) node.b_by_owner[static_cast<std::size_t>(group_of(owner(node.b[k]))->second++)] = static_cast<int>(k);
     FrontHead& head = heads_[static_cast<std::size_t>(slot_[id])];
     head = FrontHead{};
     head.ne = static_cast<int>(node.e.size());

@@ -11,10 +11,7 @@ void ZeroComponents::reset() {
 
 bool ZeroComponents::zero(const GridGeometry& g, const FieldCellKind* kind, const double* fixed, int i) {
     if (kind[i] != FieldCellKind::Solved) return false;
-    if (stamp_.size() != static_cast<std::size_t>(g.size())) {
-        stamp_ = ZeroedArray<std::uint32_t>(static_cast<std::size_t>(g.size()));
-        base_ = 3;  // above the stamps 0 of the cells never walked
-    }
+    if (stamp_.ensure_size(static_cast<std::size_t>(g.size()))) base_ = 3;  // above the stamps 0 of the cells never walked
     const std::uint32_t walking = base_, is_zero = base_ + 1, not_zero = base_ + 2;
     if (stamp_[i] == is_zero || stamp_[i] == not_zero) return stamp_[i] == is_zero;
     // Breadth-first over the solved cells from i; solved cells are never on the grid border, so

@@ -138,7 +138,7 @@ void UavPlanner::flood_flyable(const BeliefMap& belief, Vec2 from, const GridBox
                       reach_.size() == static_cast<std::size_t>(g.size()) && !reach_window_.empty() && window.contains(reach_window_) && start >= 0 &&
                       same_start;
     if (!keep) {
-        if (reach_.size() != static_cast<std::size_t>(g.size())) reach_ = ZeroedArray<std::uint8_t>(static_cast<std::size_t>(g.size()));
+        reach_.ensure_size(static_cast<std::size_t>(g.size()));
         fill_box(g, window, std::uint8_t{0}, reach_);
         if (start >= 0) span_fill(g, start, open, mark, fill_stack_);
     } else {
@@ -215,7 +215,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     const GridGeometry& g = belief.geometry();
     const GridBox w = window(belief, uav);
     const std::size_t grid_cells = static_cast<std::size_t>(g.size());
-    if (seen_count_.size() != grid_cells) seen_count_ = ZeroedArray<int>(grid_cells);
+    seen_count_.ensure_size(grid_cells);
     UavPlan out;
     std::vector<std::vector<int>> children(1);  // children[0]: of the root; children[k + 1]: of primitive k
     auto grow_tree = [&] {
@@ -262,7 +262,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
         // rest are weighted by gain_weights (one pass over the grid).
         // Only the window is read (window()).
-        if (gain_.size() != grid_cells) gain_ = ZeroedArray<double>(grid_cells);
+        gain_.ensure_size(grid_cells);
         for (int y = w.y0; y < w.y1; ++y) {
             const int row = g.index(0, y);
             for (int i = row + w.x0; i < row + w.x1; ++i) {
@@ -284,7 +284,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             }
         }
         if (ugv_target) {
-            if (claim_.size() != grid_cells) claim_ = ZeroedArray<std::uint8_t>(grid_cells);
+            claim_.ensure_size(grid_cells);
             fill_box(g, w, std::uint8_t{0}, claim_);
             // The UGV's claim (Sec. 3.2, "left to the UGV"): frontier A, and with claim_unknown the
             // unknown cells, around its target.
@@ -308,7 +308,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     };
     const float* surface = nullptr;  // expected surface heights, when predicting with them
     if (params_.unseen_obstacle_height_m >= 0) {
-        if (surface_m_.size() != grid_cells) surface_m_ = ZeroedArray<float>(grid_cells);
+        surface_m_.ensure_size(grid_cells);
         surface = surface_m_.data();
         raised = nullptr;  // the heights include the raised cells' expectation
     }

@@ -41,6 +41,13 @@ public:
 
     std::size_t size() const { return size_; }
     bool empty() const { return size_ == 0; }
+    /// n entries: a fresh array of zeros when the size is not n (the values are gone then), else
+    /// the same array. Whether it made a fresh one.
+    bool ensure_size(std::size_t n) {
+        if (size_ == n) return false;
+        *this = ZeroedArray(n);
+        return true;
+    }
     T* data() { return data_.get(); }
     const T* data() const { return data_.get(); }
     T* begin() { return data_.get(); }
