@@ -26,6 +26,8 @@ uav:
   fov_y_deg: 60
   replan_period_s: 1.0
   primitive_duration_s: 1.0  # tau of one motion primitive (tree of depth 2: a 2 s horizon)
+  commit_s: 0.5            # without --airspace-free: fly on over unknown cells beyond the first 0.5 s + 0.1 s when a
+                           # stop from there stays over seen cells; replan every 0.5 s then (0: only over seen cells)
   accel_weight: 0.05       # R = r I in Eq. cost (the paper gives no value)
   time_weight: 1.0         # rho in Eq. cost
   ugv_claim_radius_m: 3.0  # frontier-A cells this close to the UGV's target are left to the UGV

@@ -79,6 +79,8 @@ TEST(SimConfig, BadValuesNameTheKeyAndLine) {
     expect_error("team:\n  laser_preview_m: -3\n", "c.yaml:2: key 'team.laser_preview_m': must be >= 0");
     expect_error("team:\n  laser_preview_unknown_m: many\n", "c.yaml:2: key 'team.laser_preview_unknown_m': expected a number");
     expect_error("team:\n  far_from_ugv_distance_m: 0\n", "c.yaml:2: key 'team.far_from_ugv_distance_m': must be > 0");
+    expect_error("uav:\n  commit_s: 0.95\n", "c.yaml:2: key 'uav.commit_s': must be at most uav.primitive_duration_s - 0.1");
+    expect_error("uav:\n  primitive_duration_s: 0.5\n", "c.yaml:2: key 'uav.commit_s'");
     SimConfig bad;
     bad.uav.max_accel_mps2 = 0;
     EXPECT_THROW(validate(bad, "test"), InputError);

@@ -705,3 +705,59 @@ TEST(Coordinator, AUgvsKeptViewGainsFollowTheOtherUgvsDisks) {
 }
 
 }  // namespace coex
+
+namespace coex {
+
+TEST(Coordinator, AUavPastWhatItHasSeenReplansAtItsCommitAndBrakesOverSeenCellsWhenThatFails) {
+    // Airspace not declared free; seen free cells for x < 2.5 m, unknown beyond. The UAV's
+    // trajectory may go on over the unknown cells (uav.commit_s); at the commit the unknown cells
+    // turn out to be outside the map: nothing is left, and the UAV brakes where it has seen.
+    BeliefMap b(GridGeometry{100, 40, 0.1, 0, 0});
+    const GridGeometry& g = b.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < 25; ++x) b.set(g.index(x, y), CellState::Free);
+    CoordinatorParams p;
+    p.airspace_free = false;
+    ASSERT_GT(p.uav.commit_s, 0.0);
+    Coordinator team(b, {VehicleKind::Aerial}, p);
+    std::vector<VehicleState> uav{at_rest(VehicleKind::Aerial, {1.2, 2.0})};
+    team.observe(b, {}, uav, 0.0);
+    const Decision first = team.decide(b, uav, 0.0)[0];
+    ASSERT_EQ(first.action, Action::Follow);
+    bool over_unknown = false;
+    for (double t = 0; t <= first.trajectory.duration(); t += 0.05) {
+        const Vec2 q = first.trajectory.evaluate(t);
+        over_unknown = over_unknown || b.state(g.index(g.cell_at(q))) == CellState::Unknown;
+        if (t <= p.uav.commit_s + UavConfig::kCommitLate_s) {
+            EXPECT_LT(q.x, 2.5) << t;
+        }
+    }
+    ASSERT_TRUE(over_unknown);
+    // Before the commit no replan; at it, one.
+    const double commit = p.uav.commit_s;
+    uav = {along(VehicleKind::Aerial, first.trajectory, 0.0, commit - 0.1)};
+    EXPECT_FALSE(team.decide(b, uav, commit - 0.1)[0].plan);
+    std::vector<int> changed;
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 25; x < g.width; ++x) {
+            b.set(g.index(x, y), CellState::Outside);
+            changed.push_back(g.index(x, y));
+        }
+    uav = {along(VehicleKind::Aerial, first.trajectory, 0.0, commit)};
+    team.observe(b, changed, uav, commit);
+    const Decision second = team.decide(b, uav, commit)[0];
+    ASSERT_TRUE(second.plan);
+    EXPECT_EQ(second.plan->outcome, Outcome::Failed);
+    ASSERT_EQ(second.action, Action::Follow);
+    const PiecewisePolynomial& stop = second.trajectory;
+    ASSERT_EQ(stop.pieces(), 1);
+    EXPECT_NEAR(stop.evaluate(0).x, uav[0].p.x, 1e-12);
+    EXPECT_NEAR(stop.evaluate(0, 1).x, uav[0].v.x, 1e-12);
+    const Vec2 rest = stop.evaluate(stop.duration(), 1);
+    EXPECT_NEAR(std::hypot(rest.x, rest.y), 0.0, 1e-12);
+    for (double t = 0; t <= stop.duration(); t += 0.02) {
+        EXPECT_EQ(b.state(g.index(g.cell_at(stop.evaluate(t)))), CellState::Free) << t;
+    }
+}
+
+}  // namespace coex

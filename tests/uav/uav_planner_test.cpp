@@ -628,3 +628,96 @@ TEST(UavPlanner, KeptFlyableComponentDropsWhatHungOnTheOldStart) {
 
 }  // namespace coex
 
+
+namespace coex {
+
+namespace {
+// Known free cells for x < 2.5 m, unknown beyond (0.1 m cells, 10 m x 4 m); airspace not
+// declared free.
+BeliefMap known_up_to_2_5_m() {
+    BeliefMap m(GridGeometry{100, 40, 0.1, 0, 0});
+    const GridGeometry& g = m.geometry();
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < 25; ++x) m.set(g.index(x, y), CellState::Free);
+    return m;
+}
+}  // namespace
+
+TEST(UavPlanner, AStopIsFlyableWhenItEndsOverSeenCells) {
+    const BeliefMap m = known_up_to_2_5_m();
+    const UavPlanner planner;
+    EXPECT_TRUE(planner.stop_flyable(m, UavState{{2.0, 2.0}, {1.0, 0.0}}, 2.0));   // 0.25 m: to 2.25 m
+    EXPECT_FALSE(planner.stop_flyable(m, UavState{{2.0, 2.0}, {2.0, 0.0}}, 2.0));  // 1 m: to 3 m
+    EXPECT_TRUE(planner.stop_flyable(m, UavState{{2.0, 2.0}, {-2.0, 0.0}}, 2.0));  // away from the unknown
+    EXPECT_TRUE(planner.stop_flyable(m, UavState{{2.4, 2.0}, {0.0, 0.0}}, 2.0));
+    EXPECT_FALSE(planner.stop_flyable(m, UavState{{2.6, 2.0}, {0.0, 0.0}}, 2.0));
+    EXPECT_TRUE(planner.flyable_once_seen(m, m.geometry().index(30, 20)));
+    EXPECT_FALSE(planner.flyable(m, m.geometry().index(30, 20)));
+}
+
+TEST(UavPlanner, WithACommitPrimitivesGoOnOverUnknownCellsOnlyWhereTheUavCanStillStopOverSeenOnes) {
+    const BeliefMap m = known_up_to_2_5_m();
+    const GridGeometry& g = m.geometry();
+    FrontierMap f;
+    f.recompute(m);
+    const UavState uav{{1.8, 2.0}, {1.0, 0.0}};
+    UavPlannerParams p;
+    const UavPlan without = UavPlanner(p).plan(m, f, uav);
+    p.commit_s = 0.6;
+    UavPlanner planner(p);
+    const UavPlan with = planner.plan(m, f, uav);
+    ASSERT_TRUE(without.ok && with.ok);
+    auto over = [&](const Primitive& q, double t0, double t1, auto&& ok) {
+        for (int k = 0; k <= 40; ++k) {
+            const Vec2 at = propagate(q.start, q.accel, t0 + (t1 - t0) * k / 40).p;
+            if (!ok(g.index(g.cell_at(at)))) return false;
+        }
+        return true;
+    };
+    auto seen = [&](int i) { return planner.flyable(m, i); };
+    auto once_seen = [&](int i) { return planner.flyable_once_seen(m, i); };
+    for (const Primitive& q : without.tree) {
+        if (q.trimmed == TrimReason::None) {
+            EXPECT_TRUE(over(q, 0, p.tau_s, seen));
+        }
+    }
+    bool some_over_unknown = false;
+    for (const Primitive& q : with.tree) {
+        if (q.trimmed != TrimReason::None) continue;
+        EXPECT_TRUE(over(q, 0, p.tau_s, once_seen));
+        if (q.depth == 1) {
+            EXPECT_TRUE(over(q, 0, p.commit_s, seen));
+            EXPECT_TRUE(planner.stop_flyable(m, propagate(q.start, q.accel, p.commit_s), p.max_accel_mps2));
+        }
+        some_over_unknown = some_over_unknown || !over(q, 0, p.tau_s, seen);
+    }
+    EXPECT_TRUE(some_over_unknown);
+    // Straight on at 1 m/s, the UAV is at 2.4 m at the commit and needs 0.25 m to stop (at
+    // 2 m/s^2): cut. Braking at 1 m/s^2, it is at 2.22 m at 0.4 m/s and stops at 2.26 m: kept.
+    int straight = -1, braking = -1;
+    for (int k = 0; k < static_cast<int>(with.tree.size()); ++k) {
+        const Primitive& q = with.tree[static_cast<std::size_t>(k)];
+        if (q.depth == 1 && q.accel.y == 0 && q.accel.x == 0) straight = k;
+        if (q.depth == 1 && q.accel.y == 0 && q.accel.x == -1) braking = k;
+    }
+    ASSERT_TRUE(straight >= 0 && braking >= 0);
+    EXPECT_EQ(with.tree[static_cast<std::size_t>(straight)].trimmed, TrimReason::NoFly);
+    EXPECT_EQ(with.tree[static_cast<std::size_t>(braking)].trimmed, TrimReason::None);
+    // Its kept paths reach beyond the seen cells; without the commit none does.
+    auto furthest = [](const UavPlan& plan) {
+        double x = 0;
+        for (const Primitive& q : plan.tree)
+            if (q.trimmed == TrimReason::None) x = std::max(x, q.end.p.x);
+        return x;
+    };
+    EXPECT_LT(furthest(without), 2.5);
+    EXPECT_GT(furthest(with), 2.7);
+}
+
+TEST(UavPlanner, ACommitLongerThanAPrimitiveIsRefused) {
+    UavPlannerParams p;
+    p.commit_s = p.tau_s + 0.1;
+    EXPECT_THROW(UavPlanner{p}, std::exception);
+}
+
+}  // namespace coex

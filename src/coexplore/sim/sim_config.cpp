@@ -83,6 +83,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"fov_y_deg", number(&c.uav.fov_y_deg, 0, true, 179, "camera field of view across y")},
           {"replan_period_s", number(&c.uav.replan_period_s, 0, true, inf, "regular replanning (also during a flight to a global target)")},
           {"primitive_duration_s", number(&c.uav.primitive_duration_s, 0, true, 100, "tau of one motion primitive (depth 2: a horizon of twice this)")},
+          {"commit_s", number(&c.uav.commit_s, 0, false, 100, "without --airspace-free: a primitive path may go on over unknown cells when its first commit_s + 0.1 s and a stop from there stay over seen flyable cells; the UAV then replans every commit_s and brakes to that stop if the replan fails (at most primitive_duration_s - 0.1; 0: only over seen cells)")},
           {"accel_weight", number(&c.uav.accel_weight, 0, false, 1e6, "r of R = r I in Eq. cost")},
           {"time_weight", number(&c.uav.time_weight, 0, true, 1e6, "rho in Eq. cost")},
           {"ugv_claim_radius_m", number(&c.uav.ugv_claim_radius_m, 0, false, 1000, "frontier-A and unknown cells this close to the UGV's target give the UAV no gain")},
@@ -175,6 +176,14 @@ std::string config_reference_markdown() {
     return s;
 }
 
+namespace {
+// The bounds that tie two keys together; `line`: where the error points (0: nowhere).
+void check_keys_together(const SimConfig& config, const std::string& source, int line) {
+    if (config.uav.commit_s > 0 && config.uav.commit_s + UavConfig::kCommitLate_s > config.uav.primitive_duration_s + 1e-12)
+        throw InputError(source, line, "key 'uav.commit_s': must be at most uav.primitive_duration_s - 0.1 (or 0)");
+}
+}  // namespace
+
 void validate(const SimConfig& config, const std::string& source) {
     SimConfig copy = config;
     for (const auto& [section, keys] : fields(copy))
@@ -183,6 +192,7 @@ void validate(const SimConfig& config, const std::string& source) {
                 if (std::find(f.choices.begin(), f.choices.end(), *f.text) == f.choices.end())
                     throw InputError(source, 0, "key '" + section + "." + key + "': '" + *f.text + "' is not one of " + choices_text(f));
             } else if (!f.flag && !in_range(f, *f.value)) throw InputError(source, 0, "key '" + section + "." + key + "': " + bound_text(f));
+    check_keys_together(config, source, 0);
 }
 
 SimConfig load_sim_config(const std::string& path) {
@@ -191,6 +201,7 @@ SimConfig load_sim_config(const std::string& path) {
     if (root.IsNull()) return c;
     if (!root.IsMap()) throw InputError(path, 1, "expected a mapping of sections (sim, ugv, uav, team, outdoor)");
     auto table = fields(c);
+    int commit_line = 0;  // the later of uav.commit_s and uav.primitive_duration_s, when given
     // A key must be a plain word: a sequence or mapping as a key ("? [a, b]: 1") is refused.
     auto key_text = [&](const YAML::Node& key) {
         if (!key.IsScalar()) throw InputError(path, key.Mark().line + 1, "expected a key name");
@@ -235,8 +246,10 @@ SimConfig load_sim_config(const std::string& path) {
             }
             if (!in_range(f->second, v)) throw InputError(path, line, "key '" + name + "." + key + "': " + bound_text(f->second));
             *f->second.value = v;
+            if (name == "uav" && (key == "commit_s" || key == "primitive_duration_s")) commit_line = std::max(commit_line, line);
         }
     }
+    check_keys_together(c, path, commit_line);
     return c;
 }
 

@@ -681,6 +681,22 @@ bool Coordinator::uav_trajectory_flyable(const BeliefMap& belief, const Aerial& 
     return true;
 }
 
+bool Coordinator::uav_trajectory_committable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const {
+    // The UAV replans at commit_s, at most kCommitLate_s late, with what its camera has seen
+    // ahead by then; should that plan fail, it brakes (braking_stop) from where it is.
+    const GridGeometry& g = belief.geometry();
+    const double commit = m.config.commit_s, late = commit + UavConfig::kCommitLate_s;
+    for (double s = 0; s <= t.duration(); s += 0.05) {
+        const Cell c = g.cell_at(t.evaluate(s));
+        if (!g.contains(c)) return false;
+        const int i = g.index(c);
+        if (!(s <= late + 1e-9 ? m.planner.flyable(belief, i) : m.planner.flyable_once_seen(belief, i))) return false;
+        if (s >= commit - 1e-9 && s <= late + 1e-9 && !m.planner.stop_flyable(belief, UavState{t.evaluate(s), t.evaluate(s, 1)}, m.config.max_accel_mps2))
+            return false;
+    }
+    return true;
+}
+
 std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const {
     // Keep one waypoint about every metre of a long grid route (min-jerk through every cell
     // centre would be needlessly slow); the primitive path is kept as it is. Where the smooth
@@ -698,9 +714,17 @@ std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& 
     if (route.global && waypoints.size() == 2) waypoints = every_metre(waypoints);  // a straight global route
     if (waypoints.size() < 2) return std::nullopt;
     const MinimumJerkParams mp = uav_trajectory_params(m.config);
+    // A primitive route may go on over unknown cells after its commit (commit_s, the tree's rule).
+    const bool may_commit = !route.global && m.planner.params().commit_s > 0;
+    route.committed = false;
     auto fit = [&](const std::vector<Vec2>& w, const std::vector<double>& durations) -> std::optional<PiecewisePolynomial> {
         MinimumJerkResult r = plan_minimum_jerk(w, uav.v, uav.a, mp, durations);
-        if (r.ok && uav_trajectory_flyable(belief, m, r.trajectory)) return std::move(r.trajectory);
+        if (!r.ok) return std::nullopt;
+        if (uav_trajectory_flyable(belief, m, r.trajectory)) return std::move(r.trajectory);
+        if (may_commit && uav_trajectory_committable(belief, m, r.trajectory)) {
+            route.committed = true;
+            return std::move(r.trajectory);
+        }
         return std::nullopt;
     };
     if (auto t = fit(waypoints, route.durations)) return t;
@@ -736,7 +760,8 @@ bool Coordinator::uav_plan_due(const Aerial& m, const VehicleState& uav, double 
     // Periodic replanning also during a flight to a global target: the UGV's laser may resolve
     // the target first, or gain may show up on the way.
     const Intent& me = intent_[m.index];
-    if (uav.moving()) return now - me.last_plan_s >= c_.uav.replan_period_s;
+    // On a trajectory that goes on over unknown cells: at its commit (uav_trajectory_committable).
+    if (uav.moving()) return now - me.last_plan_s >= (me.committed ? c_.uav.commit_s - 1e-9 : c_.uav.replan_period_s);
     return now >= me.next_attempt_s;
 }
 
@@ -791,6 +816,14 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
                        trajectory ? trajectory->duration() : 0.0, ms_since(t0), trajectory ? PlanFailure::None : failure};
     if (!trajectory) {
         me.next_attempt_s = now + kRetryAfterFailure;
+        if (me.committed && uav.moving()) {
+            // Its trajectory goes on over cells still unknown: brake, over the cells the stop
+            // was checked on (uav_trajectory_committable).
+            me.committed = false;
+            d.action = Action::Follow;
+            d.trajectory = braking_stop(uav.p, uav.v, m.config.max_accel_mps2);
+            if (d.trajectory.duration() == 0) d.action = Action::Stop;
+        }
         return d;
     }
     // Consistency: still heading for the same global target, keep the trajectory flown.
@@ -798,6 +831,7 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
     d.plan->outcome = same_global ? Outcome::Kept : Outcome::Followed;
     if (same_global) return d;
     me.global_target = route.global;
+    me.committed = route.committed;
     me.target = waypoints.back();
     d.action = Action::Follow;
     d.trajectory = std::move(*trajectory);

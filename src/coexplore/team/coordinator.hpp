@@ -155,6 +155,7 @@ private:
         bool view_target = false;    // UGV: heading to a view of the fallback (view_fallback.hpp)
         bool behind_target = false;  // UGV: heading behind another UGV that cuts it off (Selector::Behind)
         std::vector<int> promised;   // UGV: the unknown cells that view is expected to see
+        bool committed = false;      // UAV: its trajectory goes on over unknown cells after its commit (UavConfig::commit_s)
     };
     struct Ground {
         int index = 0;  // in the team
@@ -177,6 +178,7 @@ private:
         std::vector<Vec2> waypoints;
         std::vector<double> durations;  // the primitive path's own timing, when it has one
         bool global = false, has_braking = false;
+        bool committed = false;  // the trajectory uav_trajectory gave goes on over unknown cells after its commit
         std::vector<std::pair<Vec2, Vec2>> primitives;  // the tree, for PlanDetail
     };
 
@@ -232,6 +234,10 @@ private:
     /// weights (nullptr: all 1) times 1 / (1 + kMissDiscount x the cell's full misses), in place,
     /// or weights when no cell was missed.
     const std::vector<float>* discounted_by_misses(SparseWeights* weights);
+    /// With commit_s: whether a primitive route's trajectory t may go on over unknown cells:
+    /// its first commit_s + kCommitLate_s over flyable cells, a stop from every state of
+    /// [commit_s, commit_s + kCommitLate_s] too, the rest over flyable or unknown cells.
+    bool uav_trajectory_committable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
     std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const;
     bool uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
     std::vector<Vec2> ugv_preview_poses(const VehicleState& ugv, double now) const;

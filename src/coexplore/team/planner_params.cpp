@@ -1,5 +1,7 @@
 #include "coexplore/team/planner_params.hpp"
 
+#include <algorithm>
+
 namespace coex {
 
 UgvPlannerParams ugv_planner_params(const UgvConfig& ugv) {
@@ -30,6 +32,7 @@ UavPlannerParams uav_planner_params(const UavConfig& uav, const TeamConfig& team
     p.w_b = uav.weight_frontier_b;
     p.w_u = uav.weight_unknown;
     p.airspace_free = airspace_free;
+    p.commit_s = airspace_free || uav.commit_s <= 0 ? 0.0 : std::min(uav.commit_s + UavConfig::kCommitLate_s, uav.primitive_duration_s);
     p.camera = CameraParams{uav.altitude_m, uav.fov_x_deg, uav.fov_y_deg};
     p.ugv_claim_radius_m = uav.ugv_claim_radius_m;
     p.claim_unknown = true;

@@ -42,6 +42,14 @@ struct UavConfig {
     double fov_y_deg = CameraParams{}.fov_y_deg;
     double replan_period_s = 1.0;
     double primitive_duration_s = UavPlannerParams{}.tau_s;
+    /// > 0, without declared free airspace: the UAV may take a primitive path on over unknown
+    /// cells when its first commit_s + kCommitLate_s and a stop from there stay over flyable
+    /// cells; on such a trajectory it replans every commit_s and brakes to that stop when the
+    /// replan fails (UavPlannerParams::commit_s). 0: only over flyable cells.
+    double commit_s = 0.5;
+    /// [s] how late a replan due at commit_s may come (a frame of 10 Hz sensors): the stop is
+    /// checked from commit_s plus this.
+    static constexpr double kCommitLate_s = 0.1;
     double accel_weight = UavPlannerParams{}.r_accel;  ///< R = r I of Eq. cost
     double time_weight = UavPlannerParams{}.rho;       ///< rho of Eq. cost
     double ugv_claim_radius_m = UavPlannerParams{}.ugv_claim_radius_m;

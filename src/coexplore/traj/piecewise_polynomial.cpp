@@ -1,6 +1,7 @@
 #include "coexplore/traj/piecewise_polynomial.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "coexplore/util/error.hpp"
 
@@ -14,6 +15,17 @@ double polynomial_derivative(const Eigen::VectorXd& c, double t, int order) {
         value = value * t + factor * c[j];
     }
     return value;
+}
+
+PiecewisePolynomial braking_stop(Vec2 p, Vec2 v, double decel_mps2) {
+    require(decel_mps2 > 0.0, "braking_stop: the deceleration must be positive");
+    const double speed = std::hypot(v.x, v.y);
+    if (speed == 0.0) return {};
+    PolynomialPiece piece;
+    piece.duration_s = speed / decel_mps2;
+    piece.x = Eigen::Vector3d(p.x, v.x, -0.5 * decel_mps2 * v.x / speed);
+    piece.y = Eigen::Vector3d(p.y, v.y, -0.5 * decel_mps2 * v.y / speed);
+    return PiecewisePolynomial({piece});
 }
 
 PiecewisePolynomial::PiecewisePolynomial(std::vector<PolynomialPiece> pieces) : pieces_(std::move(pieces)) {

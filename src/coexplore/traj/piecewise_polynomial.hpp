@@ -36,6 +36,11 @@ private:
     double duration_ = 0.0;
 };
 
+/// A straight stop from p at velocity v: constant deceleration decel_mps2 against v over
+/// |v| / decel_mps2 (one quadratic piece), ending at rest |v|^2 / (2 decel_mps2) further on.
+/// An empty trajectory when v is zero.
+PiecewisePolynomial braking_stop(Vec2 p, Vec2 v, double decel_mps2);
+
 /// Value of the `order`-th derivative of sum_j c_j t^j.
 double polynomial_derivative(const Eigen::VectorXd& c, double t, int order);
 

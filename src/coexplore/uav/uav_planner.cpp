@@ -40,6 +40,7 @@ UavPlanner::UavPlanner(UavPlannerParams params) : params_(params), camera_(param
             "UavPlanner: bad primitive parameters");
     require(params.rho > 0 || params.r_accel > 0, "UavPlanner: cost weights must not both be zero");
     require(params.global_rate_factor >= 0, "UavPlanner: global_rate_factor must not be negative");
+    require(params.commit_s >= 0 && params.commit_s <= params.tau_s, "UavPlanner: commit_s must lie in [0, tau_s]");
     params_.camera.altitude_m = params.altitude_m;
     camera_ = DepthCamera(params_.camera);
 }
@@ -66,16 +67,42 @@ double UavPlanner::cell_gain(const BeliefMap& belief, const FrontierMap& frontie
     }
 }
 
-bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double tau) const {
+bool UavPlanner::flyable_once_seen(const BeliefMap& belief, int i) const { return belief.state(i) == CellState::Unknown || flyable(belief, i); }
+
+bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double t0, double t1, bool once_seen) const {
     const GridGeometry& g = belief.geometry();
-    const double speed = std::max(std::hypot(s.v.x, s.v.y), std::hypot(s.v.x + a.x * tau, s.v.y + a.y * tau)) + 0.5 * std::hypot(a.x, a.y) * tau;
+    const double tau = t1 - t0;
+    if (tau < 0) return true;
+    const UavState from = propagate(s, a, t0);
+    const double speed = std::max(std::hypot(from.v.x, from.v.y), std::hypot(from.v.x + a.x * tau, from.v.y + a.y * tau)) + 0.5 * std::hypot(a.x, a.y) * tau;
     const int n = std::max(2, static_cast<int>(std::ceil(speed * tau / (0.5 * g.resolution_m))));
     for (int k = 0; k <= n; ++k) {
-        const UavState q = propagate(s, a, tau * k / n);
+        const UavState q = propagate(from, a, tau * k / n);
         const Cell c = g.cell_at(q.p);
-        if (!g.contains(c) || !flyable(belief, g.index(c))) return false;
+        if (!g.contains(c)) return false;
+        const int i = g.index(c);
+        if (!(once_seen ? flyable_once_seen(belief, i) : flyable(belief, i))) return false;
     }
     return true;
+}
+
+bool UavPlanner::stop_flyable(const BeliefMap& belief, const UavState& s, double decel_mps2) const {
+    const double speed = std::hypot(s.v.x, s.v.y);
+    if (speed == 0) return segment_flyable(belief, s, {}, 0, 0);
+    // The stop is the primitive of acceleration -decel v / |v| over |v| / decel.
+    return segment_flyable(belief, s, {-decel_mps2 * s.v.x / speed, -decel_mps2 * s.v.y / speed}, 0, speed / decel_mps2);
+}
+
+bool UavPlanner::primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth) const {
+    const double tau = params_.tau_s;
+    if (params_.airspace_free || params_.commit_s <= 0) return segment_flyable(belief, s, a, 0, tau);
+    // commit_s (<= tau): the deeper primitives start after the first one, when the UAV will have
+    // replanned; a first one flies its first commit_s over flyable cells and can stop over them
+    // from there.
+    if (depth > 1) return segment_flyable(belief, s, a, 0, tau, true);
+    const double h = params_.commit_s;
+    return segment_flyable(belief, s, a, 0, h) && stop_flyable(belief, propagate(s, a, h), params_.max_accel_mps2) &&
+           segment_flyable(belief, s, a, h, tau, true);
 }
 
 GridBox UavPlanner::window(const BeliefMap& belief, const UavState& uav) const {
@@ -242,7 +269,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     if (std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 || std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
                         p.trimmed = TrimReason::Speed;
                     else if (!g.contains_point(p.end.p)) p.trimmed = TrimReason::LeavesMap;
-                    else if (!segment_flyable(belief, start, a, params_.tau_s)) p.trimmed = TrimReason::NoFly;
+                    else if (!primitive_flyable(belief, start, a, d)) p.trimmed = TrimReason::NoFly;
                     const int id = static_cast<int>(out.tree.size());
                     out.tree.push_back(p);
                     children.emplace_back();

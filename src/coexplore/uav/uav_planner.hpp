@@ -26,6 +26,14 @@ struct UavPlannerParams {
     double altitude_m = 2.0;
     double no_fly_margin_m = 0.2;  ///< obstacles taller than altitude - margin are no-fly
     bool airspace_free = false;    ///< fly over unknown cells (declared free airspace)
+    /// > 0, without airspace_free: the tree's primitives may pass over unknown cells after the
+    /// first commit_s seconds of the path, when a first primitive's first commit_s seconds and
+    /// a stop from there at max_accel_mps2 (stop_flyable) stay over flyable cells. The caller
+    /// replans within commit_s, when the camera has seen ahead (it sees a footprint's half
+    /// extent ahead of the UAV), and brakes to that stop if the replan fails. 0: every
+    /// primitive over flyable cells only, whose speed the short view ahead then caps (the
+    /// whole path and the stop after it within a half footprint).
+    double commit_s = 0.0;
     /// Eq. UAV_info_gain weights. The paper's w_U is 0.01; 0.15 gives faster teams and a faster
     /// UAV alone on all four environments over seeds 1-6 (docs/experiments.md).
     double w_a = 0.1, w_b = 0.89, w_u = 0.15;
@@ -147,12 +155,23 @@ public:
     bool reached(int i) const { return reach_valid_ && i >= 0 && i < static_cast<int>(reach_.size()) && reach_[i]; }
     /// Whether the UAV may fly over cell i.
     bool flyable(const BeliefMap& belief, int i) const;
+    /// Whether it may plan to fly over cell i once it will have seen it (commit_s): flyable, or
+    /// unknown.
+    bool flyable_once_seen(const BeliefMap& belief, int i) const;
+    /// Whether a straight stop from s at a constant deceleration of decel_mps2 (along -v, over
+    /// |v|^2 / (2 decel)) stays over flyable cells of the map.
+    bool stop_flyable(const BeliefMap& belief, const UavState& s, double decel_mps2) const;
     /// Weight of one cell in Eq. UAV_info_gain.
     double cell_gain(const BeliefMap& belief, const FrontierMap& frontiers, int i) const;
     const UavPlannerParams& params() const { return params_; }
 
 private:
-    bool segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double tau) const;
+    /// Whether the primitive from s at a over [t0, t1] stays over flyable cells (once_seen:
+    /// flyable_once_seen cells).
+    bool segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double t0, double t1, bool once_seen = false) const;
+    /// Whether a primitive of the tree (its start s, acceleration a, depth) is kept: the whole
+    /// of it over flyable cells, or with commit_s the rule of UavPlannerParams::commit_s.
+    bool primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth) const;
     std::vector<Vec2> grid_route(const BeliefMap& belief, Vec2 from, Vec2 to);
     /// The cells grid_route can reach from `from` (the same graph: 8-connected over flyable
     /// cells, no corner cut) without leaving the window, as flags in reach_ (valid inside it).
