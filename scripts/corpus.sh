@@ -2,18 +2,21 @@
 # The map corpus: every map of tests/data/maps, the team and each vehicle alone, with and without
 # --airspace-free; MovingAI maps at 0.1, 0.2 and 0.3 m per character, ROS maps as they are. The
 # time limit is 120 s plus 1 s per 5 square metres of the map (the UGV's laser sweeps about
-# 10 m^2/s), at most 1200 s. Writes DIR/runs/NAME/ per run and
+# 10 m^2/s; --m2-per-s), at most 1200 s (--max-time). Writes DIR/runs/NAME/ per run and
 # DIR/corpus.tsv (one row per run); prints the table as Markdown.
 #
 #   scripts/corpus.sh [--bin build/coexplore] [--out out/corpus] [--jobs N] [--quick]
-#                     [--max-time S] [--resolutions "0.1 0.2 0.3"] [--no-airspace-free] [--ros-only] [--check]
+#                     [--max-time S] [--m2-per-s A] [--modes "collab ugv uav"] [--resolutions "0.1 0.2 0.3"]
+#                     [--no-airspace-free] [--ros-only] [--check]
 # --quick: the ROS maps and two MovingAI maps at 0.2 m, team and UGV alone, no --airspace-free.
-# --max-time: the cap of the time limit (1200 s); --no-airspace-free: only the runs without it;
+# --max-time: the cap of the time limit (1200 s); --m2-per-s: the square metres of map per second
+# of the time limit beyond its 120 s (5; the UAV's camera sweeps about 1.5 m^2/s: 1 gives the UAV
+# alone time to finish); --modes: which runs (all three); --no-airspace-free: only the runs without it;
 # --ros-only: only the ROS maps (the SLAM-built and simulator maps of tests/data/maps/ros).
 # --check: exit 1 when a run collides or fails (make test runs --quick --check).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 check=0 max_time=1200 resolutions="0.1 0.2 0.3" both_air=1 ros_only=0
+bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 check=0 max_time=1200 m2_per_s=5 mode_list="collab ugv uav" resolutions="0.1 0.2 0.3" both_air=1 ros_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --bin) bin=$2; shift 2 ;;
@@ -21,6 +24,8 @@ while [ $# -gt 0 ]; do
     --jobs) jobs=$2; shift 2 ;;
     --quick) quick=1; shift ;;
     --max-time) max_time=$2; shift 2 ;;
+    --m2-per-s) m2_per_s=$2; shift 2 ;;
+    --modes) mode_list=$2; shift 2 ;;
     --resolutions) resolutions=$2; shift 2 ;;
     --no-airspace-free) both_air=0; shift ;;
     --ros-only) ros_only=1; shift ;;
@@ -28,13 +33,16 @@ while [ $# -gt 0 ]; do
     *) echo "corpus: unknown option $1" >&2; exit 2 ;;
   esac
 done
+[[ "$m2_per_s" =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN { exit !($m2_per_s > 0) }" || { echo "corpus: --m2-per-s must be a positive number" >&2; exit 2; }
+for m in $mode_list; do case "$m" in collab|ugv|uav) ;; *) echo "corpus: --modes: '$m' is not collab, ugv or uav" >&2; exit 2 ;; esac; done
 command -v jq > /dev/null || { echo "corpus: needs jq (scripts/setup.sh installs it)" >&2; exit 2; }
 [ -x "$bin" ] || { echo "corpus: $bin: no such program" >&2; exit 2; }
 rm -rf "$out" && mkdir -p "$out/runs"
 
 # Lines "name<TAB>map options<TAB>mode<TAB>airspace flag".
 cases() {
-  local modes=(collab ugv uav) air=("" --airspace-free) res movingai
+  local modes air=("" --airspace-free) res movingai
+  read -r -a modes <<< "$mode_list"
   read -r -a res <<< "$resolutions"
   [ "$both_air" = 1 ] || air=("")
   movingai=$(ls tests/data/maps/movingai/*.map)
@@ -57,7 +65,7 @@ one() {
   dir="$out/runs/$id"
   # The map's area from `info` (cells at the file's resolution).
   # shellcheck disable=SC2086
-  limit=$("$bin" info $map | jq '['"$max_time"', 120 + (.width * .height * .resolution * .resolution / 5 | floor)] | min' 2>/dev/null || echo 300)
+  limit=$("$bin" info $map | jq '['"$max_time"', 120 + (.width * .height * .resolution * .resolution / '"$m2_per_s"' | floor)] | min' 2>/dev/null || echo 300)
   # shellcheck disable=SC2086
   if "$bin" run $map --mode "$mode" $air --config configs/paper.yaml --time-limit "$limit" --out "$dir" > "$dir.json" 2> "$dir.stderr"; then
     row=$(jq -r '[.final_progress, .coverage.team, (.t95_s // "-"), .end_reason, .collisions, (.planning_ms.ugv.mean // "-"), (.planning_ms.uav.mean // "-")] | @tsv' "$dir.json")
