@@ -672,29 +672,26 @@ Coordinator::UavRoute Coordinator::uav_nearest_route(const BeliefMap& belief, co
     return route;
 }
 
-bool Coordinator::uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const {
-    const GridGeometry& g = belief.geometry();
-    for (double s = 0; s <= t.duration(); s += 0.05) {
-        const Cell c = g.cell_at(t.evaluate(s));
-        if (!g.contains(c) || !m.planner.flyable(belief, g.index(c))) return false;
-    }
-    return true;
-}
-
-bool Coordinator::uav_trajectory_committable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const {
-    // The UAV replans at commit_s, at most kCommitLate_s late, with what its camera has seen
-    // ahead by then; should that plan fail, it brakes (braking_stop) from where it is.
+Coordinator::UavTrajectoryOver Coordinator::uav_trajectory_over(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t,
+                                                                bool may_commit) const {
+    // Committable: the UAV replans at commit_s, at most kCommitLate_s late, with what its camera
+    // has seen ahead by then; should that plan fail, it brakes (braking_stop) from where it is.
     const GridGeometry& g = belief.geometry();
     const double commit = m.config.commit_s, late = commit + UavConfig::kCommitLate_s;
+    bool flyable = true;
     for (double s = 0; s <= t.duration(); s += 0.05) {
         const Cell c = g.cell_at(t.evaluate(s));
-        if (!g.contains(c)) return false;
+        if (!g.contains(c)) return UavTrajectoryOver::Neither;
         const int i = g.index(c);
-        if (!(s <= late + 1e-9 ? m.planner.flyable(belief, i) : m.planner.flyable_once_seen(belief, i))) return false;
-        if (s >= commit - 1e-9 && s <= late + 1e-9 && !m.planner.stop_flyable(belief, UavState{t.evaluate(s), t.evaluate(s, 1)}, m.config.max_accel_mps2))
-            return false;
+        if (m.planner.flyable(belief, i)) continue;
+        if (!may_commit || s <= late + 1e-9 || !m.planner.flyable_once_seen(belief, i)) return UavTrajectoryOver::Neither;
+        flyable = false;
     }
-    return true;
+    if (flyable) return UavTrajectoryOver::Flyable;
+    for (double s = 0; s <= t.duration() && s <= late + 1e-9; s += 0.05)
+        if (s >= commit - 1e-9 && !m.planner.stop_flyable(belief, UavState{t.evaluate(s), t.evaluate(s, 1)}, m.config.max_accel_mps2))
+            return UavTrajectoryOver::Neither;
+    return UavTrajectoryOver::Committable;
 }
 
 std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const {
@@ -720,12 +717,10 @@ std::optional<PiecewisePolynomial> Coordinator::uav_trajectory(const BeliefMap& 
     auto fit = [&](const std::vector<Vec2>& w, const std::vector<double>& durations) -> std::optional<PiecewisePolynomial> {
         MinimumJerkResult r = plan_minimum_jerk(w, uav.v, uav.a, mp, durations);
         if (!r.ok) return std::nullopt;
-        if (uav_trajectory_flyable(belief, m, r.trajectory)) return std::move(r.trajectory);
-        if (may_commit && uav_trajectory_committable(belief, m, r.trajectory)) {
-            route.committed = true;
-            return std::move(r.trajectory);
-        }
-        return std::nullopt;
+        const UavTrajectoryOver over = uav_trajectory_over(belief, m, r.trajectory, may_commit);
+        if (over == UavTrajectoryOver::Neither) return std::nullopt;
+        route.committed = over == UavTrajectoryOver::Committable;
+        return std::move(r.trajectory);
     };
     if (auto t = fit(waypoints, route.durations)) return t;
     // The braking segment may leave the map or the flyable cells: then stop at the primitive's
@@ -760,7 +755,7 @@ bool Coordinator::uav_plan_due(const Aerial& m, const VehicleState& uav, double 
     // Periodic replanning also during a flight to a global target: the UGV's laser may resolve
     // the target first, or gain may show up on the way.
     const Intent& me = intent_[m.index];
-    // On a trajectory that goes on over unknown cells: at its commit (uav_trajectory_committable).
+    // On a trajectory that goes on over unknown cells: at its commit (uav_trajectory_over).
     if (uav.moving()) return now - me.last_plan_s >= (me.committed ? c_.uav.commit_s - 1e-9 : c_.uav.replan_period_s);
     return now >= me.next_attempt_s;
 }
@@ -818,7 +813,7 @@ Decision Coordinator::decide_uav(const BeliefMap& belief, Aerial& m, const std::
         me.next_attempt_s = now + kRetryAfterFailure;
         if (me.committed && uav.moving()) {
             // Its trajectory goes on over cells still unknown: brake, over the cells the stop
-            // was checked on (uav_trajectory_committable).
+            // was checked on (uav_trajectory_over).
             me.committed = false;
             d.action = Action::Follow;
             d.trajectory = braking_stop(uav.p, uav.v, m.config.max_accel_mps2);

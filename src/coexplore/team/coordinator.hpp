@@ -234,12 +234,13 @@ private:
     /// weights (nullptr: all 1) times 1 / (1 + kMissDiscount x the cell's full misses), in place,
     /// or weights when no cell was missed.
     const std::vector<float>* discounted_by_misses(SparseWeights* weights);
-    /// With commit_s: whether a primitive route's trajectory t may go on over unknown cells:
+    /// How a trajectory t of m lies over the map: over flyable cells all along, or (may_commit,
+    /// the commit rule of UavConfig::commit_s) going on over unknown cells after its commit:
     /// its first commit_s + kCommitLate_s over flyable cells, a stop from every state of
     /// [commit_s, commit_s + kCommitLate_s] too, the rest over flyable or unknown cells.
-    bool uav_trajectory_committable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
+    enum class UavTrajectoryOver { Neither, Flyable, Committable };
+    UavTrajectoryOver uav_trajectory_over(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t, bool may_commit) const;
     std::optional<PiecewisePolynomial> uav_trajectory(const BeliefMap& belief, const Aerial& m, const VehicleState& uav, UavRoute& route) const;
-    bool uav_trajectory_flyable(const BeliefMap& belief, const Aerial& m, const PiecewisePolynomial& t) const;
     std::vector<Vec2> ugv_preview_poses(const VehicleState& ugv, double now) const;
 
     std::vector<VehicleKind> team_;
