@@ -26,6 +26,9 @@ uav:
   fov_y_deg: 60
   replan_period_s: 1.0
   primitive_duration_s: 1.0  # tau of one motion primitive (tree of depth 2: a 2 s horizon)
+  saturate_primitive_speed: true  # a primitive over the speed limit ends at the limit (the nearest velocity
+                           # within it; false: trimmed, the paper's Fig. 3). With 2 m/s^2 levels over 1 s the
+                           # trimmed tree flies at 1 m/s per axis at most (README)
   commit_s: 0.5            # without --airspace-free: fly on over unknown cells beyond the first 0.5 s + 0.1 s when a
                            # stop from there stays over seen cells; replan every 0.5 s then (0: only over seen cells)
   accel_weight: 0.05       # R = r I in Eq. cost (the paper gives no value)

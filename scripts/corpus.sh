@@ -5,7 +5,7 @@
 # 10 m^2/s; --m2-per-s), at most 1200 s (--max-time). Writes DIR/runs/NAME/ per run and
 # DIR/corpus.tsv (one row per run); prints the table as Markdown.
 #
-#   scripts/corpus.sh [--bin build/coexplore] [--out out/corpus] [--jobs N] [--quick]
+#   scripts/corpus.sh [--bin build/coexplore] [--config configs/paper.yaml] [--out out/corpus] [--jobs N] [--quick]
 #                     [--max-time S] [--m2-per-s A] [--modes "collab ugv uav"] [--resolutions "0.1 0.2 0.3"]
 #                     [--no-airspace-free] [--ros-only] [--check]
 # --quick: the ROS maps and two MovingAI maps at 0.2 m, team and UGV alone, no --airspace-free.
@@ -14,12 +14,14 @@
 # alone time to finish); --modes: which runs (all three); --no-airspace-free: only the runs without it;
 # --ros-only: only the ROS maps (the SLAM-built and simulator maps of tests/data/maps/ros).
 # --check: exit 1 when a run collides or fails (make test runs --quick --check).
+# --config: the parameters of every run (configs/paper.yaml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/coexplore out=out/corpus jobs=$(nproc) quick=0 check=0 max_time=1200 m2_per_s=5 mode_list="collab ugv uav" resolutions="0.1 0.2 0.3" both_air=1 ros_only=0
+bin=build/coexplore config=configs/paper.yaml out=out/corpus jobs=$(nproc) quick=0 check=0 max_time=1200 m2_per_s=5 mode_list="collab ugv uav" resolutions="0.1 0.2 0.3" both_air=1 ros_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --bin) bin=$2; shift 2 ;;
+    --config) config=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --quick) quick=1; shift ;;
@@ -37,6 +39,7 @@ done
 for m in $mode_list; do case "$m" in collab|ugv|uav) ;; *) echo "corpus: --modes: '$m' is not collab, ugv or uav" >&2; exit 2 ;; esac; done
 command -v jq > /dev/null || { echo "corpus: needs jq (scripts/setup.sh installs it)" >&2; exit 2; }
 [ -x "$bin" ] || { echo "corpus: $bin: no such program" >&2; exit 2; }
+[ -f "$config" ] || { echo "corpus: $config: no such file" >&2; exit 2; }
 rm -rf "$out" && mkdir -p "$out/runs"
 
 # Lines "name<TAB>map options<TAB>mode<TAB>airspace flag".
@@ -67,7 +70,7 @@ one() {
   # shellcheck disable=SC2086
   limit=$("$bin" info $map | jq '['"$max_time"', 120 + (.width * .height * .resolution * .resolution / '"$m2_per_s"' | floor)] | min' 2>/dev/null || echo 300)
   # shellcheck disable=SC2086
-  if "$bin" run $map --mode "$mode" $air --config configs/paper.yaml --time-limit "$limit" --out "$dir" > "$dir.json" 2> "$dir.stderr"; then
+  if "$bin" run $map --mode "$mode" $air --config "$config" --time-limit "$limit" --out "$dir" > "$dir.json" 2> "$dir.stderr"; then
     row=$(jq -r '[.final_progress, .coverage.team, (.t95_s // "-"), .end_reason, .collisions, (.planning_ms.ugv.mean // "-"), (.planning_ms.uav.mean // "-")] | @tsv' "$dir.json")
   else
     row=$(printf 'error\t-\t-\t%s\t-\t-\t-' "$(tail -1 "$dir.stderr" | sed 's/^coexplore: error: //' | cut -c1-90)")

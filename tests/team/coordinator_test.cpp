@@ -646,26 +646,33 @@ TEST(Coordinator, AUgvPlansAroundAnotherOne) {
 TEST(Coordinator, UavsLeaveEachOthersTargetsAlone) {
     // Two UAVs side by side over the far end: the second leaves the gain within
     // team.same_kind_claim_radius_m of the first's target to it (the first plans first).
-    auto second_target = [](double radius_m) {
-        const BeliefMap b = strip(0.0, 5.0);
-        CoordinatorParams p = params();
-        p.team.same_kind_claim_radius_m = radius_m;
-        Coordinator team(b, {VehicleKind::Aerial, VehicleKind::Aerial}, p);
-        std::vector<VehicleState> v{at_rest(VehicleKind::Aerial, {4.0, 1.0}), at_rest(VehicleKind::Aerial, {4.0, 2.0})};
-        team.observe(b, {}, v, 0.0);
-        const std::vector<Decision> d = team.decide(b, v, 0.0);
-        EXPECT_EQ(d[0].action, Action::Follow);
-        // The second plans again once the first flies (the claim needs its target).
-        v = {along(VehicleKind::Aerial, d[0].trajectory, 0.0, 0.0), v[1]};
-        const Decision again = team.decide(b, v, Coordinator::kRetryAfterFailure + 1.0)[1];
-        EXPECT_TRUE(again.plan);
-        return std::make_pair(d[0].plan->target, again.plan ? again.plan->target : Vec2{});
-    };
-    const auto [first_with, second_with] = second_target(3.0);
-    const auto [first_without, second_without] = second_target(0.0);
-    EXPECT_GT(std::hypot(second_with.x - first_with.x, second_with.y - first_with.y), 3.0 - 0.5);
-    EXPECT_LT(std::hypot(second_without.x - first_without.x, second_without.y - first_without.y),
-              std::hypot(second_with.x - first_with.x, second_with.y - first_with.y));
+    for (const bool saturate : {false, true}) {
+        auto second_target = [saturate](double radius_m) {
+            const BeliefMap b = strip(0.0, 5.0);
+            CoordinatorParams p = params();
+            p.team.same_kind_claim_radius_m = radius_m;
+            p.uav.saturate_primitive_speed = saturate;
+            Coordinator team(b, {VehicleKind::Aerial, VehicleKind::Aerial}, p);
+            std::vector<VehicleState> v{at_rest(VehicleKind::Aerial, {4.0, 1.0}), at_rest(VehicleKind::Aerial, {4.0, 2.0})};
+            team.observe(b, {}, v, 0.0);
+            const std::vector<Decision> d = team.decide(b, v, 0.0);
+            EXPECT_EQ(d[0].action, Action::Follow);
+            // The second plans again once the first flies (the claim needs its target).
+            v = {along(VehicleKind::Aerial, d[0].trajectory, 0.0, 0.0), v[1]};
+            const Decision again = team.decide(b, v, Coordinator::kRetryAfterFailure + 1.0)[1];
+            EXPECT_TRUE(again.plan);
+            return std::make_pair(d[0].plan->target, again.plan ? again.plan->target : Vec2{});
+        };
+        const auto [first_with, second_with] = second_target(3.0);
+        const auto [first_without, second_without] = second_target(0.0);
+        const double apart_with = std::hypot(second_with.x - first_with.x, second_with.y - first_with.y);
+        // Its camera must see past the claim: farther than the radius less the footprint's half
+        // diagonal (1.15 m across each half at 2 m and 60 degrees); the trimmed tree's target,
+        // for which this map was made, ends within half a metre of the radius.
+        const double half_diagonal = std::hypot(1.155, 1.155);
+        EXPECT_GT(apart_with, saturate ? 3.0 - half_diagonal : 3.0 - 0.5) << saturate;
+        EXPECT_LT(std::hypot(second_without.x - first_without.x, second_without.y - first_without.y), apart_with) << saturate;
+    }
 }
 
 TEST(Coordinator, AUgvsKeptViewGainsFollowTheOtherUgvsDisks) {

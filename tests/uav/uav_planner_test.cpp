@@ -16,9 +16,11 @@ namespace coex {
 namespace {
 // The paper's parameters (Sec. 3.2), for which the hand-made maps below were worked out: 1 m/s^2,
 // 0.6 s primitives, w_U = 0.01, R = I, the global selector only as the fallback, the UGV's claim
-// on frontier cells only. The library's defaults are `run`'s (uav_planner.hpp).
+// on frontier cells only, primitives over the speed limit trimmed (Fig. 3). The library's
+// defaults are `run`'s (uav_planner.hpp).
 UavPlannerParams paper_params() {
     UavPlannerParams p;
+    p.saturate_speed = false;
     p.max_accel_mps2 = 1.0;
     p.tau_s = 0.6;
     p.w_u = 0.01;
@@ -79,6 +81,66 @@ TEST(UavPlanner, SpeedTrimmingWithThePapersExample) {
     }
     EXPECT_GT(speed_trimmed, 0);
     EXPECT_EQ(plan.primitives, static_cast<int>(plan.tree.size()));
+}
+
+TEST(UavPlanner, SaturatedSpeedReachesTheLimitWithinTheSameAccelerationsAndNoDuplicates) {
+    // 5 levels of 2 m/s^2 over 1 s, 1.4 m/s: trimmed, the tree's end speeds per axis are only
+    // -1, 0 and 1 m/s; saturated, the primitives over the limit end on it instead, none needing
+    // more acceleration than its level, and siblings that would coincide are kept once.
+    BeliefMap m(GridGeometry{300, 300, 0.1, 0, 0});
+    FrontierMap f;
+    f.recompute(m);
+    UavPlannerParams p;
+    p.airspace_free = true;
+    p.saturate_speed = false;
+    const UavState at_rest{{15, 15}, {0, 0}};
+    const UavPlan trimmed = UavPlanner(p).plan(m, f, at_rest);
+    double fastest_trimmed = 0;
+    for (const Primitive& q : trimmed.tree)
+        if (q.trimmed == TrimReason::None) fastest_trimmed = std::max(fastest_trimmed, std::hypot(q.end.v.x, q.end.v.y));
+    EXPECT_NEAR(fastest_trimmed, std::sqrt(2.0), 1e-12);  // (1, 1)
+    p.saturate_speed = true;
+    const UavPlan saturated = UavPlanner(p).plan(m, f, at_rest);
+    double fastest = 0;
+    int on_the_limit = 0;
+    for (std::size_t k = 0; k < saturated.tree.size(); ++k) {
+        const Primitive& q = saturated.tree[k];
+        ASSERT_EQ(q.trimmed, TrimReason::None);
+        const double speed = std::hypot(q.end.v.x, q.end.v.y);
+        ASSERT_LE(speed, 1.4 * (1 + 1e-9));
+        fastest = std::max(fastest, speed);
+        if (speed > 1.4 - 1e-9) ++on_the_limit;
+        // Some level, its end velocity scaled onto the limit, gives this primitive's end, with
+        // no more acceleration than the level.
+        bool from_a_level = false;
+        for (double lx = -2; lx <= 2; ++lx)
+            for (double ly = -2; ly <= 2; ++ly) {
+                const Vec2 v{q.start.v.x + lx, q.start.v.y + ly};
+                const double k_scale = std::min(1.0, 1.4 / std::hypot(v.x, v.y));
+                if (std::abs(v.x * k_scale - q.end.v.x) < 1e-9 && std::abs(v.y * k_scale - q.end.v.y) < 1e-9 &&
+                    std::hypot(q.accel.x, q.accel.y) <= std::hypot(lx, ly) + 1e-9)
+                    from_a_level = true;
+            }
+        ASSERT_TRUE(from_a_level) << k;
+        for (std::size_t j = 0; j < k; ++j) {
+            if (saturated.tree[j].parent != q.parent) continue;
+            ASSERT_FALSE(saturated.tree[j].accel.x == q.accel.x && saturated.tree[j].accel.y == q.accel.y) << k << " duplicates " << j;
+        }
+    }
+    EXPECT_NEAR(fastest, 1.4, 1e-9);
+    EXPECT_GT(on_the_limit, 0);
+    // From rest (2, 0) ends at (1.4, 0): 1.4 m/s^2; (2, 1) at 1.4 (2, 1) / sqrt(5); (1, 1) and
+    // (2, 2) both at 1.4 / sqrt(2) per axis, kept once in each quadrant: 25 - 4 first-level
+    // primitives.
+    int first = 0;
+    bool straight = false;
+    for (const Primitive& q : saturated.tree)
+        if (q.parent < 0) {
+            ++first;
+            if (std::abs(q.accel.x - 1.4) < 1e-12 && q.accel.y == 0) straight = true;
+        }
+    EXPECT_EQ(first, 21);
+    EXPECT_TRUE(straight);
 }
 
 TEST(UavPlanner, GainCountsOnAHandMadeMap) {

@@ -83,6 +83,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"fov_y_deg", number(&c.uav.fov_y_deg, 0, true, 179, "camera field of view across y")},
           {"replan_period_s", number(&c.uav.replan_period_s, 0, true, inf, "regular replanning (also during a flight to a global target)")},
           {"primitive_duration_s", number(&c.uav.primitive_duration_s, 0, true, 100, "tau of one motion primitive (depth 2: a horizon of twice this)")},
+          {"saturate_primitive_speed", flag(&c.uav.saturate_primitive_speed, "a motion primitive that would end over the speed limit ends at the nearest velocity within it (its end velocity scaled onto the limit) instead of being trimmed (the paper's Fig. 3)")},
           {"commit_s", number(&c.uav.commit_s, 0, false, 100, "without --airspace-free: a primitive path may go on over unknown cells when its first commit_s + 0.1 s and a stop from there stay over seen flyable cells; the UAV then replans every commit_s and brakes to that stop if the replan fails (at most primitive_duration_s - 0.1; 0: only over seen cells)")},
           {"accel_weight", number(&c.uav.accel_weight, 0, false, 1e6, "r of R = r I in Eq. cost")},
           {"time_weight", number(&c.uav.time_weight, 0, true, 1e6, "rho in Eq. cost")},

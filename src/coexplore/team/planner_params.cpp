@@ -26,6 +26,7 @@ UavPlannerParams uav_planner_params(const UavConfig& uav, const TeamConfig& team
     p.max_speed_mps = uav.max_speed_mps;
     p.max_accel_mps2 = uav.max_accel_mps2;
     p.tau_s = uav.primitive_duration_s;
+    p.saturate_speed = uav.saturate_primitive_speed;
     p.r_accel = uav.accel_weight;
     p.rho = uav.time_weight;
     p.w_a = uav.weight_frontier_a;

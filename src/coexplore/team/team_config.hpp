@@ -42,6 +42,9 @@ struct UavConfig {
     double fov_y_deg = CameraParams{}.fov_y_deg;
     double replan_period_s = 1.0;
     double primitive_duration_s = UavPlannerParams{}.tau_s;
+    /// A primitive that would end over the speed limit ends at the nearest velocity within it
+    /// instead of being trimmed (UavPlannerParams::saturate_speed).
+    bool saturate_primitive_speed = UavPlannerParams{}.saturate_speed;
     /// > 0, without declared free airspace: the UAV may take a primitive path on over unknown
     /// cells when its first commit_s + kCommitLate_s and a stop from there stay over flyable
     /// cells; on such a trajectory it replans every commit_s and brakes to that stop when the

@@ -93,6 +93,18 @@ bool UavPlanner::stop_flyable(const BeliefMap& belief, const UavState& s, double
     return segment_flyable(belief, s, {-decel_mps2 * s.v.x / speed, -decel_mps2 * s.v.y / speed}, 0, speed / decel_mps2);
 }
 
+Vec2 UavPlanner::saturated(Vec2 v0, Vec2 a) const {
+    // The end velocity v0 + a tau projected onto the disc |v| <= max_speed (a radial scaling):
+    // the projection onto a convex set does not move points closer to it apart, so with |v0|
+    // within the limit the new acceleration is no longer than a.
+    const double tau = params_.tau_s, vmax = params_.max_speed_mps;
+    const Vec2 v{v0.x + a.x * tau, v0.y + a.y * tau};
+    const double speed = std::hypot(v.x, v.y);
+    if (speed <= vmax) return a;
+    const double k = vmax / speed;
+    return {(v.x * k - v0.x) / tau, (v.y * k - v0.y) / tau};
+}
+
 bool UavPlanner::primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth) const {
     const double tau = params_.tau_s;
     if (params_.airspace_free || params_.commit_s <= 0) return segment_flyable(belief, s, a, 0, tau);
@@ -258,15 +270,23 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             std::vector<int> next;
             for (int parent : frontier_level) {
                 const UavState start = parent < 0 ? uav : out.tree[parent].end;
-                for (const Vec2& a : accels) {
+                const std::size_t first_child = out.tree.size();
+                for (const Vec2& level : accels) {
+                    const Vec2 a = params_.saturate_speed ? saturated(start.v, level) : level;
+                    if (params_.saturate_speed && std::any_of(out.tree.begin() + static_cast<std::ptrdiff_t>(first_child), out.tree.end(),
+                                                              [&](const Primitive& q) { return q.accel.x == a.x && q.accel.y == a.y; }))
+                        continue;  // a sibling's duplicate
                     Primitive p;
                     p.parent = parent;
                     p.depth = d;
                     p.accel = a;
                     p.start = start;
                     p.end = propagate(start, a, params_.tau_s);
-                    // Speed is linear in time: the end state bounds it (the paper's Fig. 3 trimming).
-                    if (std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 || std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
+                    // Speed is linear in time, so convex along the primitive: the end state bounds
+                    // it (the paper's Fig. 3 trimming, per axis; with saturate_speed, of the speed).
+                    if (params_.saturate_speed ? std::hypot(p.end.v.x, p.end.v.y) > params_.max_speed_mps * (1 + 1e-9)
+                                               : std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 ||
+                                                     std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
                         p.trimmed = TrimReason::Speed;
                     else if (!g.contains_point(p.end.p)) p.trimmed = TrimReason::LeavesMap;
                     else if (!primitive_flyable(belief, start, a, d)) p.trimmed = TrimReason::NoFly;

@@ -22,7 +22,14 @@ struct UavPlannerParams {
     double max_accel_mps2 = 2.0;
     double tau_s = 1.0;            ///< duration of one primitive (the paper: 0.6 s)
     int depth = 2;                 ///< 5 x 5 levels, depth 2: at most 25 + 625 = 650 primitives
-    double max_speed_mps = 1.4;    ///< per axis
+    double max_speed_mps = 1.4;    ///< per axis (with saturate_speed: of the speed, as the trajectory's limit)
+    /// A primitive whose end speed exceeds the limit: false, trimmed (the paper's Fig. 3, per
+    /// axis); true, its acceleration is changed to end at the nearest velocity within the
+    /// speed limit (the projection of its end velocity onto the disc of max_speed_mps, which
+    /// never needs more acceleration than the level it replaces), and a duplicate of a sibling
+    /// is dropped. With 5 levels of 2 m/s^2 over 1 s the trimmed tree reaches 0 and 1 m/s per
+    /// axis only; the saturated one reaches the limit.
+    bool saturate_speed = true;
     double altitude_m = 2.0;
     double no_fly_margin_m = 0.2;  ///< obstacles taller than altitude - margin are no-fly
     bool airspace_free = false;    ///< fly over unknown cells (declared free airspace)
@@ -172,6 +179,9 @@ private:
     /// Whether a primitive of the tree (its start s, acceleration a, depth) is kept: the whole
     /// of it over flyable cells, or with commit_s the rule of UavPlannerParams::commit_s.
     bool primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth) const;
+    /// The acceleration level a from velocity v0 with saturate_speed: unchanged when the end
+    /// speed is within the limit, else the one ending at the limit nearest v0 + a tau.
+    Vec2 saturated(Vec2 v0, Vec2 a) const;
     std::vector<Vec2> grid_route(const BeliefMap& belief, Vec2 from, Vec2 to);
     /// The cells grid_route can reach from `from` (the same graph: 8-connected over flyable
     /// cells, no corner cut) without leaving the window, as flags in reach_ (valid inside it).
