@@ -1,6 +1,7 @@
 #include "coexplore/uav/uav_planner.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <type_traits>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,17 @@
 #include "coexplore/util/error.hpp"
 
 namespace coex {
+
+namespace {
+// Bits [a, a + n) of a bit array (bit i % 64 of word i / 64) as bits 0 .. n - 1, n in [1, 64].
+std::uint64_t bits_at(const ZeroedArray<std::uint64_t>& bits, int a, int n) {
+    const std::size_t k = static_cast<std::size_t>(a) >> 6;
+    const int off = a & 63;
+    std::uint64_t v = bits[k] >> off;
+    if (off != 0 && off + n > 64) v |= bits[k + 1] << (64 - off);
+    return n == 64 ? v : v & ((std::uint64_t{1} << n) - 1);
+}
+}  // namespace
 
 const char* to_string(UavSelector s) {
     switch (s) {
@@ -342,6 +354,25 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 for (int x = w.x0; x < w.x1; ++x)
                     if (claim_[g.index(x, y)]) gain_[g.index(x, y)] = 0.0;
         }
+        gain_nonzero_.ensure_size(grid_cells / 64 + 1);
+        for (int y = w.y0; y < w.y1; ++y) {
+            const int row = g.index(0, y);
+            for (int i = row + w.x0; i < row + w.x1; ++i) {
+                const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+                std::uint64_t& word = gain_nonzero_[static_cast<std::size_t>(i) >> 6];
+                word = gain_[i] != 0.0 ? word | bit : word & ~bit;
+            }
+        }
+    };
+    // gain += gain_[i] for i = a, ..., b in order, skipping the cells of no gain (gain_nonzero_:
+    // every gain is +0.0 or positive, and x + 0.0 == x, so the same sum, bit for bit).
+    auto add_gains = [&](double& gain, int a, int b) {
+        for (int k = a >> 6; k <= b >> 6; ++k) {
+            std::uint64_t bits = gain_nonzero_[static_cast<std::size_t>(k)];
+            if (k == a >> 6) bits &= ~std::uint64_t{0} << (a & 63);
+            if (k == b >> 6) bits &= ~std::uint64_t{0} >> (63 - (b & 63));
+            for (; bits != 0; bits &= bits - 1) gain += gain_[(k << 6) + std::countr_zero(bits)];
+        }
     };
     // Sum over the cell range [x0, x1] x [y0, y1], clipped to the window, of a summed-area table
     // over the window (entry (ly + 1) W + lx + 1 holds the sum over local cells [0, lx] x [0, ly]).
@@ -377,6 +408,15 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 for (int k = 0; k < W - 1; ++k) {
                     row += flags[k] != 0;
                     at[k] = above[k] + row;
+                }
+            }
+            raised_bits_.ensure_size(grid_cells / 64 + 1);
+            for (int y = w.y0; y < w.y1; ++y) {
+                const int row = g.index(0, y);
+                for (int i = row + w.x0; i < row + w.x1; ++i) {
+                    const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+                    std::uint64_t& word = raised_bits_[static_cast<std::size_t>(i) >> 6];
+                    word = (*raised)[static_cast<std::size_t>(i)] ? word | bit : word & ~bit;
                 }
             }
         }
@@ -507,8 +547,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     if (!s.raised || window_sum(raised_count_, s.x0, s.x1, y, y) == 0) {
                         // No raised cell on this row of the footprint: the cells outside the runs of
                         // the earlier footprints, from the left.
-                        for (const auto& [from, to] : fresh)
-                            for (int x = from; x <= to; ++x) gain += gain_[row + x];
+                        for (const auto& [from, to] : fresh) add_gains(gain, row + from, row + to);
                         continue;
                     }
                     // The row cell by cell, with the marks of the earlier rectangles on it: kind 0 an
@@ -533,14 +572,21 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     };
                     if (s.x1 - s.x0 < 64) {
                         // The marks as bits of two words (a footprint's row fits in 64 cells at the
-                        // usual resolutions).
+                        // usual resolutions), bit k for column s.x0 + k; then add_row's cells as
+                        // bits too, of which those with a gain are added from the left (the same
+                        // sum: the zeros skipped add nothing).
                         std::uint64_t word[2] = {0, 0};
-                        mark_earlier([&](int from, int to, int kind) {  // columns [from, to] of the row, as bits from s.x0
+                        auto columns = [&](int from, int to) {  // columns [from, to] of the row, as bits from s.x0
+                            if (from > to) return std::uint64_t{0};  // an empty top view (INT_MAX, INT_MIN)
                             from = std::max(from, s.x0) - s.x0;
                             to = std::min(to, s.x1) - s.x0;
-                            if (from <= to) word[kind] |= (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from);
-                        });
-                        add_row([&](int kind, int x) { return (word[kind] >> (x - s.x0) & 1) != 0; });
+                            return from <= to ? (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from) : std::uint64_t{0};
+                        };
+                        mark_earlier([&](int from, int to, int kind) { word[kind] |= columns(from, to); });
+                        const int first = row + s.x0, n = s.x1 - s.x0 + 1;
+                        const std::uint64_t row_raised = bits_at(raised_bits_, first, n), top_view = top_row ? columns(s.tx0, s.tx1) : 0;
+                        std::uint64_t take = bits_at(gain_nonzero_, first, n) & ((row_raised & top_view & ~word[1]) | (~row_raised & ~word[0]));
+                        for (; take != 0; take &= take - 1) gain += gain_[first + std::countr_zero(take)];
                         continue;
                     }
                     cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);

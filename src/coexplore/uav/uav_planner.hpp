@@ -195,9 +195,14 @@ private:
     ZeroedArray<int> seen_count_;
     std::vector<int> footprint_;
     ZeroedArray<double> gain_;
+    /// Bit i % 64 of word i / 64: gain_[i] != 0 (valid in the plan's window). The runs of the
+    /// primitives' footprints add only these cells: adding +0.0 changes no sum, so the sums are
+    /// the same, bit for bit, and most cells of the explored part gain nothing.
+    ZeroedArray<std::uint64_t> gain_nonzero_;
     ZeroedArray<double> gain_sum_;  ///< summed-area table of gain_ for the global selector (without the raised cells)
     ZeroedArray<double> raised_sum_;  ///< the same of the raised cells' gains
     std::vector<int> raised_count_;   ///< summed-area counts of the raised cells over the window
+    ZeroedArray<std::uint64_t> raised_bits_;  ///< bit i % 64 of word i / 64: cell i raised (valid in the plan's window)
     UnknownRegions regions_;        ///< with region_rate_targets
     ZeroedArray<float> surface_m_;  ///< expected surface heights, when predicted with them
     ZeroedArray<std::uint8_t> reach_;  ///< flood_flyable: the global targets grid_route can reach (valid in reach_window_)
