@@ -446,8 +446,9 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     };
     // The tree walked depth first from the root: see(pose, depth, gain) adds to gain what a camera
     // pose of a primitive at that depth newly sees on its path, forget(depth) drops that
-    // primitive's poses once its subtree is done.
-    auto score_tree = [&](auto&& see, auto&& forget) {
+    // primitive's poses once its subtree is done. Only the subtrees of first-level primitives
+    // children[0][begin, end) are walked.
+    auto score_tree = [&](auto&& see, auto&& forget, std::size_t begin, std::size_t end) {
         auto visit = [&](auto& self, int id, double gain, double cost) -> void {
             Primitive& p = out.tree[id];
             for (int k = 1; k <= params_.camera_samples; ++k) see(propagate(p.start, p.accel, params_.tau_s * k / params_.camera_samples).p, p.depth, gain);
@@ -459,12 +460,15 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 if (out.tree[child].trimmed == TrimReason::None) self(self, child, gain, cost);
             forget(p.depth);
         };
-        for (int child : children[0])
-            if (out.tree[child].trimmed == TrimReason::None) visit(visit, child, 0.0, 0.0);
+        for (std::size_t k = begin; k < end; ++k)
+            if (out.tree[children[0][k]].trimmed == TrimReason::None) visit(visit, children[0][k], 0.0, 0.0);
     };
-    // The primitives' gains and the best of them (Sec. 3.2, Eq. UAV_info_gain over LQMT cost).
-    auto score_primitives = [&] {
-        if (surface || !params_.rectangle_gains) {
+    // The primitives' gains (Sec. 3.2, Eq. UAV_info_gain over LQMT cost) in the subtrees of
+    // children[0][begin, end): by rectangles, each part with its own sightings (two parts may run
+    // at once); cell by cell, the whole tree whatever the range (one count per cell).
+    const bool by_cells = surface || !params_.rectangle_gains;
+    auto score_primitives = [&](std::size_t begin, std::size_t end) {
+        if (by_cells) {
             // Cell by cell: a count per cell of the sightings on the path so far.
             std::vector<std::vector<int>> counted_at(static_cast<std::size_t>(params_.depth) + 1);
             // The cells under the UAV now are seen already: they count for no primitive.
@@ -482,7 +486,8 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 [&](int depth) {
                     for (int c : counted_at[depth]) --seen_count_[c];
                     counted_at[depth].clear();
-                });
+                },
+                std::size_t{0}, children[0].size());
             for (int c : here) --seen_count_[c];
         } else {
             // The flat footprint is a rectangle of cells, and a raised cell is predicted seen only in
@@ -602,9 +607,22 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     push_sight(q);
                     add_new_cells(gain);
                 },
-                [&](int) { sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples)); });
+                [&](int) { sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples)); }, begin, end);
         }
-
+    };
+    // By rectangles the first-level subtrees are split in two parts of about as many primitives.
+    std::size_t half = children[0].size();
+    if (!by_cells) {
+        std::size_t kept = 0, so_far = 0;
+        for (int id = 0; id < out.primitives; ++id) kept += out.tree[id].trimmed == TrimReason::None;
+        for (half = 0; half < children[0].size() && 2 * so_far < kept; ++half) {
+            const int first = children[0][half];
+            if (out.tree[first].trimmed != TrimReason::None) continue;
+            ++so_far;
+            for (int child : children[first + 1]) so_far += out.tree[child].trimmed == TrimReason::None;
+        }
+    }
+    auto pick_best = [&] {
         for (int id = 0; id < out.primitives; ++id) {
             const Primitive& p = out.tree[id];
             if (p.trimmed == TrimReason::None && p.score > 0 && (out.best < 0 || p.score > out.tree[out.best].score)) out.best = id;
@@ -681,19 +699,30 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     auto flood = [&] { flood_flyable(belief, uav.p, w); };
     // With global_rate_factor the global selector runs at every plan: its unknown regions are
     // labelled on the worker (when there is one; the largest part, 60-70 % of the tables on the
-    // 20 m and 100 m mazes) while this thread scores the primitives and builds the summed-area
-    // tables and the flyable component (disjoint state: regions_ and by_region there; the tree,
-    // the sightings, the tables and reach_ here).
+    // 20 m and 100 m mazes), then the flyable component and, by rectangles, the second part of
+    // the tree, while this thread scores the first part and builds the summed-area tables
+    // (disjoint state: regions_, by_region, reach_ and the second part's primitives there; the
+    // first part's primitives and the tables here; each part its own sightings).
     const bool global_always = params_.global_rate_factor > 0;
+    const std::size_t all = children[0].size();
     if (global_always) {
-        run_both(worker_, label_regions, [&] {
-            score_primitives();
-            build_tables();
-            flood();
-        });
+        run_both(
+            worker_,
+            [&] {
+                label_regions();
+                flood();
+                if (!by_cells) score_primitives(half, all);
+            },
+            [&] {
+                score_primitives(0, half);  // by cells: the whole tree (half == all)
+                build_tables();
+            });
+    } else if (by_cells) {
+        score_primitives(0, all);
     } else {
-        score_primitives();
+        run_both(worker_, [&] { score_primitives(half, all); }, [&] { score_primitives(0, half); });
     }
+    pick_best();
     if (targets == UavTargets::GlobalOnly) out.best = -1;
     // Global target selector: every frontier cell; gain as if hovering above it, cost the
     // Euclidean distance from the UAV; the best score wins (lowest index on ties).
