@@ -26,6 +26,21 @@ std::uint64_t bits_at(const ZeroedArray<std::uint64_t>& bits, int a, int n) {
     if (off != 0 && off + n > 64) v |= bits[k + 1] << (64 - off);
     return n == 64 ? v : v & ((std::uint64_t{1} << n) - 1);
 }
+
+// Sets the bits of the window's cells of a bit array over the grid to set(i); the others keep
+// theirs.
+template <class Set>
+void set_window_bits(ZeroedArray<std::uint64_t>& bits, const GridGeometry& g, const GridBox& w, Set&& set) {
+    bits.ensure_size(static_cast<std::size_t>(g.size()) / 64 + 1);
+    for (int y = w.y0; y < w.y1; ++y) {
+        const int row = g.index(0, y);
+        for (int i = row + w.x0; i < row + w.x1; ++i) {
+            const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+            std::uint64_t& word = bits[static_cast<std::size_t>(i) >> 6];
+            word = set(i) ? word | bit : word & ~bit;
+        }
+    }
+}
 }  // namespace
 
 const char* to_string(UavSelector s) {
@@ -354,15 +369,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 for (int x = w.x0; x < w.x1; ++x)
                     if (claim_[g.index(x, y)]) gain_[g.index(x, y)] = 0.0;
         }
-        gain_nonzero_.ensure_size(grid_cells / 64 + 1);
-        for (int y = w.y0; y < w.y1; ++y) {
-            const int row = g.index(0, y);
-            for (int i = row + w.x0; i < row + w.x1; ++i) {
-                const std::uint64_t bit = std::uint64_t{1} << (i & 63);
-                std::uint64_t& word = gain_nonzero_[static_cast<std::size_t>(i) >> 6];
-                word = gain_[i] != 0.0 ? word | bit : word & ~bit;
-            }
-        }
+        set_window_bits(gain_nonzero_, g, w, [&](int i) { return gain_[i] != 0.0; });
     };
     // gain += gain_[i] for i = a, ..., b in order, skipping the cells of no gain (gain_nonzero_:
     // every gain is +0.0 or positive, and x + 0.0 == x, so the same sum, bit for bit).
@@ -410,15 +417,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     at[k] = above[k] + row;
                 }
             }
-            raised_bits_.ensure_size(grid_cells / 64 + 1);
-            for (int y = w.y0; y < w.y1; ++y) {
-                const int row = g.index(0, y);
-                for (int i = row + w.x0; i < row + w.x1; ++i) {
-                    const std::uint64_t bit = std::uint64_t{1} << (i & 63);
-                    std::uint64_t& word = raised_bits_[static_cast<std::size_t>(i) >> 6];
-                    word = (*raised)[static_cast<std::size_t>(i)] ? word | bit : word & ~bit;
-                }
-            }
+            set_window_bits(raised_bits_, g, w, [&](int i) { return (*raised)[static_cast<std::size_t>(i)] != 0; });
         }
     };
     // The tree and the prediction's tables on the worker (when there is one) while this thread
