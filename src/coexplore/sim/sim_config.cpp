@@ -77,7 +77,7 @@ std::map<std::string, std::map<std::string, Field>> fields(SimConfig& c) {
           {"field_solver", word(&c.ugv.field_solver, {"auto", "direct", "multigrid", "sor"}, "how the harmonic field is solved: direct (multifrontal, fronts kept between plans), auto (multigrid where it resolves the field, else direct), multigrid, sor")}}},
         {"uav",
          {{"altitude_m", number(&c.uav.altitude_m, 0, true, 1000, "flight altitude; obstacles taller than it less 0.2 m are no-fly")},
-          {"max_speed_mps", number(&c.uav.max_speed_mps, 0, true, 100, "speed limit (per axis for primitives)")},
+          {"max_speed_mps", number(&c.uav.max_speed_mps, 0, true, 100, "speed limit (of the trajectories; the primitives' too with saturate_primitive_speed, else per axis)")},
           {"max_accel_mps2", number(&c.uav.max_accel_mps2, 0, true, 100, "acceleration limit; the primitives' levels span plus and minus it")},
           {"fov_x_deg", number(&c.uav.fov_x_deg, 0, true, 179, "camera field of view across x")},
           {"fov_y_deg", number(&c.uav.fov_y_deg, 0, true, 179, "camera field of view across y")},
