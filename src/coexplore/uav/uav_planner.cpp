@@ -464,7 +464,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     };
     // The primitives' gains (Sec. 3.2, Eq. UAV_info_gain over LQMT cost) in the subtrees of
     // children[0][begin, end): by rectangles, each part with its own sightings (two parts may run
-    // at once); cell by cell, the whole tree whatever the range (one count per cell).
+    // at once); cell by cell, one part at a time (one count per cell).
     const bool by_cells = surface || !params_.rectangle_gains;
     auto score_primitives = [&](std::size_t begin, std::size_t end) {
         if (by_cells) {
@@ -486,7 +486,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     for (int c : counted_at[depth]) --seen_count_[c];
                     counted_at[depth].clear();
                 },
-                std::size_t{0}, children[0].size());
+                begin, end);
             for (int c : here) --seen_count_[c];
         } else {
             // The flat footprint is a rectangle of cells, and a raised cell is predicted seen only in
@@ -713,7 +713,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                 if (!by_cells) score_primitives(half, all);
             },
             [&] {
-                score_primitives(0, half);  // by cells: the whole tree (half == all)
+                score_primitives(0, half);  // by cells: the whole tree (half == all, one part)
                 build_tables();
             });
     } else if (by_cells) {
