@@ -510,6 +510,65 @@ TEST(UavPlanner, NoPrimitiveOrRouteEntersANoFlyCell) {
 
 namespace coex {
 
+TEST(UavPlanner, APrimitiveIsTrimmedForNoFlyExactlyWhenItsPathCrossesANoFlyCell) {
+    // Scattered tall cells (above the flight altitude) around the UAV on a known map, at three
+    // resolutions, from random states, airspace free or not: a primitive whose path (sampled
+    // densely) runs through the middle of a no-fly cell is trimmed for it, and one whose path
+    // keeps clear of every no-fly cell is not. Most paths pass over no such cell and are
+    // accepted without a look at their cells (the window's counts), the rest sample theirs.
+    Rng rng(11);
+    int crossing = 0, clear = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+        const double res = trial % 3 == 0 ? 0.1 : trial % 3 == 1 ? 0.2 : 0.05;
+        BeliefMap m(GridGeometry{static_cast<int>(12.0 / res), static_cast<int>(12.0 / res), res, 0, 0});
+        const GridGeometry& g = m.geometry();
+        for (int i = 0; i < g.size(); ++i) m.set(i, CellState::Free);
+        std::vector<std::uint8_t> tall(static_cast<std::size_t>(g.size()), 0);
+        for (int k = 0; k < 40; ++k) {
+            const int i = g.index(g.cell_at({rng.uniform(2.5, 9.5), rng.uniform(2.5, 9.5)}));
+            m.set(i, CellState::Occupied, 2.5f);
+            tall[static_cast<std::size_t>(i)] = 1;
+        }
+        FrontierMap f;
+        f.recompute(m);
+        UavPlannerParams p;
+        p.airspace_free = trial % 2 == 0;
+        UavPlanner planner(p);
+        const UavState uav{{rng.uniform(5.0, 7.0), rng.uniform(5.0, 7.0)}, {rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)}};
+        if (!planner.flyable(m, g.index(g.cell_at(uav.p)))) continue;
+        const UavPlan plan = planner.plan(m, f, uav);
+        for (const Primitive& q : plan.tree) {
+            if (q.trimmed == TrimReason::Speed || q.trimmed == TrimReason::LeavesMap) continue;
+            // Without airspace_free a first primitive also needs room to stop (commit_s): only
+            // its crossing is certain.
+            const bool stop_too = !p.airspace_free && q.depth == 1;
+            bool through = false, near = false;
+            for (int k = 0; k <= 400; ++k) {
+                const Vec2 x = propagate(q.start, q.accel, planner.params().tau_s * k / 400).p;
+                const Cell c = g.cell_at(x);
+                const Vec2 o = g.center(c);
+                through = through || (tall[static_cast<std::size_t>(g.index(c))] && std::abs(x.x - o.x) < 0.25 * res && std::abs(x.y - o.y) < 0.25 * res);
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const Cell n{c.x + dx, c.y + dy};
+                        if (!g.contains(n) || !tall[static_cast<std::size_t>(g.index(n))]) continue;
+                        const Vec2 nc = g.center(n);
+                        near = near || (std::abs(x.x - nc.x) < 0.55 * res && std::abs(x.y - nc.y) < 0.55 * res);
+                    }
+            }
+            if (through) {
+                ++crossing;
+                EXPECT_EQ(q.trimmed, TrimReason::NoFly) << trial;
+            } else if (!near && !stop_too) {
+                ++clear;
+                EXPECT_EQ(q.trimmed, TrimReason::None) << trial;
+            }
+        }
+    }
+    EXPECT_GT(crossing, 100);
+    EXPECT_GT(clear, 1000);
+}
+
 TEST(UavPlanner, AGlobalTargetBehindANoFlyStripIsNotChosen) {
     // A tall wall (2.5 m) without a gap; a large unknown pocket beyond it, a small one on the
     // UAV's side. The global selector must pick the reachable pocket: the better one beyond the

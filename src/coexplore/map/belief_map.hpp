@@ -50,6 +50,8 @@ public:
 
     int count(CellState s) const;
     const std::vector<CellState>& states() const { return state_; }
+    /// Every cell's height_m(i).
+    const std::vector<float>& heights_m() const { return height_m_; }
     /// A box holding every cell that has been Free or Occupied (it only grows): outside it all
     /// is Unknown or Outside, so the planners' passes over the map can stop at it.
     const GridBox& known_box() const { return known_box_; }

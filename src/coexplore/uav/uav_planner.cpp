@@ -1,6 +1,7 @@
 #include "coexplore/uav/uav_planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <type_traits>
 #include <chrono>
@@ -38,6 +39,26 @@ void set_window_bits(ZeroedArray<std::uint64_t>& bits, const GridGeometry& g, co
             const std::uint64_t bit = std::uint64_t{1} << (i & 63);
             std::uint64_t& word = bits[static_cast<std::size_t>(i) >> 6];
             word = set(i) ? word | bit : word & ~bit;
+        }
+    }
+}
+// Summed-area counts over the window of the cells i with counted(i): entry (ly + 1) W + lx + 1
+// (W = w.x1 - w.x0 + 1) holds the count over local cells [0, lx] x [0, ly]; the first row and
+// column are zeros. The table keeps its memory between plans.
+template <class Counted>
+void count_table(std::vector<int>& table, const GridGeometry& g, const GridBox& w, Counted&& counted) {
+    const int W = w.x1 - w.x0 + 1;
+    table.resize(std::max(table.size(), static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1)));
+    std::fill_n(table.begin(), W, 0);
+    for (int y = w.y0; y < w.y1; ++y) {
+        int* const at = table.data() + static_cast<std::size_t>(y - w.y0 + 1) * W + 1;  // at[k]: cell w.x0 + k of this row
+        const int* const above = at - W;
+        const int first = g.index(w.x0, y);
+        at[-1] = 0;
+        int row = 0;
+        for (int k = 0; k < W - 1; ++k) {
+            row += counted(first + k) ? 1 : 0;
+            at[k] = above[k] + row;
         }
     }
 }
@@ -96,11 +117,42 @@ double UavPlanner::cell_gain(const BeliefMap& belief, const FrontierMap& frontie
 
 bool UavPlanner::flyable_once_seen(const BeliefMap& belief, int i) const { return belief.state(i) == CellState::Unknown || flyable(belief, i); }
 
-bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double t0, double t1, bool once_seen) const {
+bool UavPlanner::BlockedCounts::clear(int x0, int x1, int y0, int y1) const {
+    if (x0 < w.x0 || y0 < w.y0 || x1 >= w.x1 || y1 >= w.y1) return false;
+    const int W = w.x1 - w.x0 + 1;
+    x0 -= w.x0, x1 -= w.x0 - 1, y0 -= w.y0, y1 -= w.y0 - 1;
+    return table[y1 * W + x1] - table[y0 * W + x1] - table[y1 * W + x0] + table[y0 * W + x0] == 0;
+}
+
+bool UavPlanner::segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double t0, double t1, bool once_seen,
+                                 const BlockedCounts* blocked) const {
     const GridGeometry& g = belief.geometry();
     const double tau = t1 - t0;
     if (tau < 0) return true;
     const UavState from = propagate(s, a, t0);
+    // The counts are of the cells not flyable once seen, which with airspace_free are the
+    // cells not flyable.
+    if (blocked && (once_seen || params_.airspace_free)) {
+        // Each axis is a parabola over [0, tau]: its range is that of the ends and of the vertex
+        // when it lies inside. The samples below are computed by the same formula, so they lie
+        // in the range up to rounding, and a cell more on each side holds them.
+        auto range = [&](double p, double v, double acc, double& lo, double& hi) {
+            const double end = p + v * tau + 0.5 * acc * tau * tau;
+            lo = std::min(p, end), hi = std::max(p, end);
+            if (acc != 0) {
+                const double t = -v / acc;
+                if (t > 0 && t < tau) {
+                    const double top = p + v * t + 0.5 * acc * t * t;
+                    lo = std::min(lo, top), hi = std::max(hi, top);
+                }
+            }
+        };
+        double x0, x1, y0, y1;
+        range(from.p.x, from.v.x, a.x, x0, x1);
+        range(from.p.y, from.v.y, a.y, y0, y1);
+        const Cell lo = g.cell_at({x0, y0}), hi = g.cell_at({x1, y1});
+        if (blocked->clear(lo.x - 1, hi.x + 1, lo.y - 1, hi.y + 1)) return true;
+    }
     const double speed = std::max(std::hypot(from.v.x, from.v.y), std::hypot(from.v.x + a.x * tau, from.v.y + a.y * tau)) + 0.5 * std::hypot(a.x, a.y) * tau;
     const int n = std::max(2, static_cast<int>(std::ceil(speed * tau / (0.5 * g.resolution_m))));
     for (int k = 0; k <= n; ++k) {
@@ -132,16 +184,16 @@ Vec2 UavPlanner::saturated(Vec2 v0, Vec2 a) const {
     return {(v.x * k - v0.x) / tau, (v.y * k - v0.y) / tau};
 }
 
-bool UavPlanner::primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth) const {
+bool UavPlanner::primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth, const BlockedCounts* blocked) const {
     const double tau = params_.tau_s;
-    if (params_.airspace_free || params_.commit_s <= 0) return segment_flyable(belief, s, a, 0, tau);
+    if (params_.airspace_free || params_.commit_s <= 0) return segment_flyable(belief, s, a, 0, tau, false, blocked);
     // commit_s (<= tau): the deeper primitives start after the first one, when the UAV will have
     // replanned; a first one flies its first commit_s over flyable cells and can stop over them
     // from there.
-    if (depth > 1) return segment_flyable(belief, s, a, 0, tau, true);
+    if (depth > 1) return segment_flyable(belief, s, a, 0, tau, true, blocked);
     const double h = params_.commit_s;
     return segment_flyable(belief, s, a, 0, h) && stop_flyable(belief, propagate(s, a, h), params_.max_accel_mps2) &&
-           segment_flyable(belief, s, a, h, tau, true);
+           segment_flyable(belief, s, a, h, tau, true, blocked);
 }
 
 GridBox UavPlanner::window(const BeliefMap& belief, const UavState& uav) const {
@@ -284,50 +336,85 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     seen_count_.ensure_size(grid_cells);
     UavPlan out;
     std::vector<std::vector<int>> children(1);  // children[0]: of the root; children[k + 1]: of primitive k
-    auto grow_tree = [&] {
-        // Grow the tree level by level; children only from primitives that survive trimming.
-        std::vector<Vec2> accels;
-        for (int ix = 0; ix < params_.accel_levels; ++ix)
-            for (int iy = 0; iy < params_.accel_levels; ++iy) {
-                const double step = 2.0 * params_.max_accel_mps2 / (params_.accel_levels - 1);
-                accels.push_back({-params_.max_accel_mps2 + ix * step, -params_.max_accel_mps2 + iy * step});
-            }
-        std::vector<int> frontier_level{-1};
-        for (int d = 1; d <= params_.depth; ++d) {
-            std::vector<int> next;
-            for (int parent : frontier_level) {
-                const UavState start = parent < 0 ? uav : out.tree[parent].end;
-                const std::size_t first_child = out.tree.size();
-                for (const Vec2& level : accels) {
-                    const Vec2 a = params_.saturate_speed ? saturated(start.v, level) : level;
-                    if (params_.saturate_speed && std::any_of(out.tree.begin() + static_cast<std::ptrdiff_t>(first_child), out.tree.end(),
-                                                              [&](const Primitive& q) { return q.accel.x == a.x && q.accel.y == a.y; }))
-                        continue;  // a sibling's duplicate
-                    Primitive p;
-                    p.parent = parent;
-                    p.depth = d;
-                    p.accel = a;
-                    p.start = start;
-                    p.end = propagate(start, a, params_.tau_s);
-                    // Speed is linear in time, so convex along the primitive: the end state bounds
-                    // it (the paper's Fig. 3 trimming, per axis; with saturate_speed, of the speed).
-                    if (params_.saturate_speed ? std::hypot(p.end.v.x, p.end.v.y) > params_.max_speed_mps * (1 + 1e-9)
-                                               : std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 ||
-                                                     std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
-                        p.trimmed = TrimReason::Speed;
-                    else if (!g.contains_point(p.end.p)) p.trimmed = TrimReason::LeavesMap;
-                    else if (!primitive_flyable(belief, start, a, d)) p.trimmed = TrimReason::NoFly;
-                    const int id = static_cast<int>(out.tree.size());
-                    out.tree.push_back(p);
-                    children.emplace_back();
-                    children[parent + 1].push_back(id);
-                    if (p.trimmed == TrimReason::None) next.push_back(id);
-                    else ++out.trimmed;
-                }
-            }
-            frontier_level = std::move(next);
+    // The tree, grown level by level; children only from primitives that survive trimming.
+    std::vector<Vec2> accels;
+    for (int ix = 0; ix < params_.accel_levels; ++ix)
+        for (int iy = 0; iy < params_.accel_levels; ++iy) {
+            const double step = 2.0 * params_.max_accel_mps2 / (params_.accel_levels - 1);
+            accels.push_back({-params_.max_accel_mps2 + ix * step, -params_.max_accel_mps2 + iy * step});
         }
-        out.primitives = static_cast<int>(out.tree.size());
+    const int W = w.x1 - w.x0 + 1;  // the row length of the summed-area tables over the window
+    // The window's cells not flyable once seen, counted (BlockedCounts): most paths of the
+    // tree pass over none, and then need no look at their cells.
+    const BlockedCounts blocked = [&] {
+        const double no_fly_above = params_.altitude_m - params_.no_fly_margin_m;
+        const CellState* const state = belief.states().data();
+        const float* const height = belief.heights_m().data();
+        count_table(blocked_count_, g, w, [&](int i) {
+            // !flyable_once_seen, without its bounds checks (the window lies in the map).
+            const CellState st = state[i];
+            const float h = height[i];
+            return st == CellState::Outside || (st == CellState::Occupied && (h < 0 ? !params_.airspace_free : !(h <= no_fly_above)));
+        });
+        return BlockedCounts{blocked_count_.data(), w};
+    }();
+    // The children of a primitive (the root for parent -1), appended to `into` in the order of
+    // the levels; each depends on its parent's end state only, so the parents of a level may be
+    // taken by either thread.
+    auto grow_children = [&](int parent, int d, std::vector<Primitive>& into) {
+        const UavState start = parent < 0 ? uav : out.tree[parent].end;
+        const std::size_t first_child = into.size();
+        for (const Vec2& level : accels) {
+            const Vec2 a = params_.saturate_speed ? saturated(start.v, level) : level;
+            if (params_.saturate_speed && std::any_of(into.begin() + static_cast<std::ptrdiff_t>(first_child), into.end(),
+                                                      [&](const Primitive& q) { return q.accel.x == a.x && q.accel.y == a.y; }))
+                continue;  // a sibling's duplicate
+            Primitive p;
+            p.parent = parent;
+            p.depth = d;
+            p.accel = a;
+            p.start = start;
+            p.end = propagate(start, a, params_.tau_s);
+            // Speed is linear in time, so convex along the primitive: the end state bounds
+            // it (the paper's Fig. 3 trimming, per axis; with saturate_speed, of the speed).
+            if (params_.saturate_speed ? std::hypot(p.end.v.x, p.end.v.y) > params_.max_speed_mps * (1 + 1e-9)
+                                       : std::abs(p.end.v.x) > params_.max_speed_mps + 1e-12 || std::abs(p.end.v.y) > params_.max_speed_mps + 1e-12)
+                p.trimmed = TrimReason::Speed;
+            else if (!g.contains_point(p.end.p)) p.trimmed = TrimReason::LeavesMap;
+            else if (!primitive_flyable(belief, start, a, d, &blocked)) p.trimmed = TrimReason::NoFly;
+            into.push_back(p);
+        }
+    };
+    // Appends a level's primitives to the tree, with their ids in children and next.
+    auto add_level = [&](const std::vector<Primitive>& level, std::vector<int>& next) {
+        for (const Primitive& p : level) {
+            const int id = static_cast<int>(out.tree.size());
+            out.tree.push_back(p);
+            children.emplace_back();
+            children[p.parent + 1].push_back(id);
+            if (p.trimmed == TrimReason::None) next.push_back(id);
+            else ++out.trimmed;
+        }
+    };
+    // Level d's children of the parents `level_parents`, one list per parent; by chunks of
+    // parents taken from `next_parent` (grow_level may run on both threads at once).
+    std::vector<int> level_parents;
+    std::vector<std::vector<Primitive>> by_parent;
+    std::atomic<std::size_t> next_parent{0};
+    auto grow_level = [&](int d) {
+        take_chunks(next_parent, level_parents.size(), 1, [&](std::size_t from, std::size_t to) {
+            for (std::size_t k = from; k < to; ++k) grow_children(level_parents[k], d, by_parent[k]);
+        });
+    };
+    auto start_level = [&](std::vector<int>&& parents) {
+        level_parents = std::move(parents);
+        by_parent.assign(level_parents.size(), {});
+        next_parent.store(0, std::memory_order_relaxed);
+    };
+    auto end_level = [&] {
+        std::vector<int> next;
+        for (const std::vector<Primitive>& level : by_parent) add_level(level, next);
+        return next;
     };
     auto fill_gains = [&] {
         // Gain along each path, counting every cell once (a cell counts on its first sighting on the
@@ -370,6 +457,9 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                     if (claim_[g.index(x, y)]) gain_[g.index(x, y)] = 0.0;
         }
         set_window_bits(gain_nonzero_, g, w, [&](int i) { return gain_[i] != 0.0; });
+        // Summed-area counts of those cells over the window: a footprint without any adds
+        // nothing to a path's gain (the rectangles' scoring skips it).
+        count_table(nonzero_count_, g, w, [&](int i) { return gain_[i] != 0.0; });
     };
     // gain += gain_[i] for i = a, ..., b in order, skipping the cells of no gain (gain_nonzero_:
     // every gain is +0.0 or positive, and x + 0.0 == x, so the same sum, bit for bit).
@@ -383,7 +473,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     };
     // Sum over the cell range [x0, x1] x [y0, y1], clipped to the window, of a summed-area table
     // over the window (entry (ly + 1) W + lx + 1 holds the sum over local cells [0, lx] x [0, ly]).
-    const int W = w.x1 - w.x0 + 1;
     auto window_sum = [&](const auto& table, int x0, int x1, int y0, int y1) {
         x0 = std::max(x0, w.x0) - w.x0, x1 = std::min(x1, w.x1 - 1) - w.x0;
         y0 = std::max(y0, w.y0) - w.y0, y1 = std::min(y1, w.y1 - 1) - w.y0;
@@ -403,33 +492,39 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         } else if (raised) {
             // Summed-area counts of the raised cells over the window: most footprints hold none,
             // and keep every cell without a look at each.
-            // Every entry is written but the first row and column (zeros).
-            raised_count_.resize(std::max(raised_count_.size(), static_cast<std::size_t>(W) * (w.y1 - w.y0 + 1)));
-            std::fill_n(raised_count_.begin(), W, 0);
-            for (int y = w.y0; y < w.y1; ++y) {
-                int* const at = raised_count_.data() + static_cast<std::size_t>(y - w.y0 + 1) * W + 1;  // at[k]: cell w.x0 + k of this row
-                const int* const above = at - W;
-                const std::uint8_t* const flags = raised->data() + g.index(w.x0, y);
-                at[-1] = 0;
-                int row = 0;
-                for (int k = 0; k < W - 1; ++k) {
-                    row += flags[k] != 0;
-                    at[k] = above[k] + row;
-                }
-            }
+            count_table(raised_count_, g, w, [&](int i) { return (*raised)[static_cast<std::size_t>(i)] != 0; });
             set_window_bits(raised_bits_, g, w, [&](int i) { return (*raised)[static_cast<std::size_t>(i)] != 0; });
         }
     };
-    // The tree and the prediction's tables on the worker (when there is one) while this thread
-    // fills the cell gains: disjoint state (out.tree, children, raised_count_, surface_m_ there;
-    // gain_ and claim_ here).
-    run_both(
-        worker_,
-        [&] {
-            grow_tree();
-            prediction_tables();
-        },
-        fill_gains);
+    // The first level here (a few primitives), then the deeper levels' parents by chunks on
+    // both threads, the worker first building the prediction's tables and this thread filling
+    // the cell gains: disjoint state (the tables, raised_count_ and surface_m_ there; gain_ and
+    // claim_ here; each parent's children in by_parent[k] by the thread that took k).
+    start_level({-1});
+    grow_level(1);
+    std::vector<int> parents = end_level();
+    if (params_.depth == 1) {
+        run_both(worker_, prediction_tables, fill_gains);
+    }
+    for (int d = 2; d <= params_.depth; ++d) {
+        start_level(std::move(parents));
+        if (d == 2) {
+            run_both(
+                worker_,
+                [&] {
+                    prediction_tables();
+                    grow_level(d);
+                },
+                [&] {
+                    fill_gains();
+                    grow_level(d);
+                });
+        } else {
+            run_both(worker_, [&] { grow_level(d); }, [&] { grow_level(d); });
+        }
+        parents = end_level();
+    }
+    out.primitives = static_cast<int>(out.tree.size());
     // What a pose at p is predicted to see: the footprint, less the raised cells beyond their
     // tops' footprint (surface_in_view at raised_top_m), or by the expected heights.
     auto predict = [&](Vec2 p, std::vector<int>& cells) {
@@ -604,23 +699,17 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             score_tree(
                 [&](Vec2 q, int, double& gain) {
                     push_sight(q);
-                    add_new_cells(gain);
+                    const Sight& s = sights.back();
+                    if (window_sum(nonzero_count_, s.x0, s.x1, s.y0, s.y1) != 0) add_new_cells(gain);
                 },
                 [&](int) { sights.resize(sights.size() - static_cast<std::size_t>(params_.camera_samples)); }, begin, end);
         }
     };
-    // By rectangles the first-level subtrees are split in two parts of about as many primitives.
-    std::size_t half = children[0].size();
-    if (!by_cells) {
-        std::size_t kept = 0, so_far = 0;
-        for (int id = 0; id < out.primitives; ++id) kept += out.tree[id].trimmed == TrimReason::None;
-        for (half = 0; half < children[0].size() && 2 * so_far < kept; ++half) {
-            const int first = children[0][half];
-            if (out.tree[first].trimmed != TrimReason::None) continue;
-            ++so_far;
-            for (int child : children[first + 1]) so_far += out.tree[child].trimmed == TrimReason::None;
-        }
-    }
+    // By rectangles the first-level subtrees are taken one at a time from a shared counter, by
+    // both threads at once (each subtree's gains are its own: the same whichever thread scores it).
+    const std::size_t all = children[0].size();
+    std::atomic<std::size_t> next_subtree{0};
+    auto score_subtrees = [&] { take_chunks(next_subtree, all, 1, score_primitives); };
     auto pick_best = [&] {
         for (int id = 0; id < out.primitives; ++id) {
             const Primitive& p = out.tree[id];
@@ -698,28 +787,28 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     auto flood = [&] { flood_flyable(belief, uav.p, w); };
     // With global_rate_factor the global selector runs at every plan: its unknown regions are
     // labelled on the worker (when there is one; the largest part, 60-70 % of the tables on the
-    // 20 m and 100 m mazes), then the flyable component and, by rectangles, the second part of
-    // the tree, while this thread scores the first part and builds the summed-area tables
-    // (disjoint state: regions_, by_region, reach_ and the second part's primitives there; the
-    // first part's primitives and the tables here; each part its own sightings).
+    // 20 m and 100 m mazes), then the flyable component, while this thread builds the summed-area
+    // tables; by rectangles both then score subtrees until none is left, cell by cell this thread
+    // scores the whole tree first (disjoint state: regions_, by_region and reach_ there, the tables
+    // here, each subtree's primitives and sightings with the thread that took it).
     const bool global_always = params_.global_rate_factor > 0;
-    const std::size_t all = children[0].size();
     if (global_always) {
         run_both(
             worker_,
             [&] {
                 label_regions();
                 flood();
-                if (!by_cells) score_primitives(half, all);
+                if (!by_cells) score_subtrees();
             },
             [&] {
-                score_primitives(0, half);  // by cells: the whole tree (half == all, one part)
+                if (by_cells) score_primitives(0, all);
                 build_tables();
+                if (!by_cells) score_subtrees();
             });
     } else if (by_cells) {
         score_primitives(0, all);
     } else {
-        run_both(worker_, [&] { score_primitives(half, all); }, [&] { score_primitives(0, half); });
+        run_both(worker_, score_subtrees, score_subtrees);
     }
     pick_best();
     if (targets == UavTargets::GlobalOnly) out.best = -1;

@@ -173,12 +173,22 @@ public:
     const UavPlannerParams& params() const { return params_; }
 
 private:
+    /// Summed-area counts over a window of the cells that are not flyable once seen: a box of
+    /// cells without any needs no look at each (segment_flyable).
+    struct BlockedCounts {
+        const int* table = nullptr;  ///< entry (y - w.y0) W + x - w.x0 (W = w.x1 - w.x0 + 1): cells [w.x0, x) x [w.y0, y)
+        GridBox w;
+        /// Whether cells [x0, x1] x [y0, y1] all lie in the window and none is counted.
+        bool clear(int x0, int x1, int y0, int y1) const;
+    };
     /// Whether the primitive from s at a over [t0, t1] stays over flyable cells (once_seen:
-    /// flyable_once_seen cells).
-    bool segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double t0, double t1, bool once_seen = false) const;
+    /// flyable_once_seen cells). With `blocked`, a path whose bounding box (a cell wider on each
+    /// side) holds no cell that fails the check passes without its samples (the same answer).
+    bool segment_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, double t0, double t1, bool once_seen = false,
+                         const BlockedCounts* blocked = nullptr) const;
     /// Whether a primitive of the tree (its start s, acceleration a, depth) is kept: the whole
     /// of it over flyable cells, or with commit_s the rule of UavPlannerParams::commit_s.
-    bool primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth) const;
+    bool primitive_flyable(const BeliefMap& belief, const UavState& s, Vec2 a, int depth, const BlockedCounts* blocked = nullptr) const;
     /// The acceleration level a from velocity v0 with saturate_speed: unchanged when the end
     /// speed is within the limit, else the one ending at the limit nearest v0 + a tau.
     Vec2 saturated(Vec2 v0, Vec2 a) const;
@@ -202,6 +212,8 @@ private:
     ZeroedArray<double> gain_sum_;  ///< summed-area table of gain_ for the global selector (without the raised cells)
     ZeroedArray<double> raised_sum_;  ///< the same of the raised cells' gains
     std::vector<int> raised_count_;   ///< summed-area counts of the raised cells over the window
+    std::vector<int> blocked_count_;  ///< BlockedCounts::table of the plan's window
+    std::vector<int> nonzero_count_;  ///< summed-area counts of the cells of nonzero gain over the window
     ZeroedArray<std::uint64_t> raised_bits_;  ///< bit i % 64 of word i / 64: cell i raised (valid in the plan's window)
     UnknownRegions regions_;        ///< with region_rate_targets
     ZeroedArray<float> surface_m_;  ///< expected surface heights, when predicted with them
