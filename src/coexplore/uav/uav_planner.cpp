@@ -28,6 +28,13 @@ std::uint64_t bits_at(const ZeroedArray<std::uint64_t>& bits, int a, int n) {
     return n == 64 ? v : v & ((std::uint64_t{1} << n) - 1);
 }
 
+// Whether any of bits [a, a + n) is set, n >= 1.
+bool any_bits(const ZeroedArray<std::uint64_t>& bits, int a, int n) {
+    for (int k = 0; k < n; k += 64)
+        if (bits_at(bits, a + k, std::min(64, n - k)) != 0) return true;
+    return false;
+}
+
 // Sets the bits of the window's cells of a bit array over the grid to set(i); the others keep
 // theirs.
 template <class Set>
@@ -423,13 +430,29 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
         // rest are weighted by gain_weights (one pass over the grid).
         // Only the window is read (window()).
+        // cell_gain in passes over the rows (the same values): w_u at unknown cells and 0 at the
+        // others, then the frontier cells' weights (they are known cells), then the weights and
+        // the cells of no gain.
         gain_.ensure_size(grid_cells);
+        double* const gain = gain_.data();
+        const CellState* const state = belief.states().data();
+        const double w_u = params_.w_u;
+        for (int y = w.y0; y < w.y1; ++y)
+            for (int i = g.index(w.x0, y), end = g.index(w.x1, y); i < end; ++i) gain[i] = state[i] == CellState::Unknown ? w_u : 0.0;
+        for (int i : frontiers.cells()) {
+            const Cell c = g.cell_of_index(i);
+            if (w.contains(c.x, c.y)) gain[i] = cell_gain(belief, frontiers, i);
+        }
         for (int y = w.y0; y < w.y1; ++y) {
-            const int row = g.index(0, y);
-            for (int i = row + w.x0; i < row + w.x1; ++i) {
-                const bool none = (hopeless && (*hopeless)[i]) || (left_to_ugv && (*left_to_ugv)[i]);
-                gain_[i] = none ? 0.0 : gain_weights ? cell_gain(belief, frontiers, i) * (*gain_weights)[i] : cell_gain(belief, frontiers, i);
+            const int first = g.index(w.x0, y), end = g.index(w.x1, y);
+            if (gain_weights) {
+                const float* const weight = gain_weights->data();
+                for (int i = first; i < end; ++i) gain[i] *= static_cast<double>(weight[i]);
             }
+            for (const std::vector<std::uint8_t>* none : {hopeless, left_to_ugv})
+                if (none)
+                    for (int i = first; i < end; ++i)
+                        if ((*none)[static_cast<std::size_t>(i)]) gain[i] = 0.0;
         }
         if (hopeless) {
             // A frontier cell of either type whose unknown neighbours are all hopeless cannot be
@@ -643,7 +666,7 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                         }
                         if (x <= s.x1) fresh.emplace_back(x, s.x1);
                     }
-                    if (!s.raised || window_sum(raised_count_, s.x0, s.x1, y, y) == 0) {
+                    if (!s.raised || !any_bits(raised_bits_, row + s.x0, s.x1 - s.x0 + 1)) {
                         // No raised cell on this row of the footprint: the cells outside the runs of
                         // the earlier footprints, from the left.
                         for (const auto& [from, to] : fresh) add_gains(gain, row + from, row + to);
