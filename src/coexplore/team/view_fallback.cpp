@@ -243,30 +243,42 @@ void ViewGainCache::note_changes(const BeliefMap& belief, const std::vector<int>
     revision_ = belief.revision();
 }
 
-ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
-                     const ViewParams& params, ViewGainCache* cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
+namespace {
+// best_view's candidates in order of driving distance and the search that found them; they
+// depend on the lattice and near_unknown, not on the fan.
+struct ViewCandidates {
+    std::vector<int> cells;
+    GridDijkstra paths;
+};
+
+ViewCandidates view_candidates(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& near_unknown,
+                               const ViewParams& params) {
     const GridGeometry& g = belief.geometry();
-    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
-    require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
-    ViewChoice best;
-    if (start < 0 || start >= g.size()) return best;
-    // Candidates in order of driving distance (the start may lie outside the configuration
-    // space when an obstacle was seen late; it is passable for its own first step).
-    std::vector<int> candidates;
+    // The start may lie outside the configuration space when an obstacle was seen late; it is
+    // passable for its own first step.
+    ViewCandidates out;
     const double min_cells = params.min_distance_m / g.resolution_m;
     const double range_cells = params.laser_range_m / g.resolution_m;
-    std::vector<float> near_unknown;
-    near_unknown_distances(belief, missed_from_m, left_out, params, near_unknown);
-    const GridDijkstra paths = grid_dijkstra_inline(
+    out.paths = grid_dijkstra_inline(
         g, start, [&](int j) { return j == start || passable[j] != 0; },
         [&](int i, double d) {
             const Cell c = g.cell_of_index(i);
             if (d >= min_cells && c.x % params.lattice_cells == 0 && c.y % params.lattice_cells == 0 && near_unknown[i] <= range_cells)
-                candidates.push_back(i);
-            return static_cast<int>(candidates.size()) < params.max_candidates;
+                out.cells.push_back(i);
+            return static_cast<int>(out.cells.size()) < params.max_candidates;
         });
+    return out;
+}
+
+// best_view among the given candidates.
+ViewChoice choose_view(const BeliefMap& belief, const ViewCandidates& found, const std::vector<float>& missed_from_m, const ViewParams& params,
+                       ViewGainCache* cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
+    const GridGeometry& g = belief.geometry();
+    ViewChoice best;
+    const std::vector<int>& candidates = found.cells;
+    const GridDijkstra& paths = found.paths;
     const std::vector<Vec2> fan = ray_fan(params.rays);
-    if (cache && !cache->matches(belief, params)) cache->reset(belief, params);
+    if (cache) cache->prepare(belief, params);
     RaysIntoUnknown rays_into_unknown(belief, params);
     // The gains: from the cache where it holds them, else cast; the casts of many candidates on
     // two threads (chunks taken from a counter, each thread with its own marks; a gain is a
@@ -274,8 +286,7 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     std::vector<int> gains(candidates.size(), 0), missing;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
         const int i = candidates[k];
-        if (cache && cache->computed_[i] == cache->epoch_[cache->block_of(i)]) gains[k] = cache->gain_[i];
-        else missing.push_back(static_cast<int>(k));
+        if (!cache || !cache->lookup(i, gains[k])) missing.push_back(static_cast<int>(k));
     }
     std::atomic<std::size_t> next_chunk{0};
     auto cast_chunks = [&] {
@@ -292,11 +303,7 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     if (worker && missing.size() >= 2 * kCandidatesPerChunk) run_both(worker, cast_chunks, cast_chunks);
     else cast_chunks();
     if (cache)
-        for (const int k : missing) {
-            const int i = candidates[k];
-            cache->gain_[i] = gains[k];
-            cache->computed_[i] = cache->epoch_[cache->block_of(i)];
-        }
+        for (const int k : missing) cache->store(candidates[k], gains[k]);
     double best_score = 0;
     int chosen = -1;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
@@ -318,21 +325,43 @@ ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::
     return best;
 }
 
+}  // namespace
+
+ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
+                     const ViewParams& params, ViewGainCache* cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
+    const GridGeometry& g = belief.geometry();
+    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
+    require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
+    if (start < 0 || start >= g.size()) return {};
+    std::vector<float> near_unknown;
+    near_unknown_distances(belief, missed_from_m, left_out, params, near_unknown);
+    return choose_view(belief, view_candidates(belief, start, passable, near_unknown, params), missed_from_m, params, cache, left_out, worker);
+}
+
 ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable,
                                        const std::vector<float>& missed_from_m, ViewParams params, int dense_rays, ViewGainCache* coarse_cache,
                                        ViewGainCache* dense_cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
-    ViewChoice v = best_view(belief, start, passable, missed_from_m, params, coarse_cache, left_out, worker);
+    // best_view up to three times, its sources of unknown cells found once, and the lattice's
+    // candidates once for both fans (neither depends on the fan).
+    const GridGeometry& g = belief.geometry();
+    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
+    require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0 && dense_rays > 0, "best_view: bad parameters");
+    if (start < 0 || start >= g.size()) return {};
+    std::vector<float> near_unknown;
+    near_unknown_distances(belief, missed_from_m, left_out, params, near_unknown);
+    const ViewCandidates lattice = view_candidates(belief, start, passable, near_unknown, params);
+    ViewChoice v = choose_view(belief, lattice, missed_from_m, params, coarse_cache, left_out, worker);
     if (!v.cells.empty()) return v;
     if (dense_rays > params.rays) {
         params.rays = dense_rays;
-        v = best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out, worker);
+        v = choose_view(belief, lattice, missed_from_m, params, dense_cache, left_out, worker);
         if (!v.cells.empty()) return v;
     } else {
         dense_cache = coarse_cache;
     }
     if (!params.every_cell_last || params.lattice_cells <= 1) return v;
     params.lattice_cells = 1;
-    return best_view(belief, start, passable, missed_from_m, params, dense_cache, left_out, worker);
+    return choose_view(belief, view_candidates(belief, start, passable, near_unknown, params), missed_from_m, params, dense_cache, left_out, worker);
 }
 
 }  // namespace coex

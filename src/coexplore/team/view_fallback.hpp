@@ -62,10 +62,22 @@ public:
     static constexpr int kBlock = 16;
     /// Cells whose belief state, missed_from_m or left_out changed; `belief` is the map after the change.
     void note_changes(const BeliefMap& belief, const std::vector<int>& cells);
+    /// Before the lookups of a call: clears what was kept for another map, revision or params.
+    void prepare(const BeliefMap& belief, const ViewParams& params) {
+        if (!matches(belief, params)) reset(belief, params);
+    }
+    /// Whether the gain of the view from cell i is kept, and then which.
+    bool lookup(int i, int& gain) const {
+        if (computed_[static_cast<std::size_t>(i)] != epoch_[static_cast<std::size_t>(block_of(i))]) return false;
+        gain = gain_[static_cast<std::size_t>(i)];
+        return true;
+    }
+    void store(int i, int gain) {
+        gain_[static_cast<std::size_t>(i)] = gain;
+        computed_[static_cast<std::size_t>(i)] = epoch_[static_cast<std::size_t>(block_of(i))];
+    }
 
 private:
-    friend ViewChoice best_view(const BeliefMap&, int, const std::vector<std::uint8_t>&, const std::vector<float>&, const ViewParams&,
-                                ViewGainCache*, const std::vector<std::uint8_t>*, WorkerThread*);
     bool matches(const BeliefMap& belief, const ViewParams& params) const;
     void reset(const BeliefMap& belief, const ViewParams& params);
     int block_of(int i) const;
