@@ -642,6 +642,35 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
             auto add_new_cells = [&](double& gain) {
                 const std::size_t before = sights.size() - 1;
                 const Sight& s = sights.back();
+                if (const int n = s.x1 - s.x0 + 1; n <= 64) {
+                    // A footprint's row fits in 64 cells (at the usual resolutions): each row as
+                    // bits, bit k for column s.x0 + k. The earlier rectangles on the row are marked
+                    // in two words (0: footprints, 1: top views); the cells that gain and no
+                    // earlier rectangle covers (for a raised cell: no earlier top view, and within
+                    // this one's) are added from the left, the order of the runs below, so the
+                    // same sum (the zeros skipped add nothing).
+                    auto columns = [&](int from, int to) {  // columns [from, to] of the row, as bits from s.x0
+                        if (from > to) return std::uint64_t{0};  // an empty top view (INT_MAX, INT_MIN)
+                        from = std::max(from, s.x0) - s.x0;
+                        to = std::min(to, s.x1) - s.x0;
+                        return from <= to ? (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from) : std::uint64_t{0};
+                    };
+                    for (int y = s.y0; y <= s.y1; ++y) {
+                        const int first = g.index(s.x0, y);
+                        const std::uint64_t row_raised = s.raised ? bits_at(raised_bits_, first, n) : 0;
+                        std::uint64_t word[2] = {0, 0};
+                        for (std::size_t j = 0; j < before; ++j) {
+                            const Sight& e = sights[j];
+                            if (y >= e.y0 && y <= e.y1) word[0] |= columns(e.x0, e.x1);
+                            if (row_raised != 0 && e.raised && y >= e.ty0 && y <= e.ty1) word[1] |= columns(e.tx0, e.tx1);
+                        }
+                        const std::uint64_t top_view = row_raised != 0 && y >= s.ty0 && y <= s.ty1 ? columns(s.tx0, s.tx1) : 0;
+                        std::uint64_t take = bits_at(gain_nonzero_, first, n) & ((row_raised & top_view & ~word[1]) | (~row_raised & ~word[0]));
+                        for (; take != 0; take &= take - 1) gain += gain_[first + std::countr_zero(take)];
+                    }
+                    return;
+                }
+                // Wider footprints:
                 // Bands of rows over which the same earlier footprints cover the row: their uncovered
                 // runs are found once per band.
                 int band_end = s.y0 - 1;
@@ -692,25 +721,6 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
                             }
                         }
                     };
-                    if (s.x1 - s.x0 < 64) {
-                        // The marks as bits of two words (a footprint's row fits in 64 cells at the
-                        // usual resolutions), bit k for column s.x0 + k; then add_row's cells as
-                        // bits too, of which those with a gain are added from the left (the same
-                        // sum: the zeros skipped add nothing).
-                        std::uint64_t word[2] = {0, 0};
-                        auto columns = [&](int from, int to) {  // columns [from, to] of the row, as bits from s.x0
-                            if (from > to) return std::uint64_t{0};  // an empty top view (INT_MAX, INT_MIN)
-                            from = std::max(from, s.x0) - s.x0;
-                            to = std::min(to, s.x1) - s.x0;
-                            return from <= to ? (~std::uint64_t{0} >> (63 - to)) & (~std::uint64_t{0} << from) : std::uint64_t{0};
-                        };
-                        mark_earlier([&](int from, int to, int kind) { word[kind] |= columns(from, to); });
-                        const int first = row + s.x0, n = s.x1 - s.x0 + 1;
-                        const std::uint64_t row_raised = bits_at(raised_bits_, first, n), top_view = top_row ? columns(s.tx0, s.tx1) : 0;
-                        std::uint64_t take = bits_at(gain_nonzero_, first, n) & ((row_raised & top_view & ~word[1]) | (~row_raised & ~word[0]));
-                        for (; take != 0; take &= take - 1) gain += gain_[first + std::countr_zero(take)];
-                        continue;
-                    }
                     cover.assign(static_cast<std::size_t>(s.x1 - s.x0 + 1), 0);
                     mark_earlier([&](int from, int to, int kind) {
                         for (int x = std::max(from, s.x0); x <= std::min(to, s.x1); ++x) cover[x - s.x0] |= static_cast<std::uint8_t>(1 << kind);
