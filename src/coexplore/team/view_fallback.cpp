@@ -325,16 +325,24 @@ ViewChoice choose_view(const BeliefMap& belief, const ViewCandidates& found, con
     return best;
 }
 
+// best_view's checks of its inputs, then near_unknown_distances; false (and nothing computed)
+// when start is no cell of the grid.
+bool view_sources(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
+                  const ViewParams& params, const std::vector<std::uint8_t>* left_out, std::vector<float>& near_unknown) {
+    const GridGeometry& g = belief.geometry();
+    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
+    require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
+    if (start < 0 || start >= g.size()) return false;
+    near_unknown_distances(belief, missed_from_m, left_out, params, near_unknown);
+    return true;
+}
+
 }  // namespace
 
 ViewChoice best_view(const BeliefMap& belief, int start, const std::vector<std::uint8_t>& passable, const std::vector<float>& missed_from_m,
                      const ViewParams& params, ViewGainCache* cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
-    const GridGeometry& g = belief.geometry();
-    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
-    require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0, "best_view: bad parameters");
-    if (start < 0 || start >= g.size()) return {};
     std::vector<float> near_unknown;
-    near_unknown_distances(belief, missed_from_m, left_out, params, near_unknown);
+    if (!view_sources(belief, start, passable, missed_from_m, params, left_out, near_unknown)) return {};
     return choose_view(belief, view_candidates(belief, start, passable, near_unknown, params), missed_from_m, params, cache, left_out, worker);
 }
 
@@ -343,12 +351,9 @@ ViewChoice best_view_coarse_then_dense(const BeliefMap& belief, int start, const
                                        ViewGainCache* dense_cache, const std::vector<std::uint8_t>* left_out, WorkerThread* worker) {
     // best_view up to three times, its sources of unknown cells found once, and the lattice's
     // candidates once for both fans (neither depends on the fan).
-    const GridGeometry& g = belief.geometry();
-    require(static_cast<int>(passable.size()) == g.size() && static_cast<int>(missed_from_m.size()) == g.size(), "best_view: masks of the grid's size");
-    require(params.rays > 0 && params.lattice_cells > 0 && params.max_candidates > 0 && dense_rays > 0, "best_view: bad parameters");
-    if (start < 0 || start >= g.size()) return {};
+    require(dense_rays > 0, "best_view: bad parameters");
     std::vector<float> near_unknown;
-    near_unknown_distances(belief, missed_from_m, left_out, params, near_unknown);
+    if (!view_sources(belief, start, passable, missed_from_m, params, left_out, near_unknown)) return {};
     const ViewCandidates lattice = view_candidates(belief, start, passable, near_unknown, params);
     ViewChoice v = choose_view(belief, lattice, missed_from_m, params, coarse_cache, left_out, worker);
     if (!v.cells.empty()) return v;

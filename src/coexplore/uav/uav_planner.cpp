@@ -100,17 +100,17 @@ UavPlanner::UavPlanner(UavPlannerParams params) : params_(params), camera_(param
     camera_ = DepthCamera(params_.camera);
 }
 
-bool UavPlanner::flyable(const BeliefMap& belief, int i) const {
-    const CellState s = belief.state(i);
+bool UavPlanner::flyable_cell(CellState s, float h) const {
     if (s == CellState::Outside) return false;
     if (s == CellState::Unknown) return params_.airspace_free;
     if (s == CellState::Occupied) {
-        const float h = belief.height_m(i);
         if (h < 0) return params_.airspace_free;  // height not seen yet
         return h <= params_.altitude_m - params_.no_fly_margin_m;
     }
     return true;
 }
+
+bool UavPlanner::flyable(const BeliefMap& belief, int i) const { return flyable_cell(belief.state(i), belief.height_m(i)); }
 
 double UavPlanner::cell_gain(const BeliefMap& belief, const FrontierMap& frontiers, int i) const {
     switch (frontiers.type(i)) {
@@ -354,14 +354,11 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
     // The window's cells not flyable once seen, counted (BlockedCounts): most paths of the
     // tree pass over none, and then need no look at their cells.
     const BlockedCounts blocked = [&] {
-        const double no_fly_above = params_.altitude_m - params_.no_fly_margin_m;
         const CellState* const state = belief.states().data();
         const float* const height = belief.heights_m().data();
         count_table(blocked_count_, g, w, [&](int i) {
-            // !flyable_once_seen, without its bounds checks (the window lies in the map).
-            const CellState st = state[i];
-            const float h = height[i];
-            return st == CellState::Outside || (st == CellState::Occupied && (h < 0 ? !params_.airspace_free : !(h <= no_fly_above)));
+            // !flyable_once_seen, without the belief's bounds checks (the window lies in the map).
+            return state[i] != CellState::Unknown && !flyable_cell(state[i], height[i]);
         });
         return BlockedCounts{blocked_count_.data(), w};
     }();
@@ -428,11 +425,10 @@ UavPlan UavPlanner::plan(const BeliefMap& belief, const FrontierMap& frontiers, 
         // way from the root), and the LQMT cost (Eq. cost) of constant-acceleration pieces.
         // Eq. UAV_info_gain weight of every cell, looked up once per plan.
         // The cells given up on (hopeless) and those left to others (left_to_ugv) gain nothing; the
-        // rest are weighted by gain_weights (one pass over the grid).
-        // Only the window is read (window()).
-        // cell_gain in passes over the rows (the same values): w_u at unknown cells and 0 at the
-        // others, then the frontier cells' weights (they are known cells), then the weights and
-        // the cells of no gain.
+        // rest are weighted by gain_weights. Only the window is read (window()).
+        // cell_gain in passes over the window's rows (the same values): w_u at unknown cells and 0
+        // at the others, then the frontier cells' weights (they are known cells), then the
+        // weights and the cells of no gain.
         gain_.ensure_size(grid_cells);
         double* const gain = gain_.data();
         const CellState* const state = belief.states().data();

@@ -173,6 +173,8 @@ public:
     const UavPlannerParams& params() const { return params_; }
 
 private:
+    /// flyable() of a cell in state s with the height h (height_m) seen there.
+    bool flyable_cell(CellState s, float h) const;
     /// Summed-area counts over a window of the cells that are not flyable once seen: a box of
     /// cells without any needs no look at each (segment_flyable).
     struct BlockedCounts {
